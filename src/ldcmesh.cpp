@@ -1,0 +1,84 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// ldcmesh: the command-line front end. Each subcommand lives in its own header (cmd_*.h) so that
+// the tool stays one translation unit: CGAL headers are expensive to compile.
+
+#include "cli_common.h"
+
+#include <cstring>
+#include <exception>
+#include <iostream>
+#include <string>
+
+#if __has_include("cmd_info.h")
+#include "cmd_info.h"
+#define LDC_HAS_CMD_INFO 1
+#endif
+#if __has_include("cmd_mesh.h")
+#include "cmd_mesh.h"
+#define LDC_HAS_CMD_MESH 1
+#endif
+#if __has_include("cmd_mesh_2.h")
+#include "cmd_mesh_2.h"
+#define LDC_HAS_CMD_MESH_2 1
+#endif
+#if __has_include("cmd_check.h")
+#include "cmd_check.h"
+#define LDC_HAS_CMD_CHECK 1
+#endif
+
+namespace {
+
+void usage(std::ostream& out)
+{
+  out << "usage: ldcmesh COMMAND [options]\n"
+         "commands:\n"
+         "  info IMAGE [--json]             what is in a label image\n"
+         "  mesh IMAGE -o OUT.{mesh,vtu}    tetrahedral mesh of a 3D label image\n"
+         "  mesh2d IMAGE -o OUT.{mesh,vtu,svg}  triangle mesh of a 2D label image\n"
+         "  check MESH IMAGE                validate a mesh against its image\n"
+         "  help                            this text\n"
+         "Run 'ldcmesh COMMAND --help' for the options of a command.\n";
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  using namespace ldcmesh;
+  if(argc < 2) {
+    usage(std::cerr);
+    return 2;
+  }
+  const std::string cmd = argv[1];
+  try {
+    if(cmd == "help" || cmd == "--help" || cmd == "-h") {
+      usage(std::cout);
+      return 0;
+    }
+#ifdef LDC_HAS_CMD_INFO
+    if(cmd == "info") return cmd_info(argc - 1, argv + 1);
+#endif
+#ifdef LDC_HAS_CMD_MESH
+    if(cmd == "mesh") return cmd_mesh(argc - 1, argv + 1);
+#endif
+#ifdef LDC_HAS_CMD_MESH_2
+    if(cmd == "mesh2d") return cmd_mesh_2(argc - 1, argv + 1);
+#endif
+#ifdef LDC_HAS_CMD_CHECK
+    if(cmd == "check") return cmd_check(argc - 1, argv + 1);
+#endif
+    std::cerr << "ldcmesh: unknown command '" << cmd << "' (try 'ldcmesh help')\n";
+    return 2;
+  } catch(const Usage_error& e) {
+    std::cerr << "ldcmesh " << cmd << ": " << e.what() << "\n";
+    return 2;
+  } catch(const std::bad_alloc&) {
+    std::cerr << "ldcmesh " << cmd << ": out of memory\n";
+    return 1;
+  } catch(const std::exception& e) {
+    std::cerr << "ldcmesh " << cmd << ": " << e.what() << "\n";
+    return 1;
+  }
+}
