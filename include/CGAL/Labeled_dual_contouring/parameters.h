@@ -1,0 +1,61 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_PARAMETERS_H
+#define CGAL_LABELED_DUAL_CONTOURING_PARAMETERS_H
+
+#include <cstddef>
+#include <functional>
+#include <string>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+
+struct Mesh_statistics_3;
+struct Mesh_statistics_2;
+
+namespace parameters {
+
+/// Named parameters of `labeled_dual_contouring_2()` and `labeled_dual_contouring_3()`, chained in
+/// CGAL's style: `parameters::cell_size(2).mesh_background(true)`.
+struct Named_parameters
+{
+  /// Edge length of a leaf cell, in voxels (1: every voxel centre is a grid point).
+  std::size_t cell_size_ = 1;
+  /// Mesh label 0 as a material instead of treating it as background.
+  bool mesh_background_ = false;
+  /// Place boundary minimizers with the QEF (true) or at cell centres (false).
+  bool use_qef_ = true;
+  /// Singular values below this fraction of the largest are dropped in the QEF solve.
+  double svd_threshold_ = 0.1;
+  /// Use TBB where the library was built with it.
+  bool parallel_ = true;
+  /// Called with a stage name and the fraction done; only stages longer than a second report.
+  std::function<void(const std::string&, double)> progress_;
+  Mesh_statistics_3* statistics_3_ = nullptr;
+  Mesh_statistics_2* statistics_2_ = nullptr;
+
+  Named_parameters& cell_size(std::size_t v) { cell_size_ = v; return *this; }
+  Named_parameters& mesh_background(bool v) { mesh_background_ = v; return *this; }
+  Named_parameters& use_qef(bool v) { use_qef_ = v; return *this; }
+  Named_parameters& svd_threshold(double v) { svd_threshold_ = v; return *this; }
+  Named_parameters& parallel(bool v) { parallel_ = v; return *this; }
+  Named_parameters& progress(std::function<void(const std::string&, double)> f) { progress_ = std::move(f); return *this; }
+  Named_parameters& statistics(Mesh_statistics_3* s) { statistics_3_ = s; return *this; }
+  Named_parameters& statistics(Mesh_statistics_2* s) { statistics_2_ = s; return *this; }
+};
+
+inline Named_parameters default_values() { return Named_parameters(); }
+inline Named_parameters cell_size(std::size_t v) { return Named_parameters().cell_size(v); }
+inline Named_parameters mesh_background(bool v) { return Named_parameters().mesh_background(v); }
+inline Named_parameters use_qef(bool v) { return Named_parameters().use_qef(v); }
+inline Named_parameters svd_threshold(double v) { return Named_parameters().svd_threshold(v); }
+inline Named_parameters parallel(bool v) { return Named_parameters().parallel(v); }
+inline Named_parameters progress(std::function<void(const std::string&, double)> f) { return Named_parameters().progress(std::move(f)); }
+inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
+inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
+
+} // namespace parameters
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif
