@@ -2,23 +2,29 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One executable per test_*.cpp; each is one translation unit, so keep them few.
-file(GLOB LDC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+# One executable per test_*.cpp (default set) and per slow_*.cpp (large sweeps, CTest label
+# "slow", left out of ./scripts/test; run them with  ctest --test-dir build -L slow).
+# Each file is one translation unit: keep them few.
+file(GLOB LDC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/slow_*.cpp)
 foreach(src ${LDC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE LDC::Labeled_dual_contouring_IO CGAL::CGAL GTest::gtest_main)
+  add_dependencies(${name} ldcmesh)
   target_compile_definitions(${name} PRIVATE
     LDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     LDC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
     LDC_BINARY_DIR="${PROJECT_BINARY_DIR}"
     LDC_LDCMESH="$<TARGET_FILE:ldcmesh>")
-  # Tests named *_SLOW_* are large sweeps: label "slow", run with `ctest -L slow`.
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-    PROPERTIES LABELS "default")
+  if(name MATCHES "^slow_")
+    set(label slow)
+  else()
+    set(label default)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS ${label})
 endforeach()
 
-# Extra CTest scripts (shell-level checks) register themselves here.
+# Shell-level checks (install + consumer project, CLI behaviour) register themselves in *.cmake here.
 file(GLOB LDC_TEST_CMAKE CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(f ${LDC_TEST_CMAKE})
   include(${f})
