@@ -11,22 +11,10 @@
 #include <iostream>
 #include <string>
 
-#if __has_include("cmd_info.h")
-#include "cmd_info.h"
-#define LDC_HAS_CMD_INFO 1
-#endif
-#if __has_include("cmd_mesh.h")
-#include "cmd_mesh.h"
-#define LDC_HAS_CMD_MESH 1
-#endif
-#if __has_include("cmd_mesh_2.h")
-#include "cmd_mesh_2.h"
-#define LDC_HAS_CMD_MESH_2 1
-#endif
-#if __has_include("cmd_check.h")
 #include "cmd_check.h"
-#define LDC_HAS_CMD_CHECK 1
-#endif
+#include "cmd_info.h"
+#include "cmd_mesh.h"
+#include "cmd_mesh_2.h"
 
 namespace {
 
@@ -57,18 +45,10 @@ int main(int argc, char** argv)
       usage(std::cout);
       return 0;
     }
-#ifdef LDC_HAS_CMD_INFO
     if(cmd == "info") return cmd_info(argc - 1, argv + 1);
-#endif
-#ifdef LDC_HAS_CMD_MESH
     if(cmd == "mesh") return cmd_mesh(argc - 1, argv + 1);
-#endif
-#ifdef LDC_HAS_CMD_MESH_2
     if(cmd == "mesh2d") return cmd_mesh_2(argc - 1, argv + 1);
-#endif
-#ifdef LDC_HAS_CMD_CHECK
     if(cmd == "check") return cmd_check(argc - 1, argv + 1);
-#endif
     std::cerr << "ldcmesh: unknown command '" << cmd << "' (try 'ldcmesh help')\n";
     return 2;
   } catch(const Usage_error& e) {

@@ -16,9 +16,9 @@ namespace Labeled_dual_contouring {
 /// \ingroup PkgLabeledDualContouringRef
 /// A conforming multi-material tetrahedral mesh together with its interface triangles.
 /// Every tetrahedron is positively oriented under `CGAL::orientation` (exact predicates).
-/// Each interface triangle separates `triangle_materials[t][0] < triangle_materials[t][1]`
-/// and is oriented so that its normal points from the first material to the second; the
-/// second may be `0` (background) or `outside_label` (the triangle lies on the image box).
+/// Each interface triangle separates the materials `triangle_materials[t] = (a, b)`: `a < b` between
+/// two meshed materials, `(m, 0)` against the unmeshed background and `(m, outside_label)` on the
+/// image box. Its normal points from the first material to the second.
 struct Tetrahedral_mesh_3
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;

@@ -16,9 +16,9 @@ namespace Labeled_dual_contouring {
 /// \ingroup PkgLabeledDualContouringRef
 /// A conforming multi-material triangle mesh of a 2D image, with its interface segments.
 /// Every triangle is counterclockwise under `CGAL::orientation` (exact predicates).
-/// Each interface segment separates `segment_materials[s][0] < segment_materials[s][1]`,
-/// the first material on its left; the second may be `0` (background) or `outside_label`
-/// (the segment lies on the image rectangle).
+/// Each interface segment separates the materials `segment_materials[s] = (a, b)`, `a` on its left:
+/// `a < b` between two meshed materials, `(m, 0)` against the unmeshed background and
+/// `(m, outside_label)` on the image rectangle.
 struct Triangle_mesh_2
 {
   typedef CGAL::Exact_predicates_inexact_constructions_kernel Kernel;

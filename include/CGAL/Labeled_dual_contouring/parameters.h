@@ -31,6 +31,10 @@ struct Named_parameters
   bool parallel_ = true;
   /// Called with a stage name and the fraction done; only stages longer than a second report.
   std::function<void(const std::string&, double)> progress_;
+  /// 2D only: largest leaf of the adaptive quadtree, in voxels (`cell_size` times a power of two,
+  /// rounded down to one); homogeneous regions coarsen up to it. At most `cell_size` (the default)
+  /// gives the uniform grid.
+  std::size_t max_cell_size_ = 1;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
 
@@ -40,6 +44,7 @@ struct Named_parameters
   Named_parameters& svd_threshold(double v) { svd_threshold_ = v; return *this; }
   Named_parameters& parallel(bool v) { parallel_ = v; return *this; }
   Named_parameters& progress(std::function<void(const std::string&, double)> f) { progress_ = std::move(f); return *this; }
+  Named_parameters& max_cell_size(std::size_t v) { max_cell_size_ = v; return *this; }
   Named_parameters& statistics(Mesh_statistics_3* s) { statistics_3_ = s; return *this; }
   Named_parameters& statistics(Mesh_statistics_2* s) { statistics_2_ = s; return *this; }
 };
@@ -51,6 +56,7 @@ inline Named_parameters use_qef(bool v) { return Named_parameters().use_qef(v); 
 inline Named_parameters svd_threshold(double v) { return Named_parameters().svd_threshold(v); }
 inline Named_parameters parallel(bool v) { return Named_parameters().parallel(v); }
 inline Named_parameters progress(std::function<void(const std::string&, double)> f) { return Named_parameters().progress(std::move(f)); }
+inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters().max_cell_size(v); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
 

@@ -1,0 +1,280 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_IO_READ_MEDIT_MESH_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_IO_READ_MEDIT_MESH_3_H
+
+#include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cerrno>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace IO {
+
+/// What `read_medit_mesh_3()` found besides the mesh.
+struct Medit_read_info_3
+{
+  /// The file had `# pair ID A B` lines: triangle references were mapped to material pairs.
+  bool has_pair_map = false;
+  /// Without a pair map: the triangle references as read (the caller may rebuild the pairs with
+  /// `rebuild_triangle_pairs_3()`); `triangle_materials` is then {ref, ref}.
+  std::vector<std::uint32_t> triangle_references;
+};
+
+namespace internal {
+
+class Medit_tokenizer
+{
+public:
+  explicit Medit_tokenizer(const std::string& text) : s_(text) {}
+
+  // Next token, or empty at the end. Comment lines go through `on_comment`.
+  template <class OnComment>
+  std::string next(const OnComment& on_comment)
+  {
+    for(;;) {
+      while(pos_ < s_.size() && std::isspace((unsigned char)s_[pos_])) {
+        if(s_[pos_] == '\n') ++line_;
+        ++pos_;
+      }
+      if(pos_ >= s_.size()) return std::string();
+      if(s_[pos_] == '#') {
+        const std::size_t e = s_.find('\n', pos_);
+        const std::size_t end = e == std::string::npos ? s_.size() : e;
+        on_comment(s_.substr(pos_ + 1, end - pos_ - 1), line_);
+        pos_ = end;
+        continue;
+      }
+      const std::size_t b = pos_;
+      while(pos_ < s_.size() && !std::isspace((unsigned char)s_[pos_]) && s_[pos_] != '#') ++pos_;
+      return s_.substr(b, pos_ - b);
+    }
+  }
+  std::size_t line() const { return line_; }
+
+private:
+  const std::string& s_;
+  std::size_t pos_ = 0;
+  std::size_t line_ = 1;
+};
+
+inline double medit_parse_double(const std::string& t, std::size_t line)
+{
+  errno = 0;
+  char* end = nullptr;
+  const double x = std::strtod(t.c_str(), &end);
+  if(t.empty() || end != t.c_str() + t.size() || !std::isfinite(x))
+    throw std::runtime_error("medit line " + std::to_string(line) + ": expected a number, got '" + t + "'");
+  return x;
+}
+
+inline std::uint64_t medit_parse_uint(const std::string& t, std::size_t line)
+{
+  errno = 0;
+  char* end = nullptr;
+  if(t.empty() || t[0] == '-') throw std::runtime_error("medit line " + std::to_string(line) + ": expected a non-negative integer, got '" + t + "'");
+  const unsigned long long x = std::strtoull(t.c_str(), &end, 10);
+  if(end != t.c_str() + t.size() || errno == ERANGE)
+    throw std::runtime_error("medit line " + std::to_string(line) + ": expected a non-negative integer, got '" + t + "'");
+  return x;
+}
+
+inline std::string medit_lower(std::string s)
+{
+  for(char& c : s) c = char(std::tolower((unsigned char)c));
+  return s;
+}
+
+} // namespace internal
+
+/// Reads a medit `.mesh` file with `Vertices`, `Triangles` and `Tetrahedra` (other known
+/// sections are skipped). The tetrahedron reference is its material. A triangle reference is a
+/// pair id, mapped to its two materials by the comment lines `# pair ID A B` (`A`, `B` numbers, or
+/// `outside`) that the package's writer puts before `Triangles`; see `Medit_read_info_3`.
+/// Throws `std::runtime_error` on malformed input.
+inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info = nullptr)
+{
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if(in.bad()) throw std::runtime_error("medit: read error");
+  internal::Medit_tokenizer tok(text);
+  std::map<std::uint64_t, std::array<std::uint32_t, 2>> pairs;
+  auto on_comment = [&pairs](const std::string& c, std::size_t line) {
+    std::istringstream s(c);
+    std::string w, a, b;
+    std::uint64_t id;
+    if(!(s >> w) || w != "pair") return;
+    if(!(s >> id >> a >> b))
+      throw std::runtime_error("medit line " + std::to_string(line) + ": malformed '# pair ID A B' line");
+    auto label = [line](const std::string& t) -> std::uint32_t {
+      if(t == "outside") return outside_label;
+      const std::uint64_t v = internal::medit_parse_uint(t, line);
+      if(v > 0xFFFFFFFFull) throw std::runtime_error("medit line " + std::to_string(line) + ": label out of range");
+      return std::uint32_t(v);
+    };
+    pairs[id] = {label(a), label(b)};
+  };
+  auto next = [&]() { return tok.next(on_comment); };
+  auto need = [&](const char* what) {
+    std::string t = next();
+    if(t.empty()) throw std::runtime_error(std::string("medit: unexpected end of file, expected ") + what);
+    return t;
+  };
+  auto uint_ = [&](const char* what) { return internal::medit_parse_uint(need(what), tok.line()); };
+  auto dbl = [&](const char* what) { return internal::medit_parse_double(need(what), tok.line()); };
+
+  Tetrahedral_mesh_3 mesh;
+  std::vector<std::uint32_t> tri_refs;
+  std::string t = next();
+  if(internal::medit_lower(t) != "meshversionformatted") throw std::runtime_error("medit: not a .mesh file (no MeshVersionFormatted)");
+  uint_("a version");
+  bool seen_dimension = false;
+  // Sections skipped: entries per line (indices and reference).
+  const std::map<std::string, int> skipped = {
+    {"edges", 3}, {"corners", 1}, {"requiredvertices", 1}, {"ridges", 1}, {"requirededges", 1},
+    {"quadrilaterals", 5}, {"hexahedra", 9}, {"normals", 3}, {"normalatvertices", 2},
+    {"tangents", 3}, {"tangentatedges", 3}, {"requiredtriangles", 1}};
+  auto index = [&](std::size_t nv) {
+    const std::uint64_t i = uint_("a vertex index");
+    if(i < 1 || i > nv)
+      throw std::runtime_error("medit line " + std::to_string(tok.line()) + ": vertex index " + std::to_string(i) + " out of range 1.." + std::to_string(nv));
+    return std::uint32_t(i - 1);
+  };
+  while(!(t = next()).empty()) {
+    const std::string key = internal::medit_lower(t);
+    if(key == "end") break;
+    if(key == "dimension") {
+      if(uint_("the dimension") != 3) throw std::runtime_error("medit: only 3D meshes are read");
+      seen_dimension = true;
+    } else if(key == "vertices") {
+      const std::uint64_t nv = uint_("the number of vertices");
+      if(nv >= 0xFFFFFFFFull) throw std::runtime_error("medit: too many vertices");
+      mesh.points.reserve(std::size_t(nv));
+      for(std::uint64_t i = 0; i < nv; ++i) {
+        const double x = dbl("x"), y = dbl("y"), z = dbl("z");
+        internal::medit_parse_double(need("a vertex reference"), tok.line());
+        mesh.points.emplace_back(x, y, z);
+      }
+    } else if(key == "triangles") {
+      const std::uint64_t nt = uint_("the number of triangles");
+      mesh.interface_triangles.reserve(std::size_t(nt));
+      for(std::uint64_t i = 0; i < nt; ++i) {
+        const std::uint32_t a = index(mesh.points.size()), b = index(mesh.points.size()), c = index(mesh.points.size());
+        const std::uint64_t ref = uint_("a triangle reference");
+        mesh.interface_triangles.push_back({a, b, c});
+        tri_refs.push_back(std::uint32_t(ref));
+      }
+    } else if(key == "tetrahedra") {
+      const std::uint64_t nt = uint_("the number of tetrahedra");
+      mesh.tetrahedra.reserve(std::size_t(nt));
+      mesh.tetrahedron_materials.reserve(std::size_t(nt));
+      for(std::uint64_t i = 0; i < nt; ++i) {
+        std::array<std::uint32_t, 4> v;
+        for(auto& x : v) x = index(mesh.points.size());
+        const std::uint64_t ref = uint_("a tetrahedron reference");
+        if(ref > 0xFFFFFFFFull) throw std::runtime_error("medit: tetrahedron reference out of range");
+        mesh.tetrahedra.push_back(v);
+        mesh.tetrahedron_materials.push_back(std::uint32_t(ref));
+      }
+    } else {
+      auto it = skipped.find(key);
+      if(it == skipped.end()) throw std::runtime_error("medit line " + std::to_string(tok.line()) + ": unknown section '" + t + "'");
+      const std::uint64_t ne = uint_("a section size");
+      for(std::uint64_t i = 0; i < ne * std::uint64_t(it->second); ++i) need("section data");
+    }
+  }
+  if(!seen_dimension) throw std::runtime_error("medit: no Dimension");
+
+  const bool mapped = !pairs.empty();
+  mesh.triangle_materials.resize(tri_refs.size());
+  for(std::size_t f = 0; f < tri_refs.size(); ++f) {
+    if(mapped) {
+      auto it = pairs.find(tri_refs[f]);
+      if(it == pairs.end()) throw std::runtime_error("medit: triangle reference " + std::to_string(tri_refs[f]) + " has no '# pair' line");
+      mesh.triangle_materials[f] = it->second;
+    } else {
+      mesh.triangle_materials[f] = {tri_refs[f], tri_refs[f]};
+    }
+  }
+  if(info) {
+    info->has_pair_map = mapped;
+    info->triangle_references = std::move(tri_refs);
+  }
+  return mesh;
+}
+
+inline Tetrahedral_mesh_3 read_medit_mesh_3(const std::string& path, Medit_read_info_3* info = nullptr)
+{
+  std::ifstream in(path, std::ios::binary);
+  if(!in) throw std::runtime_error("cannot open '" + path + "'");
+  return read_medit_mesh_3(in, info);
+}
+
+/// For files without a pair map: each interface triangle gets the pair of the tetrahedra it bounds,
+/// (a, b) with a < b for two materials, (m, outside_label) for a face of one tetrahedron lying on
+/// a plane of the box [box_lo, box_hi], (m, 0) for any other face of one tetrahedron (background).
+/// A triangle that bounds no tetrahedron keeps {outside_label, outside_label}. Returns how many
+/// triangles bound no tetrahedron.
+inline std::size_t rebuild_triangle_pairs_3(Tetrahedral_mesh_3& mesh, const std::array<double, 3>& box_lo,
+                                            const std::array<double, 3>& box_hi)
+{
+  typedef std::array<std::uint32_t, 3> Key;
+  std::vector<std::pair<Key, std::uint32_t>> faces;
+  faces.reserve(4 * mesh.tetrahedra.size());
+  for(std::size_t t = 0; t < mesh.tetrahedra.size(); ++t)
+    for(int i = 0; i < 4; ++i) {
+      Key k;
+      int c = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != i) k[c++] = mesh.tetrahedra[t][j];
+      std::sort(k.begin(), k.end());
+      faces.push_back({k, std::uint32_t(t)});
+    }
+  std::sort(faces.begin(), faces.end());
+  auto on_box = [&](const std::array<std::uint32_t, 3>& f) {
+    for(int d = 0; d < 3; ++d)
+      for(double plane : {box_lo[d], box_hi[d]}) {
+        const double tol = 1e-9 * (box_hi[d] - box_lo[d]);
+        bool all = true;
+        for(std::uint32_t v : f) all = all && std::abs(mesh.points[v][d] - plane) <= tol;
+        if(all) return true;
+      }
+    return false;
+  };
+  std::size_t orphans = 0;
+  mesh.triangle_materials.assign(mesh.interface_triangles.size(), {outside_label, outside_label});
+  for(std::size_t f = 0; f < mesh.interface_triangles.size(); ++f) {
+    Key k = mesh.interface_triangles[f];
+    std::sort(k.begin(), k.end());
+    auto lo = std::lower_bound(faces.begin(), faces.end(), std::make_pair(k, std::uint32_t(0)));
+    std::vector<std::uint32_t> mats;
+    for(auto it = lo; it != faces.end() && it->first == k; ++it) mats.push_back(mesh.tetrahedron_materials[it->second]);
+    if(mats.empty()) { ++orphans; continue; }
+    if(mats.size() == 1)
+      mesh.triangle_materials[f] = {mats[0], on_box(mesh.interface_triangles[f]) ? outside_label : 0u};
+    else
+      mesh.triangle_materials[f] = {std::min(mats[0], mats[1]), std::max(mats[0], mats[1])};
+  }
+  return orphans;
+}
+
+} // namespace IO
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,197 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_TETRAHEDRAL_MESH_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_TETRAHEDRAL_MESH_3_H
+
+#include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+
+#include <algorithm>
+#include <array>
+#include <charconv>
+#include <cstdint>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <ostream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace IO {
+namespace internal {
+
+// Fixed, locale-independent formatting: the same mesh always gives the same bytes.
+// Shortest representation that reads back to the same double (std::to_chars), locale-free.
+inline void put_double(std::string& s, double x)
+{
+  char buf[40];
+  const auto r = std::to_chars(buf, buf + sizeof buf, x);
+  s.append(buf, std::size_t(r.ptr - buf));
+}
+inline void put_uint(std::string& s, std::uint64_t x)
+{
+  char buf[24];
+  int n = 0;
+  do { buf[n++] = char('0' + x % 10); x /= 10; } while(x);
+  while(n) s.push_back(buf[--n]);
+}
+// Buffers and flushes in blocks so that large meshes do not go through ostream one number at a time.
+class Writer
+{
+public:
+  explicit Writer(std::ostream& out) : out_(out) { s_.reserve(1 << 20); }
+  ~Writer() { flush(); }
+  Writer& d(double x) { put_double(s_, x); return maybe(); }
+  Writer& u(std::uint64_t x) { put_uint(s_, x); return maybe(); }
+  Writer& t(const char* x) { s_ += x; return maybe(); }
+  Writer& t(const std::string& x) { s_ += x; return maybe(); }
+  Writer& c(char ch) { s_.push_back(ch); return *this; }
+  void flush() { out_.write(s_.data(), std::streamsize(s_.size())); s_.clear(); }
+
+private:
+  Writer& maybe() { if(s_.size() > (1u << 20)) flush(); return *this; }
+  std::ostream& out_;
+  std::string s_;
+};
+
+} // namespace internal
+
+/// Ids of the (material, material) pairs of the interface triangles: 1, 2, ... in increasing
+/// order of the pair (first, second). Used as the triangle reference in medit files.
+inline std::map<std::array<std::uint32_t, 2>, std::uint32_t> interface_pair_ids(const Tetrahedral_mesh_3& mesh)
+{
+  std::vector<std::array<std::uint32_t, 2>> pairs(mesh.triangle_materials.begin(), mesh.triangle_materials.end());
+  std::sort(pairs.begin(), pairs.end());
+  pairs.erase(std::unique(pairs.begin(), pairs.end()), pairs.end());
+  std::map<std::array<std::uint32_t, 2>, std::uint32_t> ids;
+  for(std::size_t i = 0; i < pairs.size(); ++i) ids[pairs[i]] = std::uint32_t(i + 1);
+  return ids;
+}
+
+/// Medit .mesh: Vertices (reference 0), Triangles (the interface triangles, reference = pair id,
+/// the mapping written as comment lines `# pair ID A B` just before the section; B = 4294967295
+/// is the image box), Tetrahedra (reference = material label). Indices are 1-based.
+inline void write_medit(std::ostream& os, const Tetrahedral_mesh_3& mesh)
+{
+  internal::Writer w(os);
+  w.t("MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n").u(mesh.points.size()).c('\n');
+  for(const auto& p : mesh.points) w.d(p.x()).c(' ').d(p.y()).c(' ').d(p.z()).t(" 0\n");
+  const auto ids = interface_pair_ids(mesh);
+  w.t("\n# interface pair ids: # pair ID A B (A < B; B = 0 is the background, 4294967295 the image box)\n");
+  for(const auto& kv : ids) w.t("# pair ").u(kv.second).c(' ').u(kv.first[0]).c(' ').u(kv.first[1]).c('\n');
+  w.t("Triangles\n").u(mesh.interface_triangles.size()).c('\n');
+  for(std::size_t i = 0; i < mesh.interface_triangles.size(); ++i) {
+    const auto& t = mesh.interface_triangles[i];
+    w.u(t[0] + 1).c(' ').u(t[1] + 1).c(' ').u(t[2] + 1).c(' ').u(ids.at(mesh.triangle_materials[i])).c('\n');
+  }
+  w.t("\nTetrahedra\n").u(mesh.tetrahedra.size()).c('\n');
+  for(std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) {
+    const auto& t = mesh.tetrahedra[i];
+    w.u(t[0] + 1).c(' ').u(t[1] + 1).c(' ').u(t[2] + 1).c(' ').u(t[3] + 1).c(' ').u(mesh.tetrahedron_materials[i]).c('\n');
+  }
+  w.t("\nEnd\n");
+}
+
+/// VTK XML unstructured grid, ASCII: cell data "material" and "joe_liu" (the tet quality).
+inline void write_vtu(std::ostream& os, const Tetrahedral_mesh_3& mesh)
+{
+  internal::Writer w(os);
+  w.t("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "<UnstructuredGrid>\n<Piece NumberOfPoints=\"").u(mesh.points.size()).t("\" NumberOfCells=\"")
+   .u(mesh.tetrahedra.size()).t("\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
+  for(const auto& p : mesh.points) w.d(p.x()).c(' ').d(p.y()).c(' ').d(p.z()).c('\n');
+  w.t("</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+  for(const auto& t : mesh.tetrahedra) w.u(t[0]).c(' ').u(t[1]).c(' ').u(t[2]).c(' ').u(t[3]).c('\n');
+  w.t("</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+  for(std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) w.u(4 * (i + 1)).c('\n');
+  w.t("</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+  for(std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) w.t("10\n");
+  w.t("</DataArray>\n</Cells>\n<CellData Scalars=\"material\">\n<DataArray type=\"UInt32\" Name=\"material\" format=\"ascii\">\n");
+  for(auto m : mesh.tetrahedron_materials) w.u(m).c('\n');
+  w.t("</DataArray>\n<DataArray type=\"Float64\" Name=\"joe_liu\" format=\"ascii\">\n");
+  for(const auto& t : mesh.tetrahedra)
+    w.d(tetrahedron_quality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]).joe_liu).c('\n');
+  w.t("</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+}
+
+namespace internal {
+// Vertices used by the interface triangles, renumbered in increasing order.
+inline std::vector<std::uint32_t> surface_vertices(const Tetrahedral_mesh_3& mesh, std::vector<std::uint32_t>& index)
+{
+  index.assign(mesh.points.size(), 0xffffffffu);
+  std::vector<char> used(mesh.points.size(), 0);
+  for(const auto& t : mesh.interface_triangles)
+    for(auto v : t) used[v] = 1;
+  std::vector<std::uint32_t> verts;
+  for(std::size_t v = 0; v < used.size(); ++v)
+    if(used[v]) { index[v] = std::uint32_t(verts.size()); verts.push_back(std::uint32_t(v)); }
+  return verts;
+}
+} // namespace internal
+
+/// The interface triangles as OFF. The label pair of face i is on comment line i of the trailing
+/// block `# face_labels` / `# A B`, which OFF readers ignore.
+inline void write_interface_off(std::ostream& os, const Tetrahedral_mesh_3& mesh)
+{
+  std::vector<std::uint32_t> index;
+  const auto verts = internal::surface_vertices(mesh, index);
+  internal::Writer w(os);
+  w.t("OFF\n").u(verts.size()).c(' ').u(mesh.interface_triangles.size()).t(" 0\n");
+  for(auto v : verts) w.d(mesh.points[v].x()).c(' ').d(mesh.points[v].y()).c(' ').d(mesh.points[v].z()).c('\n');
+  for(const auto& t : mesh.interface_triangles) w.t("3 ").u(index[t[0]]).c(' ').u(index[t[1]]).c(' ').u(index[t[2]]).c('\n');
+  w.t("# face_labels\n");
+  for(const auto& m : mesh.triangle_materials) w.t("# ").u(m[0]).c(' ').u(m[1]).c('\n');
+}
+
+/// The interface triangles as ASCII PLY with face properties label_a < label_b.
+inline void write_interface_ply(std::ostream& os, const Tetrahedral_mesh_3& mesh)
+{
+  std::vector<std::uint32_t> index;
+  const auto verts = internal::surface_vertices(mesh, index);
+  internal::Writer w(os);
+  w.t("ply\nformat ascii 1.0\ncomment interface triangles, normal from label_a to label_b\nelement vertex ")
+   .u(verts.size()).t("\nproperty double x\nproperty double y\nproperty double z\nelement face ")
+   .u(mesh.interface_triangles.size())
+   .t("\nproperty list uchar uint vertex_indices\nproperty uint label_a\nproperty uint label_b\nend_header\n");
+  for(auto v : verts) w.d(mesh.points[v].x()).c(' ').d(mesh.points[v].y()).c(' ').d(mesh.points[v].z()).c('\n');
+  for(std::size_t i = 0; i < mesh.interface_triangles.size(); ++i) {
+    const auto& t = mesh.interface_triangles[i];
+    w.t("3 ").u(index[t[0]]).c(' ').u(index[t[1]]).c(' ').u(index[t[2]]).c(' ')
+     .u(mesh.triangle_materials[i][0]).c(' ').u(mesh.triangle_materials[i][1]).c('\n');
+  }
+}
+
+inline bool has_suffix(const std::string& s, const std::string& x)
+{
+  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
+}
+
+/// Writes the tetrahedral mesh (.mesh or .vtu) or the interface surface (.off or .ply) by
+/// extension. Throws std::invalid_argument for another extension, std::runtime_error on I/O error.
+inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_for_format, const Tetrahedral_mesh_3& mesh)
+{
+  if(has_suffix(path_for_format, ".mesh")) write_medit(os, mesh);
+  else if(has_suffix(path_for_format, ".vtu")) write_vtu(os, mesh);
+  else if(has_suffix(path_for_format, ".off")) write_interface_off(os, mesh);
+  else if(has_suffix(path_for_format, ".ply")) write_interface_ply(os, mesh);
+  else throw std::invalid_argument("unknown mesh format of '" + path_for_format + "' (use .mesh, .vtu, .off or .ply)");
+}
+
+inline void write_tetrahedral_mesh_3(const std::string& path, const Tetrahedral_mesh_3& mesh)
+{
+  std::ofstream out(path, std::ios::binary);
+  if(!out) throw std::runtime_error("cannot write '" + path + "'");
+  write_tetrahedral_mesh_3(out, path, mesh);
+  out.flush();
+  if(!out) throw std::runtime_error("write error on '" + path + "'");
+}
+
+} // namespace IO
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,64 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_MESH_STATISTICS_2_H
+#define CGAL_LABELED_DUAL_CONTOURING_MESH_STATISTICS_2_H
+
+#include <array>
+#include <cstddef>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+
+/// The paper's eight configurations of a quad (Zhang & Qian 2012, Fig. 3), in this order in
+/// `Mesh_statistics_2::cells_by_case`.
+enum class Quad_case_2 : unsigned char {
+  case_1 = 0, case_2_1, case_2_2_1, case_2_2_2, case_3_1, case_3_2_1, case_3_2_2, case_4
+};
+constexpr std::size_t number_of_quad_cases_2 = 8;
+
+inline const char* quad_case_name(Quad_case_2 c)
+{
+  static const char* const names[] = {"1", "2-1", "2-2-1", "2-2-2", "3-1", "3-2-1", "3-2-2", "4"};
+  return names[static_cast<int>(c)];
+}
+
+/// \ingroup PkgLabeledDualContouringRef
+/// What `labeled_dual_contouring_2()` built, filled when passed with `parameters::statistics()`.
+struct Mesh_statistics_2
+{
+  std::size_t vertices = 0;
+  std::size_t triangles = 0;
+  std::size_t interface_segments = 0;
+  std::size_t materials = 0; ///< distinct meshed materials in the mesh
+
+  /// Quadtree leaves inside the image (pad cells of the outside layer not counted).
+  std::size_t leaf_quads = 0;
+  std::size_t finest_leaf_quads = 0;
+  std::size_t coarsest_leaf_size = 0; ///< edge of the largest leaf, in voxels
+  std::size_t pad_cells = 0;
+  /// Leaves split into two triangles because they are ambiguous.
+  std::size_t split_quads = 0;
+  /// Image leaves by configuration; a coarse (homogeneous) leaf counts once, as case 1.
+  std::array<std::size_t, number_of_quad_cases_2> cells_by_case{};
+  /// Minimizers put back to their safe position by the orientation check.
+  std::size_t minimizers_reset = 0;
+
+  /// Aspect ratio 2 r_in / r_out: 1 for an equilateral triangle, 0 for a flat one.
+  double worst_aspect_ratio = 0;
+  double best_aspect_ratio = 0;
+  double mean_aspect_ratio = 0;
+  /// aspect_histogram[b] counts triangles with ratio in [b/10, (b+1)/10) (the last bin includes 1).
+  std::array<std::size_t, 10> aspect_histogram{};
+
+  double seconds = 0;
+
+  std::size_t ambiguous_cells() const
+  {
+    return cells_by_case[2] + cells_by_case[3] + cells_by_case[5] + cells_by_case[6];
+  }
+};
+
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif

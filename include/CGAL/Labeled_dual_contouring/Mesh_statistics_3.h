@@ -1,0 +1,376 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_MESH_STATISTICS_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_MESH_STATISTICS_3_H
+
+#include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <ostream>
+#include <string>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/parallel_for.h>
+#endif
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+
+/// \ingroup PkgLabeledDualContouringRef
+/// What `labeled_dual_contouring_3()` did and how good the result is. Filled when
+/// `parameters::statistics(&s)` is given; `compute_mesh_quality_3()` fills the quality part of
+/// any mesh.
+struct Mesh_statistics_3
+{
+  /// A quality measure over all elements: worst/best, mean, and a histogram of `bins` equal bins on
+  /// [lo, hi] (values outside go to the end bins).
+  struct Measure
+  {
+    std::string name;
+    double min = 0, max = 0, mean = 0;
+    double lo = 0, hi = 1;
+    std::vector<std::size_t> histogram;
+  };
+  struct Material
+  {
+    std::uint32_t label = 0;
+    std::size_t tetrahedra = 0;
+    double mesh_volume = 0;
+    /// Number of voxels with this label times the voxel volume (filled by the mesher).
+    double voxel_volume = 0;
+  };
+
+  // Input and octree.
+  std::array<std::size_t, 3> image_dimensions{{0, 0, 0}};
+  std::array<std::size_t, 3> grid_points{{0, 0, 0}};
+  std::size_t cell_size = 1;
+  int octree_depth = 0;
+  std::size_t image_cells = 0;
+  std::size_t pad_cells = 0;
+  std::size_t ambiguous_face_cells = 0; ///< some face has a diagonal pattern
+  std::size_t ambiguous_body_cells = 0; ///< ambiguous, no ambiguous face
+  std::size_t split_cells = 0;          ///< image cells split into 12 tetrahedra
+  std::size_t split_pad_cells = 0;      ///< pad cells represented by two collapsed pieces
+  std::size_t pieces = 0;
+  std::size_t minimizers_reset = 0;     ///< reset to their safe position by the orientation repair
+  std::size_t repair_rounds = 0;
+
+  // Output.
+  std::size_t vertices = 0;
+  std::size_t tetrahedra = 0;
+  std::size_t interface_triangles = 0;
+  std::size_t boundary_triangles = 0;   ///< interface triangles on the image box
+
+  /// Wall-clock seconds per stage, in pipeline order.
+  std::vector<std::pair<std::string, double>> stage_seconds;
+  double extraction_tets_per_second = 0;
+
+  std::vector<Material> materials;
+  Measure edge_ratio, volume, joe_liu, min_dihedral, max_dihedral, triangle_aspect;
+};
+
+namespace internal {
+
+inline void init_measure_3(Mesh_statistics_3::Measure& m, const char* name, double lo, double hi, std::size_t bins)
+{
+  m.name = name;
+  m.lo = lo;
+  m.hi = hi;
+  m.histogram.assign(bins, 0);
+  m.min = std::numeric_limits<double>::infinity();
+  m.max = -std::numeric_limits<double>::infinity();
+  m.mean = 0;
+}
+
+inline void add_to_measure_3(Mesh_statistics_3::Measure& m, double x)
+{
+  m.min = std::min(m.min, x);
+  m.max = std::max(m.max, x);
+  m.mean += x;
+  const std::size_t n = m.histogram.size();
+  double f = (x - m.lo) / (m.hi - m.lo) * double(n);
+  std::size_t b = (f <= 0 || !(f == f)) ? 0 : std::min<std::size_t>(n - 1, std::size_t(f));
+  ++m.histogram[b];
+}
+
+inline void finish_measure_3(Mesh_statistics_3::Measure& m, std::size_t count)
+{
+  if(count == 0) { m.min = m.max = m.mean = 0; return; }
+  m.mean /= double(count);
+}
+
+typedef std::array<double, 3> Q_3;
+inline Q_3 q_sub_3(const Q_3& a, const Q_3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Q_3 q_cross_3(const Q_3& a, const Q_3& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
+inline double q_dot_3(const Q_3& a, const Q_3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline double q_norm_3(const Q_3& a) { return std::sqrt(q_dot_3(a, a)); }
+
+} // namespace internal
+
+/// Tet quality values of one tetrahedron: edge ratio (longest / shortest edge), signed volume,
+/// Joe-Liu parameter 12 (3V)^(2/3) / sum of squared edges (1 for the regular tetrahedron), and the
+/// smallest and largest dihedral angles in degrees.
+struct Tetrahedron_quality
+{
+  double edge_ratio, volume, joe_liu, min_dihedral, max_dihedral;
+};
+
+inline Tetrahedron_quality tetrahedron_quality(const Tetrahedral_mesh_3::Point_3& p0, const Tetrahedral_mesh_3::Point_3& p1,
+                                               const Tetrahedral_mesh_3::Point_3& p2, const Tetrahedral_mesh_3::Point_3& p3)
+{
+  using namespace internal;
+  const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
+  static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+  double lmin = std::numeric_limits<double>::infinity(), lmax = 0, l2sum = 0;
+  for(const auto& e : E) {
+    const double l2 = q_dot_3(q_sub_3(v[e[1]], v[e[0]]), q_sub_3(v[e[1]], v[e[0]]));
+    l2sum += l2;
+    lmin = std::min(lmin, std::sqrt(l2));
+    lmax = std::max(lmax, std::sqrt(l2));
+  }
+  Tetrahedron_quality q;
+  q.edge_ratio = lmin > 0 ? lmax / lmin : std::numeric_limits<double>::infinity();
+  q.volume = q_dot_3(q_sub_3(v[1], v[0]), q_cross_3(q_sub_3(v[2], v[0]), q_sub_3(v[3], v[0]))) / 6.0;
+  const double v3 = 3.0 * std::max(0.0, q.volume);
+  q.joe_liu = l2sum > 0 ? 12.0 * std::cbrt(v3 * v3) / l2sum : 0.0;
+  // Face normals (outward for a positive tet): face i is opposite vertex i.
+  static const int F[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  Q_3 n[4];
+  for(int i = 0; i < 4; ++i) {
+    n[i] = q_cross_3(q_sub_3(v[F[i][1]], v[F[i][0]]), q_sub_3(v[F[i][2]], v[F[i][0]]));
+    const double l = q_norm_3(n[i]);
+    if(l > 0) for(double& c : n[i]) c /= l;
+  }
+  // acos is decreasing: the extreme angles come from the extreme cosines, two acos per tet.
+  double cmin = 1, cmax = -1;
+  for(int i = 0; i < 4; ++i)
+    for(int j = i + 1; j < 4; ++j) {
+      const double c = std::max(-1.0, std::min(1.0, -q_dot_3(n[i], n[j])));
+      cmin = std::min(cmin, c);
+      cmax = std::max(cmax, c);
+    }
+  q.min_dihedral = std::acos(cmax) * (180.0 / 3.14159265358979323846);
+  q.max_dihedral = std::acos(cmin) * (180.0 / 3.14159265358979323846);
+  return q;
+}
+
+/// Aspect ratio 2 r_in / r_out of a triangle (1 for the equilateral one, 0 when flat).
+inline double triangle_aspect_ratio(const Tetrahedral_mesh_3::Point_3& p0, const Tetrahedral_mesh_3::Point_3& p1,
+                                    const Tetrahedral_mesh_3::Point_3& p2)
+{
+  using namespace internal;
+  const Q_3 a = {p0.x(), p0.y(), p0.z()}, b = {p1.x(), p1.y(), p1.z()}, c = {p2.x(), p2.y(), p2.z()};
+  const double la = q_norm_3(q_sub_3(b, c)), lb = q_norm_3(q_sub_3(c, a)), lc = q_norm_3(q_sub_3(a, b));
+  const double area = 0.5 * q_norm_3(q_cross_3(q_sub_3(b, a), q_sub_3(c, a)));
+  const double s = 0.5 * (la + lb + lc);
+  if(!(area > 0) || !(s > 0)) return 0;
+  const double r_in = area / s, r_out = la * lb * lc / (4 * area);
+  return 2 * r_in / r_out;
+}
+
+namespace internal {
+inline void merge_measure_3(Mesh_statistics_3::Measure& into, const Mesh_statistics_3::Measure& m)
+{
+  into.min = std::min(into.min, m.min);
+  into.max = std::max(into.max, m.max);
+  into.mean += m.mean;
+  for(std::size_t i = 0; i < into.histogram.size(); ++i) into.histogram[i] += m.histogram[i];
+}
+
+// Runs f(chunk) for chunks 0..n-1, in parallel when TBB is there. Chunks are fixed by the input
+// size only, and merged in chunk order, so the statistics do not depend on the schedule.
+template <class F>
+void for_each_chunk_3(std::size_t n, const F& f)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::parallel_for(std::size_t(0), n, [&](std::size_t c) { f(c); });
+#else
+  for(std::size_t c = 0; c < n; ++c) f(c);
+#endif
+}
+} // namespace internal
+
+/// Fills the counts, per-material mesh volumes and quality measures of `s` from `mesh`
+/// (keeps `voxel_volume` of materials already listed).
+inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statistics_3& s)
+{
+  using namespace internal;
+  typedef Mesh_statistics_3::Measure Measure;
+  s.vertices = mesh.points.size();
+  s.tetrahedra = mesh.tetrahedra.size();
+  s.interface_triangles = mesh.interface_triangles.size();
+  s.boundary_triangles = 0;
+  for(const auto& m : mesh.triangle_materials) s.boundary_triangles += (m[1] == outside_label);
+  init_measure_3(s.edge_ratio, "edge_ratio", 1, 11, 10);
+  init_measure_3(s.volume, "volume", 0, 1, 10);
+  init_measure_3(s.joe_liu, "joe_liu", 0, 1, 10);
+  init_measure_3(s.min_dihedral, "min_dihedral_deg", 0, 90, 9);
+  init_measure_3(s.max_dihedral, "max_dihedral_deg", 90, 180, 9);
+  init_measure_3(s.triangle_aspect, "triangle_aspect", 0, 1, 10);
+  const std::size_t nt = mesh.tetrahedra.size(), nf = mesh.interface_triangles.size();
+  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, nt / 8192));
+  struct Chunk
+  {
+    Measure er, jl, mind, maxd, vol, ta;
+    double vmax = 0;
+    std::vector<std::pair<std::uint32_t, std::pair<double, std::size_t>>> mats; // runs of one material
+  };
+  std::vector<Chunk> ch(chunks);
+  for(auto& c : ch) {
+    c.er = s.edge_ratio; c.jl = s.joe_liu; c.mind = s.min_dihedral; c.maxd = s.max_dihedral;
+    c.vol = s.volume; c.ta = s.triangle_aspect;
+  }
+  auto volume_of = [&](std::size_t t) {
+    const auto& T = mesh.tetrahedra[t];
+    const auto &a = mesh.points[T[0]], &b = mesh.points[T[1]], &c = mesh.points[T[2]], &d = mesh.points[T[3]];
+    const Q_3 u = {b.x() - a.x(), b.y() - a.y(), b.z() - a.z()}, v = {c.x() - a.x(), c.y() - a.y(), c.z() - a.z()},
+              w = {d.x() - a.x(), d.y() - a.y(), d.z() - a.z()};
+    return q_dot_3(u, q_cross_3(v, w)) / 6.0;
+  };
+  for_each_chunk_3(chunks, [&](std::size_t k) {
+    Chunk& c = ch[k];
+    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) {
+      const auto& T = mesh.tetrahedra[t];
+      const auto q = tetrahedron_quality(mesh.points[T[0]], mesh.points[T[1]], mesh.points[T[2]], mesh.points[T[3]]);
+      add_to_measure_3(c.er, q.edge_ratio);
+      add_to_measure_3(c.jl, q.joe_liu);
+      add_to_measure_3(c.mind, q.min_dihedral);
+      add_to_measure_3(c.maxd, q.max_dihedral);
+      c.vmax = std::max(c.vmax, q.volume);
+      const std::uint32_t m = mesh.tetrahedron_materials[t];
+      if(c.mats.empty() || c.mats.back().first != m) c.mats.push_back({m, {0.0, 0}});
+      c.mats.back().second.first += q.volume;
+      ++c.mats.back().second.second;
+    }
+    for(std::size_t f = k * nf / chunks, e = (k + 1) * nf / chunks; f < e; ++f) {
+      const auto& tr = mesh.interface_triangles[f];
+      add_to_measure_3(c.ta, triangle_aspect_ratio(mesh.points[tr[0]], mesh.points[tr[1]], mesh.points[tr[2]]));
+    }
+  });
+  double vmax = 0;
+  for(const auto& c : ch) vmax = std::max(vmax, c.vmax);
+  // Volumes are binned relative to the largest tetrahedron, since the scale is the image's.
+  s.volume.hi = vmax > 0 ? vmax : 1;
+  for(auto& c : ch) c.vol.hi = s.volume.hi;
+  for_each_chunk_3(chunks, [&](std::size_t k) {
+    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) add_to_measure_3(ch[k].vol, volume_of(t));
+  });
+  std::unordered_map<std::uint32_t, std::size_t> index;
+  for(std::size_t i = 0; i < s.materials.size(); ++i) {
+    index[s.materials[i].label] = i;
+    s.materials[i].mesh_volume = 0;
+    s.materials[i].tetrahedra = 0;
+  }
+  for(const auto& c : ch) {
+    merge_measure_3(s.edge_ratio, c.er);
+    merge_measure_3(s.joe_liu, c.jl);
+    merge_measure_3(s.min_dihedral, c.mind);
+    merge_measure_3(s.max_dihedral, c.maxd);
+    merge_measure_3(s.volume, c.vol);
+    merge_measure_3(s.triangle_aspect, c.ta);
+    for(const auto& r : c.mats) {
+      auto it = index.find(r.first);
+      if(it == index.end()) {
+        it = index.emplace(r.first, s.materials.size()).first;
+        Mesh_statistics_3::Material mat;
+        mat.label = r.first;
+        s.materials.push_back(mat);
+      }
+      s.materials[it->second].mesh_volume += r.second.first;
+      s.materials[it->second].tetrahedra += r.second.second;
+    }
+  }
+  for(auto* m : {&s.edge_ratio, &s.volume, &s.joe_liu, &s.min_dihedral, &s.max_dihedral}) finish_measure_3(*m, nt);
+  finish_measure_3(s.triangle_aspect, nf);
+  std::sort(s.materials.begin(), s.materials.end(),
+            [](const Mesh_statistics_3::Material& a, const Mesh_statistics_3::Material& b) { return a.label < b.label; });
+}
+
+namespace internal {
+inline std::string fmt_double_3(double x)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.9g", x);
+  return buf;
+}
+inline void measure_json_3(std::ostream& out, const Mesh_statistics_3::Measure& m)
+{
+  out << "{\"min\": " << fmt_double_3(m.min) << ", \"max\": " << fmt_double_3(m.max) << ", \"mean\": " << fmt_double_3(m.mean)
+      << ", \"histogram_range\": [" << fmt_double_3(m.lo) << ", " << fmt_double_3(m.hi) << "], \"histogram\": [";
+  for(std::size_t i = 0; i < m.histogram.size(); ++i) out << (i ? ", " : "") << m.histogram[i];
+  out << "]}";
+}
+} // namespace internal
+
+/// Human-readable report.
+inline void write_statistics_text(std::ostream& out, const Mesh_statistics_3& s)
+{
+  using internal::fmt_double_3;
+  out << "image " << s.image_dimensions[0] << "x" << s.image_dimensions[1] << "x" << s.image_dimensions[2]
+      << ", cell size " << s.cell_size << ", grid " << s.grid_points[0] << "x" << s.grid_points[1] << "x"
+      << s.grid_points[2] << ", octree depth " << s.octree_depth << "\n";
+  out << "cells: " << s.image_cells << " image, " << s.pad_cells << " pad; ambiguous: " << s.ambiguous_face_cells
+      << " face, " << s.ambiguous_body_cells << " body; split: " << s.split_cells << " cells, " << s.split_pad_cells
+      << " pad cells; pieces " << s.pieces << "\n";
+  out << "minimizers reset by the orientation repair: " << s.minimizers_reset << " (" << s.repair_rounds << " rounds)\n";
+  out << "mesh: " << s.vertices << " vertices, " << s.tetrahedra << " tetrahedra, " << s.interface_triangles
+      << " interface triangles (" << s.boundary_triangles << " on the box)\n";
+  out << "time:";
+  for(const auto& st : s.stage_seconds) out << " " << st.first << " " << fmt_double_3(st.second) << "s";
+  out << "\nextraction: " << fmt_double_3(s.extraction_tets_per_second) << " tets/s\n";
+  for(const auto* m : {&s.edge_ratio, &s.volume, &s.joe_liu, &s.min_dihedral, &s.max_dihedral, &s.triangle_aspect}) {
+    out << m->name << ": min " << fmt_double_3(m->min) << " max " << fmt_double_3(m->max) << " mean " << fmt_double_3(m->mean)
+        << "  histogram [" << fmt_double_3(m->lo) << ", " << fmt_double_3(m->hi) << "]:";
+    for(std::size_t c : m->histogram) out << " " << c;
+    out << "\n";
+  }
+  out << "materials (label: tets, mesh volume / voxel volume):\n";
+  for(const auto& m : s.materials)
+    out << "  " << m.label << ": " << m.tetrahedra << ", " << fmt_double_3(m.mesh_volume) << " / " << fmt_double_3(m.voxel_volume) << "\n";
+}
+
+/// The same as one JSON object.
+inline void write_statistics_json(std::ostream& out, const Mesh_statistics_3& s)
+{
+  using internal::fmt_double_3;
+  out << "{\n  \"image_dimensions\": [" << s.image_dimensions[0] << ", " << s.image_dimensions[1] << ", "
+      << s.image_dimensions[2] << "],\n  \"grid_points\": [" << s.grid_points[0] << ", " << s.grid_points[1] << ", "
+      << s.grid_points[2] << "],\n  \"cell_size\": " << s.cell_size << ",\n  \"octree_depth\": " << s.octree_depth
+      << ",\n  \"image_cells\": " << s.image_cells << ",\n  \"pad_cells\": " << s.pad_cells
+      << ",\n  \"ambiguous_face_cells\": " << s.ambiguous_face_cells << ",\n  \"ambiguous_body_cells\": "
+      << s.ambiguous_body_cells << ",\n  \"split_cells\": " << s.split_cells << ",\n  \"split_pad_cells\": "
+      << s.split_pad_cells << ",\n  \"pieces\": " << s.pieces << ",\n  \"minimizers_reset\": " << s.minimizers_reset
+      << ",\n  \"repair_rounds\": " << s.repair_rounds << ",\n  \"vertices\": " << s.vertices
+      << ",\n  \"tetrahedra\": " << s.tetrahedra << ",\n  \"interface_triangles\": " << s.interface_triangles
+      << ",\n  \"boundary_triangles\": " << s.boundary_triangles << ",\n  \"stage_seconds\": {";
+  for(std::size_t i = 0; i < s.stage_seconds.size(); ++i)
+    out << (i ? ", " : "") << "\"" << s.stage_seconds[i].first << "\": " << fmt_double_3(s.stage_seconds[i].second);
+  out << "},\n  \"extraction_tets_per_second\": " << fmt_double_3(s.extraction_tets_per_second) << ",\n  \"quality\": {";
+  bool first = true;
+  for(const auto* m : {&s.edge_ratio, &s.volume, &s.joe_liu, &s.min_dihedral, &s.max_dihedral, &s.triangle_aspect}) {
+    out << (first ? "\n    \"" : ",\n    \"") << m->name << "\": ";
+    internal::measure_json_3(out, *m);
+    first = false;
+  }
+  out << "\n  },\n  \"materials\": [";
+  for(std::size_t i = 0; i < s.materials.size(); ++i)
+    out << (i ? ",\n    " : "\n    ") << "{\"label\": " << s.materials[i].label << ", \"tetrahedra\": " << s.materials[i].tetrahedra
+        << ", \"mesh_volume\": " << fmt_double_3(s.materials[i].mesh_volume) << ", \"voxel_volume\": "
+        << fmt_double_3(s.materials[i].voxel_volume) << "}";
+  out << "\n  ]\n}\n";
+}
+
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,584 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_LABELED_DUAL_CONTOURING_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_LABELED_DUAL_CONTOURING_3_H
+
+#include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/ambiguity_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/extraction_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <mutex>
+#include <stdexcept>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+// Runs f(i) for i in [b, e), with TBB when asked and available. Callers write only to
+// per-index storage, so the result never depends on the schedule.
+class Layer_loop_3
+{
+public:
+  explicit Layer_loop_3(bool parallel) : parallel_(parallel) {}
+  template <class F>
+  void operator()(std::size_t b, std::size_t e, const F& f) const
+  {
+    if(b >= e) return;
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel_) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(b, e, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = b; i < e; ++i) f(i);
+  }
+
+private:
+  bool parallel_;
+};
+
+// Progress of a stage: reported only once the stage has run for a second.
+class Stage_progress_3
+{
+public:
+  Stage_progress_3(const parameters::Named_parameters& np, const char* name, std::size_t total)
+    : cb_(np.progress_), name_(name), total_(total), start_(std::chrono::steady_clock::now()) {}
+  void step()
+  {
+    const std::size_t d = ++done_;
+    if(!cb_) return;
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if(el < 1.0) return;
+    std::lock_guard<std::mutex> lock(m_);
+    reported_ = true;
+    cb_(name_, total_ ? double(d) / double(total_) : 1.0);
+  }
+  ~Stage_progress_3()
+  {
+    if(cb_ && reported_) cb_(name_, 1.0);
+  }
+  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
+
+private:
+  std::function<void(const std::string&, double)> cb_;
+  std::string name_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex m_;
+  bool reported_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// A positive tetrahedron this flat (6 V / l_max^3, 0.7 for the regular one; at safe positions the
+// mesher's tets stay far above) is treated as a sliver by the repair loop.
+constexpr double sliver_ratio_3 = 1e-2;
+
+template <class P>
+bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
+{
+  const double u[3] = {b.x() - a.x(), b.y() - a.y(), b.z() - a.z()};
+  const double v[3] = {c.x() - a.x(), c.y() - a.y(), c.z() - a.z()};
+  const double w[3] = {d.x() - a.x(), d.y() - a.y(), d.z() - a.z()};
+  const double vol6 = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  auto l2 = [](const double* x, const double* y) {
+    const double e0 = x[0] - y[0], e1 = x[1] - y[1], e2 = x[2] - y[2];
+    return e0 * e0 + e1 * e1 + e2 * e2;
+  };
+  const double z[3] = {0, 0, 0};
+  double m = std::max(std::max(l2(u, z), l2(v, z)), std::max(l2(w, z), l2(u, v)));
+  m = std::max(m, std::max(l2(u, w), l2(v, w)));
+  return vol6 < sliver_ratio_3 * m * std::sqrt(m);
+}
+
+} // namespace internal
+
+/// \ingroup PkgLabeledDualContouringRef
+/// Conforming multi-material tetrahedral mesh of the labelled domain given by `oracle` (a model of
+/// `LabeledImageOracle_3`), after Zhang & Qian 2012: dual contouring on the octree of grid points,
+/// ambiguous cells split into 12 tetrahedra, interface triangles between materials. The mesh fills
+/// the image box (voxel box, half a voxel beyond the outer voxel centres) with planar box faces.
+/// Every tetrahedron is positively oriented under exact `CGAL::orientation`.
+///
+/// Named parameters: `cell_size` (leaf edge in voxels; above 1 small grains can be lost),
+/// `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`.
+template <class Oracle>
+Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
+                                             const parameters::Named_parameters& np = parameters::default_values())
+{
+  using namespace internal;
+  typedef Tetrahedral_mesh_3::Point_3 Point_3;
+  Mesh_statistics_3* stats = np.statistics_3_;
+  const bool bg = np.mesh_background_;
+  const Layer_loop_3 loop(np.parallel_);
+  auto now = [] { return std::chrono::steady_clock::now(); };
+  auto secs = [](std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+    return std::chrono::duration<double>(b - a).count();
+  };
+  std::vector<std::pair<std::string, double>> times;
+
+  // --- Octree leaves and labels --------------------------------------------------------------
+  auto t0 = now();
+  Octree_3 tree(oracle, np.cell_size_);
+  tree.load_labels(oracle, loop);
+  const std::size_t ncx = tree.ext_cells(0), ncy = tree.ext_cells(1), ncz = tree.ext_cells(2);
+  const std::size_t nex = tree.ext_points(0), ney = tree.ext_points(1), nez = tree.ext_points(2);
+  const std::size_t ncell = tree.number_of_cells();
+  const Hybrid_complex_3 hyb(tree);
+
+  // --- Ambiguity: which cells are split ------------------------------------------------------
+  tree.kind.assign(ncell, Octree_3::single_piece);
+  std::vector<std::size_t> face_amb(ncz, 0), body_amb(ncz, 0);
+  loop(0, ncz, [&](std::size_t K) {
+    if(tree.cell_padded(2, K)) return;
+    std::uint32_t c[8];
+    for(std::size_t J = 1; J + 1 < ncy; ++J)
+      for(std::size_t I = 1; I + 1 < ncx; ++I) {
+        hyb.cell_labels(I, J, K, c);
+        const Cell_ambiguity a = classify_cell_3(c);
+        if(a == Cell_ambiguity::none) continue;
+        tree.kind[tree.cell_index(I, J, K)] = Octree_3::split_image;
+        if(a == Cell_ambiguity::face) ++face_amb[K]; else ++body_amb[K];
+      }
+  });
+  // A face-pad cell takes two pieces when its image neighbour is split (its face is then split).
+  std::vector<std::size_t> pad_split(ncz, 0);
+  const std::uint32_t* lab0 = tree.labels();
+  loop(0, ncz, [&](std::size_t K) {
+    for(std::size_t J = 0; J < ncy; ++J)
+      for(std::size_t I = 0; I < ncx; ++I) {
+        const std::size_t CC[3] = {I, J, K};
+        int npad = 0, pa = -1;
+        for(int a = 0; a < 3; ++a)
+          if(tree.cell_padded(a, CC[a])) { ++npad; pa = a; }
+        if(npad != 1) continue;
+        std::size_t N[3] = {I, J, K};
+        if(CC[pa] == 0) ++N[pa]; else --N[pa];
+        bool split;
+        if(tree.cell_padded(pa, N[pa])) {
+          // One grid point thick along pa: no image cell behind the face, which is split when it
+          // has a diagonal pattern itself (both pad cells see the same face).
+          const std::size_t base = tree.point_index(I, J, K) + (CC[pa] == 0 ? tree.point_stride(pa) : 0);
+          split = face_has_diagonal_pattern_3(lab0[hyb.face_point(base, pa, 0)], lab0[hyb.face_point(base, pa, 1)],
+                                              lab0[hyb.face_point(base, pa, 2)], lab0[hyb.face_point(base, pa, 3)]);
+        } else
+          split = tree.kind[tree.cell_index(N[0], N[1], N[2])] == Octree_3::split_image;
+        if(split) {
+          tree.kind[tree.cell_index(I, J, K)] = Octree_3::split_pad;
+          ++pad_split[K];
+        }
+      }
+  });
+  tree.first_piece.resize(ncell + 1);
+  tree.split_ordinal.assign(ncell, no_vertex_3);
+  std::size_t npieces = 0, nsplit = 0;
+  for(std::size_t c = 0; c < ncell; ++c) {
+    if(npieces > std::size_t(no_vertex_3) - 16) throw std::length_error("labeled_dual_contouring_3: too many cells");
+    tree.first_piece[c] = std::uint32_t(npieces);
+    const std::uint8_t k = tree.kind[c];
+    npieces += (k == Octree_3::single_piece) ? 1 : (k == Octree_3::split_image ? 12 : 2);
+    if(k == Octree_3::split_image) tree.split_ordinal[c] = std::uint32_t(nsplit++);
+  }
+  tree.first_piece[ncell] = std::uint32_t(npieces);
+  auto t1 = now();
+  times.emplace_back("octree", secs(t0, t1));
+
+  // --- Vertex ids: grid points, pieces, centres, then edge nodes; each block in layer order ---
+  auto meshed = [bg](std::uint32_t l) { return is_meshed_label_3(l, bg); };
+  const std::uint32_t* lab = tree.labels();
+  std::vector<std::uint32_t> gp_vid(tree.number_of_ext_points(), no_vertex_3);
+  std::size_t nv = 0;
+  for(std::size_t p = 0; p < gp_vid.size(); ++p)
+    if(meshed(lab[p])) gp_vid[p] = std::uint32_t(nv++);
+  const std::size_t n_gp = nv;
+  // Pieces: used iff one of their lattice vertices is meshed (then every edge of the piece with
+  // that vertex as an end puts it in a tet).
+  std::vector<std::uint32_t> piece_vid(npieces, 0);
+  std::vector<std::uint32_t> centre_label(nsplit, 0);
+  loop(0, ncz, [&](std::size_t K) {
+    std::uint32_t c[8];
+    for(std::size_t J = 0; J < ncy; ++J)
+      for(std::size_t I = 0; I < ncx; ++I) {
+        const std::size_t cid = tree.cell_index(I, J, K);
+        const std::uint32_t f = tree.first_piece[cid];
+        hyb.cell_labels(I, J, K, c);
+        const std::uint8_t kind = tree.kind[cid];
+        if(kind == Octree_3::single_piece) {
+          bool any = false;
+          for(int i = 0; i < 8; ++i) any |= meshed(c[i]);
+          piece_vid[f] = any;
+          continue;
+        }
+        const std::size_t cp = tree.point_index(I, J, K);
+        if(kind == Octree_3::split_image) {
+          const std::uint32_t lc = majority_label_3(c, 8);
+          centre_label[tree.split_ordinal[cid]] = lc;
+          for(int a = 0; a < 3; ++a)
+            for(int s = 0; s < 2; ++s) {
+              const std::size_t base = cp + (s ? tree.point_stride(a) : 0);
+              const int d = hyb.diagonal_of_face(base, a);
+              for(int t = 0; t < 2; ++t) {
+                const int* tri = face_triangle_3(d, t);
+                bool any = meshed(lc);
+                for(int i = 0; i < 3; ++i) any |= meshed(lab[hyb.face_point(base, a, tri[i])]);
+                piece_vid[f + 2 * (2 * a + s) + t] = any;
+              }
+            }
+          continue;
+        }
+        // split_pad
+        const std::size_t CC[3] = {I, J, K};
+        int pa = 0;
+        while(!tree.cell_padded(pa, CC[pa])) ++pa;
+        const std::size_t base = cp + (CC[pa] == 0 ? tree.point_stride(pa) : 0);
+        const int d = hyb.diagonal_of_face(base, pa);
+        for(int t = 0; t < 2; ++t) {
+          const int* tri = face_triangle_3(d, t);
+          bool any = false;
+          for(int i = 0; i < 3; ++i) any |= meshed(lab[hyb.face_point(base, pa, tri[i])]);
+          piece_vid[f + t] = any;
+        }
+      }
+  });
+  const std::size_t piece_base = nv;
+  for(std::size_t i = 0; i < npieces; ++i) piece_vid[i] = piece_vid[i] ? std::uint32_t(nv++) : no_vertex_3;
+  const std::size_t n_used_pieces = nv - piece_base;
+  std::vector<std::uint32_t> centre_vid(nsplit, no_vertex_3);
+  for(std::size_t i = 0; i < nsplit; ++i)
+    if(meshed(centre_label[i])) centre_vid[i] = std::uint32_t(nv++);
+  std::vector<std::size_t> split_cells;
+  split_cells.reserve(nsplit);
+  for(std::size_t c = 0; c < ncell; ++c)
+    if(tree.kind[c] == Octree_3::split_image) split_cells.push_back(c);
+  // Split faces between two pad cells (image one grid point thick): the lower pad cell owns the
+  // diagonal. Stored as (cell, axis).
+  std::vector<std::pair<std::size_t, int>> pad_diagonals;
+  for(std::size_t c = 0; c < ncell; ++c) {
+    if(tree.kind[c] != Octree_3::split_pad) continue;
+    const std::size_t CC[3] = {c % ncx, (c / ncx) % ncy, c / (ncx * ncy)};
+    for(int a = 0; a < 3; ++a)
+      if(CC[a] == 0 && tree.grid_points(a) == 1) pad_diagonals.emplace_back(c, a);
+  }
+
+  // The walk of one z-layer: grid edges whose lower point is in layer K, then the internal edges
+  // and owned face diagonals of the split cells of layer K, then diagonals owned by pad cells.
+  // Run twice with the same code: counting (sink without mesh), then writing at the layer's
+  // offsets, so that the output order is the layer order whatever the schedule.
+  const Rings_3 rings(tree);
+  auto owns_face = [&](std::size_t cid, int a, int s) {
+    return s == 1 || tree.kind[cid - tree.cell_stride(a)] != Octree_3::split_image;
+  };
+  std::vector<std::size_t> split_begin(ncz + 1, 0), pad_diag_begin(ncz + 1, 0);
+  {
+    std::size_t i = 0, j = 0;
+    for(std::size_t K = 0; K <= ncz; ++K) {
+      while(i < split_cells.size() && split_cells[i] < K * ncx * ncy) ++i;
+      while(j < pad_diagonals.size() && pad_diagonals[j].first < K * ncx * ncy) ++j;
+      split_begin[K] = i;
+      pad_diag_begin[K] = j;
+    }
+  }
+  Tetrahedral_mesh_3 mesh;
+  const Minimizers_3<Oracle> mins(oracle, tree, np.svd_threshold_);
+  auto walk_layer = [&](std::size_t K, Edge_sink_3& out) {
+    const bool write = (out.mesh != nullptr);
+    std::uint32_t ring[8], vring[8];
+    auto to_vids = [&](int k) {
+      for(int i = 0; i < k; ++i) vring[i] = piece_vid[ring[i]];
+    };
+    auto diagonal = [&](const std::size_t C[3], int a, int s2) {
+      std::size_t pp, qq;
+      const int k = rings.diagonal_ring(C, a, s2, ring, pp, qq);
+      const std::uint32_t lp = lab[pp], lq = lab[qq];
+      if(!meshed(lp) && !meshed(lq)) return;
+      to_vids(k);
+      std::uint32_t c = no_vertex_3;
+      if(lp != lq) {
+        c = out.node++;
+        if(write) {
+          const std::size_t A[3] = {pp % nex, (pp / nex) % ney, pp / (nex * ney)};
+          const std::size_t B[3] = {qq % nex, (qq / nex) % ney, qq / (nex * ney)};
+          mesh.points[c] = Point_3(0.5 * (tree.coord(0, A[0]) + tree.coord(0, B[0])),
+                                   0.5 * (tree.coord(1, A[1]) + tree.coord(1, B[1])),
+                                   0.5 * (tree.coord(2, A[2]) + tree.coord(2, B[2])));
+        }
+      }
+      emit_edge_3(out, lp, gp_vid[pp], lq, gp_vid[qq], vring, k, c, bg);
+    };
+    for(std::size_t J = 0; J < ney; ++J)
+      for(std::size_t I = 0; I < nex; ++I) {
+        const std::size_t p = tree.point_index(I, J, K);
+        const std::size_t P[3] = {I, J, K};
+        const std::uint32_t lp = lab[p];
+        for(int a = 0; a < 3; ++a) {
+          if(P[a] + 1 >= tree.ext_points(a)) continue;
+          const std::size_t q = p + tree.point_stride(a);
+          const std::uint32_t lq = lab[q];
+          if(!meshed(lp) && !meshed(lq)) continue;
+          const int k = rings.grid_edge_ring(P, a, ring);
+          to_vids(k);
+          std::uint32_t c = no_vertex_3;
+          if(lp != lq) {
+            c = out.node++;
+            if(write) {
+              const Vec_3 x = mins.edge_node({I, J, K}, a);
+              mesh.points[c] = Point_3(x[0], x[1], x[2]);
+            }
+          }
+          emit_edge_3(out, lp, gp_vid[p], lq, gp_vid[q], vring, k, c, bg);
+        }
+      }
+    if(K >= ncz) return;
+    for(std::size_t i = split_begin[K]; i < split_begin[K + 1]; ++i) {
+      const std::size_t cid = split_cells[i];
+      const std::size_t C[3] = {cid % ncx, (cid / ncx) % ncy, K};
+      const std::uint32_t so = tree.split_ordinal[cid];
+      const std::uint32_t lc = centre_label[so], vc = centre_vid[so];
+      const std::size_t cp = tree.point_index(C[0], C[1], C[2]);
+      const Vec_3 cx = mins.cell_centre(C);
+      for(int ci = 0; ci < 8; ++ci) {
+        const std::size_t q = hyb.corner_point(cp, ci);
+        const std::uint32_t lq = lab[q];
+        if(!meshed(lc) && !meshed(lq)) continue;
+        const int k = rings.internal_ring(C, ci, ring);
+        to_vids(k);
+        std::uint32_t c = no_vertex_3;
+        if(lc != lq) {
+          c = out.node++;
+          if(write) {
+            const std::size_t Q[3] = {q % nex, (q / nex) % ney, q / (nex * ney)};
+            mesh.points[c] = Point_3(0.5 * (cx[0] + tree.coord(0, Q[0])), 0.5 * (cx[1] + tree.coord(1, Q[1])),
+                                     0.5 * (cx[2] + tree.coord(2, Q[2])));
+          }
+        }
+        emit_edge_3(out, lc, vc, lq, gp_vid[q], vring, k, c, bg);
+      }
+      for(int a = 0; a < 3; ++a)
+        for(int s2 = 0; s2 < 2; ++s2)
+          if(owns_face(cid, a, s2)) diagonal(C, a, s2);
+    }
+    for(std::size_t i = pad_diag_begin[K]; i < pad_diag_begin[K + 1]; ++i) {
+      const std::size_t cid = pad_diagonals[i].first;
+      const std::size_t C[3] = {cid % ncx, (cid / ncx) % ncy, K};
+      diagonal(C, pad_diagonals[i].second, 1);
+    }
+  };
+  // Count pass: nodes, tets and triangles per layer.
+  std::vector<std::size_t> layer_nodes(nez + 1, 0), layer_tets(nez + 1, 0), layer_tris(nez + 1, 0);
+  loop(0, nez, [&](std::size_t K) {
+    Edge_sink_3 cnt;
+    walk_layer(K, cnt);
+    layer_nodes[K + 1] = cnt.node;
+    layer_tets[K + 1] = cnt.tet;
+    layer_tris[K + 1] = cnt.tri;
+  });
+  for(std::size_t K = 0; K < nez; ++K) {
+    layer_tets[K + 1] += layer_tets[K];
+    layer_tris[K + 1] += layer_tris[K];
+  }
+  const std::size_t node_base = nv;
+  for(std::size_t K = 0; K < nez; ++K) layer_nodes[K + 1] += layer_nodes[K];
+  nv += layer_nodes[nez];
+  if(nv >= std::size_t(no_vertex_3)) throw std::length_error("labeled_dual_contouring_3: too many vertices");
+  for(std::size_t K = 0; K <= nez; ++K) layer_nodes[K] += node_base;
+
+  mesh.points.resize(nv);
+  loop(1, nez - 1, [&](std::size_t K) {
+    for(std::size_t J = 1; J + 1 < ney; ++J)
+      for(std::size_t I = 1; I + 1 < nex; ++I) {
+        const std::uint32_t v = gp_vid[tree.point_index(I, J, K)];
+        if(v != no_vertex_3) mesh.points[v] = Point_3(tree.coord(0, I), tree.coord(1, J), tree.coord(2, K));
+      }
+  });
+  auto t2 = now();
+  times.emplace_back("vertex_ids", secs(t1, t2));
+
+  // --- Minimizers ------------------------------------------------------------------------------
+  auto place_pieces = [&](std::size_t K, bool qef, const std::vector<std::uint8_t>* only) {
+    for(std::size_t J = 0; J < ncy; ++J)
+      for(std::size_t I = 0; I < ncx; ++I) {
+        const std::size_t cid = tree.cell_index(I, J, K);
+        const std::uint32_t f = tree.first_piece[cid], e = tree.first_piece[cid + 1];
+        for(std::uint32_t pc = f; pc < e; ++pc) {
+          const std::uint32_t v = piece_vid[pc];
+          if(v == no_vertex_3) continue;
+          if(only && (*only)[v - piece_base] != 1) continue;
+          const Vec_3 x = mins.piece(I, J, K, int(pc - f), qef);
+          mesh.points[v] = Point_3(x[0], x[1], x[2]);
+        }
+      }
+  };
+  {
+    Stage_progress_3 prog(np, "minimizers", ncz);
+    loop(0, ncz, [&](std::size_t K) {
+      place_pieces(K, np.use_qef_, nullptr);
+      prog.step();
+    });
+  }
+  for(std::size_t i = 0; i < nsplit; ++i)
+    if(centre_vid[i] != no_vertex_3) {
+      const std::size_t cid = split_cells[i];
+      const std::size_t C[3] = {cid % ncx, (cid / ncx) % ncy, cid / (ncx * ncy)};
+      const Vec_3 x = mins.cell_centre(C);
+      mesh.points[centre_vid[i]] = Point_3(x[0], x[1], x[2]);
+    }
+  auto t3 = now();
+  times.emplace_back("minimizers", secs(t2, t3));
+
+  // --- Extraction by edges, each layer into its own range -------------------------------------
+  mesh.tetrahedra.resize(layer_tets[nez]);
+  mesh.tetrahedron_materials.resize(layer_tets[nez]);
+  mesh.interface_triangles.resize(layer_tris[nez]);
+  mesh.triangle_materials.resize(layer_tris[nez]);
+  {
+    Stage_progress_3 prog(np, "extraction", nez);
+    loop(0, nez, [&](std::size_t K) {
+      Edge_sink_3 out;
+      out.mesh = &mesh;
+      out.tet = layer_tets[K];
+      out.tri = layer_tris[K];
+      out.node = std::uint32_t(layer_nodes[K]);
+      walk_layer(K, out);
+      if(out.node != layer_nodes[K + 1] || out.tet != layer_tets[K + 1] || out.tri != layer_tris[K + 1])
+        throw std::logic_error("labeled_dual_contouring_3: count and write passes differ");
+      prog.step();
+    });
+  }
+  auto t4 = now();
+  times.emplace_back("extraction", secs(t3, t4));
+
+  // --- Orientation repair (algorithm.md section 4) --------------------------------------------
+  // Only the minimizers (tet slots 2 and 3) move; a tet whose minimizers are both at their safe
+  // positions is positive, so each round strictly grows the set of safe minimizers.
+  // state: 0 = QEF position, 1 = reset in this round, 2 = safe.
+  std::vector<std::uint8_t> state(n_used_pieces, np.use_qef_ ? 0 : 2);
+  std::size_t n_reset = 0, rounds = 0;
+  const std::size_t ntet = mesh.tetrahedra.size();
+  const std::size_t nchunks = std::max<std::size_t>(1, std::min<std::size_t>(256, ntet / 4096));
+  std::vector<std::vector<std::uint32_t>> bad(nchunks), sliver(nchunks);
+  bool first_round = true;
+  for(;;) {
+    loop(0, nchunks, [&](std::size_t ch) {
+      bad[ch].clear();
+      sliver[ch].clear();
+      const std::size_t b0 = ch * ntet / nchunks, e0 = (ch + 1) * ntet / nchunks;
+      for(std::size_t t = b0; t < e0; ++t) {
+        const auto& T = mesh.tetrahedra[t];
+        if(!first_round && state[T[2] - piece_base] != 1 && state[T[3] - piece_base] != 1) continue;
+        const Point_3 &a = mesh.points[T[0]], &b = mesh.points[T[1]], &c = mesh.points[T[2]], &d = mesh.points[T[3]];
+        if(CGAL::orientation(a, b, c, d) != CGAL::POSITIVE) { bad[ch].push_back(std::uint32_t(t)); continue; }
+        if(is_sliver_3(a, b, c, d)) sliver[ch].push_back(std::uint32_t(t));
+      }
+    });
+    first_round = false;
+    for(auto& s : state)
+      if(s == 1) s = 2;
+    std::size_t newly = 0;
+    for(const auto& b : bad)
+      for(std::uint32_t t : b) {
+        const auto& T = mesh.tetrahedra[t];
+        bool moved = false;
+        for(int i = 2; i < 4; ++i) {
+          std::uint8_t& st = state[T[i] - piece_base];
+          if(st == 0) { st = 1; ++newly; moved = true; }
+          else if(st == 1) moved = true;
+        }
+        if(!moved)
+          throw std::logic_error("labeled_dual_contouring_3: a tetrahedron is not positive with its minimizers at "
+                                 "their safe positions (tet " + std::to_string(t) + ")");
+      }
+    // Slivers (positive but nearly flat, from the QEF) get their QEF minimizers reset too; safe
+    // positions do not promise to cure them, so this is never an error.
+    for(const auto& b : sliver)
+      for(std::uint32_t t : b) {
+        const auto& T = mesh.tetrahedra[t];
+        for(int i = 2; i < 4; ++i) {
+          std::uint8_t& st = state[T[i] - piece_base];
+          if(st == 0) { st = 1; ++newly; }
+        }
+      }
+    if(newly == 0) break;
+    ++rounds;
+    n_reset += newly;
+    loop(0, ncz, [&](std::size_t K) { place_pieces(K, false, &state); });
+  }
+  auto t5 = now();
+  times.emplace_back("repair", secs(t4, t5));
+
+  if(stats) {
+    Mesh_statistics_3& s = *stats;
+    s = Mesh_statistics_3();
+    const auto& dims = oracle.dimensions();
+    s.image_dimensions = {std::size_t(dims[0]), std::size_t(dims[1]), std::size_t(dims[2])};
+    s.grid_points = {tree.grid_points(0), tree.grid_points(1), tree.grid_points(2)};
+    s.cell_size = tree.cell_size();
+    s.octree_depth = tree.depth();
+    s.image_cells = (ncx - 2 + 0) * (ncy - 2) * (ncz - 2);
+    s.pad_cells = ncell - s.image_cells;
+    for(std::size_t K = 0; K < ncz; ++K) {
+      s.ambiguous_face_cells += face_amb[K];
+      s.ambiguous_body_cells += body_amb[K];
+      s.split_pad_cells += pad_split[K];
+    }
+    s.split_cells = nsplit;
+    s.pieces = npieces;
+    s.minimizers_reset = n_reset;
+    s.repair_rounds = rounds;
+    s.stage_seconds = times;
+    const double ext = secs(t3, t4);
+    s.extraction_tets_per_second = ext > 0 ? double(mesh.tetrahedra.size()) / ext : 0;
+    // Voxel volume per label present (statistics only: one pass, cached lookups).
+    const auto& sp = oracle.spacing();
+    const double vv = sp[0] * sp[1] * sp[2];
+    std::unordered_map<std::uint32_t, std::size_t> counts;
+    std::uint32_t last = outside_label;
+    std::size_t* lastc = nullptr;
+    for(std::size_t k = 0; k < std::size_t(dims[2]); ++k)
+      for(std::size_t j = 0; j < std::size_t(dims[1]); ++j)
+        for(std::size_t i = 0; i < std::size_t(dims[0]); ++i) {
+          const std::uint32_t l = std::uint32_t(oracle.label(i, j, k));
+          if(l != last || !lastc) { lastc = &counts[l]; last = l; }
+          ++*lastc;
+        }
+    for(const auto& c : counts) {
+      if(!meshed(c.first)) continue;
+      Mesh_statistics_3::Material m;
+      m.label = c.first;
+      m.voxel_volume = double(c.second) * vv;
+      s.materials.push_back(m);
+    }
+    auto t6 = now();
+    compute_mesh_quality_3(mesh, s);
+    s.stage_seconds.emplace_back("statistics", secs(t5, now()));
+    (void)t6;
+  }
+  return mesh;
+}
+
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,742 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_VALIDATE_TETRAHEDRAL_MESH_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_VALIDATE_TETRAHEDRAL_MESH_3_H
+
+// An independent judge of `labeled_dual_contouring_3()`: it knows the rules of algorithm.md
+// sections 1, 2 and 7 and nothing of the mesher's code. See doc/Labeled_dual_contouring/validator.md.
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/reference_topology_3.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+
+/// The kinds of failure `validate_tetrahedral_mesh_3()` looks for.
+enum class Check_3 {
+  input,                ///< sizes, indices, coordinates, materials that cannot be
+  orientation,          ///< a tetrahedron not positively oriented (exact predicate)
+  duplicate,            ///< two tetrahedra on the same vertex set
+  face,                 ///< a triangle in more than two tetrahedra
+  boundary,             ///< a face of one tetrahedron neither on the box nor against the background
+  manifold_vertex,      ///< a material's tetrahedra around a vertex: not one disk/ball fan
+  manifold_edge,        ///< a material's tetrahedra around an edge: not connected through faces
+  topology,             ///< components or Euler characteristic differ from the reference
+  lost_grain,           ///< a 6-connected component of a meshed label has no tetrahedron
+  interface,            ///< interface triangles differ from the faces between materials
+  interface_closed,     ///< an interface is not closed
+  locality,             ///< an element far from any grid point of its material
+  coverage,             ///< the tetrahedra do not fill the box (background meshed) or overfill it
+  number_of_checks
+};
+
+inline const char* check_name(Check_3 c)
+{
+  static const char* names[] = {"input", "orientation", "duplicate", "face", "boundary",
+                                "manifold_vertex", "manifold_edge", "topology", "lost_grain",
+                                "interface", "interface_closed", "locality", "coverage"};
+  return names[int(c)];
+}
+
+/// Figures of one meshed label.
+struct Material_report_3
+{
+  std::uint32_t label = 0;
+  std::size_t tetrahedra = 0;
+  std::int64_t components = 0;           ///< of the mesh region, through shared faces
+  std::int64_t euler = 0;                ///< V - E + F - T of the mesh region's closed complex
+  bool has_reference = false;
+  std::int64_t reference_components = 0;
+  std::int64_t reference_euler = 0;
+  std::size_t grains = 0;                ///< 6-connected components of the label in the image
+  std::size_t lost_grains = 0;
+};
+
+struct Validation_report_3
+{
+  std::array<std::size_t, std::size_t(Check_3::number_of_checks)> failure_counts{};
+  /// The first few failures of each kind, human readable, with element ids and coordinates.
+  std::vector<std::string> failures;
+  std::vector<std::string> notes;
+
+  std::size_t number_of_vertices = 0, number_of_tetrahedra = 0, number_of_interface_triangles = 0;
+  std::size_t non_manifold_vertices = 0, non_manifold_edges = 0;
+  std::size_t lost_grains = 0;
+  std::vector<std::uint32_t> lost_labels;
+  std::vector<Material_report_3> materials;
+  bool reference_computed = false;
+  double mesh_volume = 0, box_volume = 0;
+
+  bool ok() const
+  {
+    for(std::size_t c : failure_counts)
+      if(c) return false;
+    return true;
+  }
+  std::size_t count(Check_3 c) const { return failure_counts[std::size_t(c)]; }
+  std::size_t number_of_failures() const
+  {
+    std::size_t s = 0;
+    for(std::size_t c : failure_counts) s += c;
+    return s;
+  }
+
+  static constexpr std::size_t messages_per_kind = 5;
+  void fail(Check_3 c, const std::string& message)
+  {
+    if(failure_counts[std::size_t(c)]++ < messages_per_kind)
+      failures.push_back(std::string("[") + check_name(c) + "] " + message);
+  }
+
+  std::string text() const
+  {
+    std::ostringstream o;
+    o << (ok() ? "VALID" : "INVALID");
+    if(!ok()) o << " (" << number_of_failures() << " failures)";
+    o << "\nvertices " << number_of_vertices << ", tetrahedra " << number_of_tetrahedra
+      << ", interface triangles " << number_of_interface_triangles << "\n";
+    o << "non-manifold vertices " << non_manifold_vertices << ", non-manifold edges "
+      << non_manifold_edges << ", lost grains " << lost_grains << ", lost labels " << lost_labels.size();
+    for(std::size_t i = 0; i < lost_labels.size() && i < 10; ++i) o << (i ? "," : " (") << lost_labels[i];
+    if(!lost_labels.empty()) o << (lost_labels.size() > 10 ? ",...)" : ")");
+    o << "\nvolume " << std::setprecision(12) << mesh_volume << " of box " << box_volume << "\n";
+    for(std::size_t c = 0; c < failure_counts.size(); ++c)
+      if(failure_counts[c]) o << "  " << check_name(Check_3(c)) << ": " << failure_counts[c] << "\n";
+    for(const std::string& f : failures) o << f << "\n";
+    for(const std::string& n : notes) o << "note: " << n << "\n";
+    o << "material  tets  components(mesh/ref)  euler(mesh/ref)  grains  lost\n";
+    for(const Material_report_3& m : materials) {
+      o << std::setw(8) << m.label << std::setw(6) << m.tetrahedra << "  " << std::setw(9) << m.components << "/";
+      if(m.has_reference) o << std::left << std::setw(10) << m.reference_components << std::right;
+      else o << std::left << std::setw(10) << "-" << std::right;
+      o << "  " << std::setw(6) << m.euler << "/";
+      if(m.has_reference) o << std::left << std::setw(8) << m.reference_euler << std::right;
+      else o << std::left << std::setw(8) << "-" << std::right;
+      o << "  " << std::setw(6) << m.grains << "  " << m.lost_grains << "\n";
+    }
+    return o.str();
+  }
+
+  std::string json() const
+  {
+    auto quote = [](const std::string& s) {
+      std::string r = "\"";
+      for(char c : s) {
+        if(c == '"' || c == '\\') { r += '\\'; r += c; }
+        else if(c == '\n') r += "\\n";
+        else if((unsigned char)(c) < 0x20) r += ' ';
+        else r += c;
+      }
+      return r + "\"";
+    };
+    std::ostringstream o;
+    o << std::setprecision(17);
+    o << "{\"valid\": " << (ok() ? "true" : "false") << ", \"vertices\": " << number_of_vertices
+      << ", \"tetrahedra\": " << number_of_tetrahedra << ", \"interface_triangles\": "
+      << number_of_interface_triangles << ", \"non_manifold_vertices\": " << non_manifold_vertices
+      << ", \"non_manifold_edges\": " << non_manifold_edges << ", \"lost_grains\": " << lost_grains
+      << ", \"lost_labels\": [";
+    for(std::size_t i = 0; i < lost_labels.size(); ++i) o << (i ? ", " : "") << lost_labels[i];
+    o << "], \"mesh_volume\": " << mesh_volume << ", \"box_volume\": " << box_volume
+      << ", \"reference_computed\": " << (reference_computed ? "true" : "false") << ", \"failure_counts\": {";
+    bool first = true;
+    for(std::size_t c = 0; c < failure_counts.size(); ++c) {
+      o << (first ? "" : ", ") << quote(check_name(Check_3(c))) << ": " << failure_counts[c];
+      first = false;
+    }
+    o << "}, \"failures\": [";
+    for(std::size_t i = 0; i < failures.size(); ++i) o << (i ? ", " : "") << quote(failures[i]);
+    o << "], \"notes\": [";
+    for(std::size_t i = 0; i < notes.size(); ++i) o << (i ? ", " : "") << quote(notes[i]);
+    o << "], \"materials\": [";
+    for(std::size_t i = 0; i < materials.size(); ++i) {
+      const Material_report_3& m = materials[i];
+      o << (i ? ", " : "") << "{\"label\": " << m.label << ", \"tetrahedra\": " << m.tetrahedra
+        << ", \"components\": " << m.components << ", \"euler\": " << m.euler;
+      if(m.has_reference)
+        o << ", \"reference_components\": " << m.reference_components << ", \"reference_euler\": " << m.reference_euler;
+      o << ", \"grains\": " << m.grains << ", \"lost_grains\": " << m.lost_grains << "}";
+    }
+    o << "]}";
+    return o.str();
+  }
+};
+
+namespace internal {
+
+struct Validator_face_3
+{
+  std::uint32_t v[3];
+  std::uint32_t owner; // tet * 4 + local face (opposite local vertex)
+  bool operator<(const Validator_face_3& o) const
+  {
+    if(v[0] != o.v[0]) return v[0] < o.v[0];
+    if(v[1] != o.v[1]) return v[1] < o.v[1];
+    if(v[2] != o.v[2]) return v[2] < o.v[2];
+    return owner < o.owner;
+  }
+  bool same(const Validator_face_3& o) const { return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2]; }
+};
+
+inline void sort3(std::uint32_t* v)
+{
+  if(v[0] > v[1]) std::swap(v[0], v[1]);
+  if(v[1] > v[2]) std::swap(v[1], v[2]);
+  if(v[0] > v[1]) std::swap(v[0], v[1]);
+}
+
+} // namespace internal
+
+/// \ingroup PkgLabeledDualContouringRef
+/// Checks `mesh` against the labeled image `oracle` (a `LabeledImageOracle_3`): orientation,
+/// conformity, manifoldness, topology against the reference of algorithm.md section 7, lost
+/// grains, interface triangles and their closure. `np.mesh_background_` says whether label 0 is a
+/// material. The reference checks assume `np.cell_size_ == 1` and are skipped (with a note) otherwise.
+template <class Oracle>
+Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, const Oracle& oracle,
+                                                const parameters::Named_parameters& np = parameters::default_values())
+{
+  using internal::Union_find;
+  typedef Tetrahedral_mesh_3::Point_3 Point_3;
+  const std::uint32_t NONE = std::numeric_limits<std::uint32_t>::max();
+
+  Validation_report_3 R;
+  const auto& P = mesh.points;
+  const auto& T = mesh.tetrahedra;
+  const auto& TM = mesh.tetrahedron_materials;
+  const auto& F = mesh.interface_triangles;
+  const auto& FM = mesh.triangle_materials;
+  R.number_of_vertices = P.size();
+  R.number_of_tetrahedra = T.size();
+  R.number_of_interface_triangles = F.size();
+  const bool background = np.mesh_background_;
+  const std::size_t cell = np.cell_size_ == 0 ? 1 : np.cell_size_;
+
+  const std::array<std::size_t, 3> n{oracle.dimensions()[0], oracle.dimensions()[1], oracle.dimensions()[2]};
+  const std::array<double, 3> sp{oracle.spacing()[0], oracle.spacing()[1], oracle.spacing()[2]};
+  const std::array<double, 3> org{oracle.origin()[0], oracle.origin()[1], oracle.origin()[2]};
+  std::array<double, 3> box_lo, box_hi, tol;
+  for(int d = 0; d < 3; ++d) {
+    box_lo[d] = org[d] - 0.5 * sp[d];
+    box_hi[d] = org[d] + (double(n[d]) - 0.5) * sp[d];
+    tol[d] = 1e-9 * sp[d] * double(n[d] + 1); // rounding of the box planes' coordinates only
+  }
+  R.box_volume = (box_hi[0] - box_lo[0]) * (box_hi[1] - box_lo[1]) * (box_hi[2] - box_lo[2]);
+
+  auto pt = [&](std::uint32_t v) {
+    std::ostringstream o;
+    o << std::setprecision(12) << "(" << P[v].x() << ", " << P[v].y() << ", " << P[v].z() << ")";
+    return o.str();
+  };
+  auto tet_str = [&](std::size_t t) {
+    std::ostringstream o;
+    o << std::setprecision(12) << "tet " << t << " [" << T[t][0] << " " << T[t][1] << " " << T[t][2] << " "
+      << T[t][3] << "] material " << TM[t] << " at " << pt(T[t][0]) << " " << pt(T[t][1]) << " "
+      << pt(T[t][2]) << " " << pt(T[t][3]);
+    return o.str();
+  };
+  auto lab = [](std::uint32_t l) { return l == outside_label ? std::string("outside") : std::to_string(l); };
+
+  // ---- 0. Input sanity: without it nothing below is safe.
+  if(TM.size() != T.size()) R.fail(Check_3::input, "tetrahedron_materials has " + std::to_string(TM.size()) + " entries for " + std::to_string(T.size()) + " tetrahedra");
+  if(FM.size() != F.size()) R.fail(Check_3::input, "triangle_materials has " + std::to_string(FM.size()) + " entries for " + std::to_string(F.size()) + " triangles");
+  for(std::size_t t = 0; t < T.size(); ++t)
+    for(int i = 0; i < 4; ++i)
+      if(T[t][i] >= P.size()) { R.fail(Check_3::input, "tet " + std::to_string(t) + " refers to vertex " + std::to_string(T[t][i]) + " of " + std::to_string(P.size())); break; }
+  for(std::size_t f = 0; f < F.size(); ++f)
+    for(int i = 0; i < 3; ++i)
+      if(F[f][i] >= P.size()) { R.fail(Check_3::input, "interface triangle " + std::to_string(f) + " refers to vertex " + std::to_string(F[f][i])); break; }
+  if(P.size() >= NONE || T.size() >= NONE / 8) R.fail(Check_3::input, "mesh too large for 32-bit indices");
+  if(!R.ok()) return R;
+  for(std::size_t v = 0; v < P.size(); ++v) {
+    bool inside = true;
+    for(int d = 0; d < 3; ++d) {
+      const double x = P[v][d];
+      if(!std::isfinite(x) || x < box_lo[d] - tol[d] || x > box_hi[d] + tol[d]) inside = false;
+    }
+    if(!inside) R.fail(Check_3::locality, "vertex " + std::to_string(v) + " " + pt(std::uint32_t(v)) + " is outside the image box");
+  }
+
+  // Image labels, dense.
+  std::vector<std::uint32_t> labels, dense;
+  internal::dense_labels_3(oracle, labels, dense);
+  const std::size_t L = labels.size();
+  const std::size_t N = dense.size();
+  auto index_of = [&](std::uint32_t l) -> std::size_t {
+    auto it = std::lower_bound(labels.begin(), labels.end(), l);
+    return (it != labels.end() && *it == l) ? std::size_t(it - labels.begin()) : L;
+  };
+  auto meshed_label = [&](std::uint32_t l) { return l != outside_label && (l != 0 || background); };
+  if(!labels.empty() && labels.back() == outside_label)
+    R.fail(Check_3::input, "the image uses the reserved outside label " + std::to_string(outside_label));
+
+  // Material of each tet as an index into `labels` (L: not an image label).
+  std::vector<std::uint32_t> tmat(T.size());
+  for(std::size_t t = 0; t < T.size(); ++t) {
+    tmat[t] = std::uint32_t(index_of(TM[t]));
+    if(!meshed_label(TM[t]) || tmat[t] == L)
+      R.fail(Check_3::input, tet_str(t) + ": material " + lab(TM[t]) + (tmat[t] == L ? " is not in the image" : " is not meshed"));
+  }
+
+  // ---- 1. Orientation, volume, duplicates.
+  for(std::size_t t = 0; t < T.size(); ++t) {
+    const Point_3 &a = P[T[t][0]], &b = P[T[t][1]], &c = P[T[t][2]], &d = P[T[t][3]];
+    const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
+    if(o != CGAL::POSITIVE)
+      R.fail(Check_3::orientation, tet_str(t) + (o == CGAL::ZERO ? " is flat" : " is negative"));
+    R.mesh_volume += CGAL::volume(a, b, c, d);
+  }
+  {
+    std::vector<std::array<std::uint32_t, 5>> keys(T.size());
+    for(std::size_t t = 0; t < T.size(); ++t) {
+      std::array<std::uint32_t, 4> s = T[t];
+      std::sort(s.begin(), s.end());
+      keys[t] = {s[0], s[1], s[2], s[3], std::uint32_t(t)};
+    }
+    std::sort(keys.begin(), keys.end());
+    for(std::size_t i = 1; i < keys.size(); ++i)
+      if(std::equal(keys[i].begin(), keys[i].begin() + 4, keys[i - 1].begin()))
+        R.fail(Check_3::duplicate, tet_str(keys[i][4]) + " has the vertices of tet " + std::to_string(keys[i - 1][4]));
+  }
+  if(R.mesh_volume > R.box_volume * (1 + 1e-9))
+    R.fail(Check_3::coverage, "the tetrahedra's volume exceeds the box's: some overlap");
+  if(background && std::abs(R.mesh_volume - R.box_volume) > 1e-9 * R.box_volume)
+    R.fail(Check_3::coverage, "with the background meshed, the tetrahedra should fill the box");
+
+  // ---- 2. Faces: sort the 4T faces; nb[t*4+i] = the tet-face across, NONE if none.
+  const std::size_t NT = T.size();
+  std::vector<internal::Validator_face_3> faces(4 * NT);
+  for(std::size_t t = 0; t < NT; ++t)
+    for(int i = 0; i < 4; ++i) {
+      internal::Validator_face_3& f = faces[4 * t + i];
+      int k = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != i) f.v[k++] = T[t][j];
+      internal::sort3(f.v);
+      f.owner = std::uint32_t(4 * t + i);
+    }
+  std::sort(faces.begin(), faces.end());
+  std::vector<std::uint32_t> nb(4 * NT, NONE);
+
+  auto on_box_plane = [&](const std::uint32_t* v, int cnt) {
+    for(int d = 0; d < 3; ++d)
+      for(double plane : {box_lo[d], box_hi[d]}) {
+        bool all = true;
+        for(int i = 0; i < cnt && all; ++i) all = std::abs(P[v[i]][d] - plane) <= tol[d];
+        if(all) return true;
+      }
+    return false;
+  };
+  // A grid point of label index `li` within L-infinity distance `cell` (grid units) of all of
+  // the points: every mesh element lies in the hybrid cells around one lattice vertex of its
+  // material, and a body centre's label is carried by one of its cell's corners.
+  auto near_label = [&](const std::uint32_t* v, int cnt, std::size_t li) {
+    if(li >= L) return false;
+    long lo[3], hi[3];
+    for(int d = 0; d < 3; ++d) {
+      double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+      for(int i = 0; i < cnt; ++i) {
+        const double g = (P[v[i]][d] - org[d]) / sp[d];
+        mn = std::min(mn, g);
+        mx = std::max(mx, g);
+      }
+      const double r = double(cell) + 1e-7;
+      lo[d] = std::max<long>(0, long(std::ceil(mx - r)));
+      hi[d] = std::min<long>(long(n[d]) - 1, long(std::floor(mn + r)));
+      if(lo[d] > hi[d]) return false;
+    }
+    for(long k = lo[2]; k <= hi[2]; ++k)
+      for(long j = lo[1]; j <= hi[1]; ++j)
+        for(long i = lo[0]; i <= hi[0]; ++i)
+          if(dense[std::size_t(i) + n[0] * (std::size_t(j) + n[1] * std::size_t(k))] == li) return true;
+    return false;
+  };
+
+  // Expected interface faces (one per group that separates two sides).
+  struct Expected { std::size_t first; std::uint32_t a, b; std::uint32_t side_a; };
+  // side_a: tet-face of the tet of material a (whose normal must point away), or NONE.
+  std::vector<Expected> expected;
+  std::vector<std::int64_t> Fm(L + 1, 0);
+  for(std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i + 1;
+    while(j < faces.size() && faces[j].same(faces[i])) ++j;
+    const std::size_t cnt = j - i;
+    if(cnt == 1) {
+      const std::uint32_t tf = faces[i].owner, t = tf / 4;
+      ++Fm[tmat[t]];
+      if(on_box_plane(faces[i].v, 3)) {
+        expected.push_back({i, TM[t], outside_label, tf});
+      } else if(background) {
+        R.fail(Check_3::boundary, "face of " + tet_str(t) + " opposite vertex " + std::to_string(T[t][tf % 4]) + " has no tet on its other side and is not on the box (a hole)");
+      } else {
+        if(!near_label(faces[i].v, 3, index_of(0)))
+          R.fail(Check_3::boundary, "face of " + tet_str(t) + " opposite vertex " + std::to_string(T[t][tf % 4]) + " has no tet on its other side, is not on the box, and no background grid point is near");
+        expected.push_back({i, TM[t], 0, tf});
+      }
+    } else if(cnt == 2) {
+      const std::uint32_t f0 = faces[i].owner, f1 = faces[i + 1].owner;
+      nb[f0] = f1;
+      nb[f1] = f0;
+      const std::uint32_t t0 = f0 / 4, t1 = f1 / 4;
+      if(TM[t0] == TM[t1]) ++Fm[tmat[t0]];
+      else {
+        ++Fm[tmat[t0]];
+        ++Fm[tmat[t1]];
+        if(TM[t0] < TM[t1]) expected.push_back({i, TM[t0], TM[t1], f0});
+        else expected.push_back({i, TM[t1], TM[t0], f1});
+      }
+    } else {
+      std::string who;
+      for(std::size_t k = i; k < j && k < i + 6; ++k) who += " " + std::to_string(faces[k].owner / 4);
+      R.fail(Check_3::face, "triangle [" + std::to_string(faces[i].v[0]) + " " + std::to_string(faces[i].v[1]) + " " + std::to_string(faces[i].v[2]) + "] at " + pt(faces[i].v[0]) + " is in " + std::to_string(cnt) + " tets:" + who);
+      std::vector<std::uint32_t> seen;
+      for(std::size_t k = i; k < j; ++k) {
+        const std::uint32_t m = tmat[faces[k].owner / 4];
+        if(std::find(seen.begin(), seen.end(), m) == seen.end()) { seen.push_back(m); ++Fm[m]; }
+      }
+    }
+    i = j;
+  }
+
+  // ---- 3. Vertex stars: manifoldness, and V and E of each material's closed complex.
+  std::vector<std::int64_t> Vm(L + 1, 0), Em(L + 1, 0), Tm(L + 1, 0);
+  for(std::size_t t = 0; t < NT; ++t) ++Tm[tmat[t]];
+  {
+    std::vector<std::uint32_t> start(P.size() + 1, 0), star(4 * NT);
+    for(std::size_t t = 0; t < NT; ++t)
+      for(int i = 0; i < 4; ++i) ++start[T[t][i] + 1];
+    for(std::size_t v = 0; v < P.size(); ++v) start[v + 1] += start[v];
+    {
+      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+      for(std::size_t t = 0; t < NT; ++t)
+        for(int i = 0; i < 4; ++i) star[fill[T[t][i]]++] = std::uint32_t(t); // increasing per vertex
+    }
+    struct Entry { std::uint32_t mat, w, local; };
+    std::vector<Entry> entries;
+    std::vector<std::uint32_t> parent;
+    auto find = [&parent](std::uint32_t x) {
+      while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
+      return x;
+    };
+    for(std::uint32_t v = 0; v < P.size(); ++v) {
+      const std::uint32_t* S = star.data() + start[v];
+      const std::uint32_t ns = start[v + 1] - start[v];
+      if(ns == 0) continue;
+      auto local_of = [&](std::uint32_t t) { return std::uint32_t(std::lower_bound(S, S + ns, t) - S); };
+      entries.clear();
+      for(std::uint32_t l = 0; l < ns; ++l) {
+        const std::uint32_t t = S[l];
+        for(int i = 0; i < 4; ++i)
+          if(T[t][i] != v) entries.push_back({tmat[t], T[t][i], l});
+      }
+      std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+        return a.mat != b.mat ? a.mat < b.mat : (a.w != b.w ? a.w < b.w : a.local < b.local);
+      });
+      parent.resize(ns);
+      for(std::uint32_t l = 0; l < ns; ++l) parent[l] = l;
+      // Faces of the star of v within one material: unite across the faces that contain v.
+      for(std::uint32_t l = 0; l < ns; ++l) {
+        const std::uint32_t t = S[l];
+        for(int i = 0; i < 4; ++i) {
+          if(T[t][i] == v) continue;
+          const std::uint32_t o = nb[4 * t + i];
+          if(o == NONE || tmat[o / 4] != tmat[t]) continue;
+          const std::uint32_t a = find(l), b = find(local_of(o / 4));
+          if(a != b) parent[a] = b;
+        }
+      }
+      bool vertex_bad = false;
+      std::size_t e0 = 0;
+      while(e0 < entries.size()) {
+        const std::uint32_t m = entries[e0].mat;
+        std::size_t e1 = e0;
+        while(e1 < entries.size() && entries[e1].mat == m) ++e1;
+        ++Vm[m];
+        // Link of v in material m: vertices = distinct w, edges = faces at v, triangles = tets.
+        std::int64_t link_v = 0, link_e2 = 0, link_f = 0;
+        bool link_boundary = false;
+        std::uint32_t roots = 0;
+        for(std::size_t e = e0; e < e1; ++e) {
+          if(e == e0 || entries[e].w != entries[e - 1].w) ++link_v;
+        }
+        // Each tet appears 3 times in [e0,e1); visit it once through a mark on its local index.
+        for(std::size_t e = e0; e < e1; ++e) {
+          const std::uint32_t l = entries[e].local, t = S[l];
+          // the entry whose w is the smallest other vertex of t is the one that visits it
+          std::uint32_t wmin = NONE;
+          for(int i = 0; i < 4; ++i)
+            if(T[t][i] != v) wmin = std::min(wmin, T[t][i]);
+          if(entries[e].w != wmin) continue;
+          ++link_f;
+          if(find(l) == l) ++roots;
+          for(int i = 0; i < 4; ++i) {
+            if(T[t][i] == v) continue;
+            const std::uint32_t o = nb[4 * t + i];
+            const bool shared = o != NONE && tmat[o / 4] == m;
+            link_e2 += shared ? 1 : 2;
+            if(!shared) link_boundary = true;
+          }
+        }
+        const std::int64_t chi = link_v - link_e2 / 2 + link_f;
+        if(roots != 1 || chi != (link_boundary ? 1 : 2)) {
+          vertex_bad = true;
+          {
+            std::ostringstream o;
+            o << "vertex " << v << " " << pt(v) << ": the " << link_f << " tets of material "
+              << lab(m < L ? labels[m] : 0) << " around it ";
+            if(roots != 1) o << "form " << roots << " face-connected fans";
+            else o << "have a link of Euler characteristic " << chi << " (" << (link_boundary ? "not a disk" : "not a sphere") << ")";
+            R.fail(Check_3::manifold_vertex, o.str());
+          }
+        }
+        // Edges v-w, w > v, of material m: their tets must be connected through faces containing v-w.
+        std::size_t g0 = e0;
+        while(g0 < e1) {
+          const std::uint32_t w = entries[g0].w;
+          std::size_t g1 = g0;
+          while(g1 < e1 && entries[g1].w == w) ++g1;
+          if(w > v) {
+            ++Em[m];
+            for(std::size_t g = g0; g < g1; ++g) parent[entries[g].local] = entries[g].local;
+            for(std::size_t g = g0; g < g1; ++g) {
+              const std::uint32_t l = entries[g].local, t = S[l];
+              for(int i = 0; i < 4; ++i) {
+                if(T[t][i] == v || T[t][i] == w) continue;
+                const std::uint32_t o = nb[4 * t + i];
+                if(o == NONE || tmat[o / 4] != m) continue;
+                const std::uint32_t a = find(l), b = find(local_of(o / 4));
+                if(a != b) parent[a] = b;
+              }
+            }
+            std::uint32_t edge_roots = 0;
+            for(std::size_t g = g0; g < g1; ++g)
+              if(find(entries[g].local) == entries[g].local) ++edge_roots;
+            if(edge_roots != 1) {
+              ++R.non_manifold_edges;
+              std::ostringstream o;
+              o << "edge " << v << "-" << w << " " << pt(v) << " " << pt(w) << ": the " << (g1 - g0)
+                << " tets of material " << lab(m < L ? labels[m] : 0) << " around it form " << edge_roots
+                << " face-connected groups";
+              R.fail(Check_3::manifold_edge, o.str());
+            }
+          }
+          g0 = g1;
+        }
+        e0 = e1;
+      }
+      if(vertex_bad) ++R.non_manifold_vertices;
+    }
+  }
+
+  // ---- 4. Components and Euler characteristic per material.
+  std::vector<std::int64_t> comps(L + 1, 0);
+  {
+    Union_find uf(NT);
+    for(std::size_t tf = 0; tf < 4 * NT; ++tf)
+      if(nb[tf] != NONE && tmat[tf / 4] == tmat[nb[tf] / 4]) uf.unite(std::uint32_t(tf / 4), nb[tf] / 4);
+    for(std::size_t t = 0; t < NT; ++t)
+      if(uf.is_root(std::uint32_t(t))) ++comps[tmat[t]];
+  }
+  const bool reference = (cell == 1);
+  internal::Reference_topology_3 ref;
+  if(reference) {
+    ref = internal::reference_topology_3(n, labels, dense);
+    R.reference_computed = true;
+  } else {
+    R.notes.push_back("cell_size " + std::to_string(cell) + " != 1: reference topology, lost grains and exact grid points not checked");
+  }
+
+  // ---- 5. Lost grains: 6-connected components of each meshed label must touch the mesh.
+  std::vector<std::size_t> grains(L, 0), lost(L, 0);
+  if(reference) {
+    Union_find gu(N);
+    const std::size_t st[3] = {1, n[0], n[0] * n[1]};
+    for(std::size_t k = 0, g = 0; k < n[2]; ++k)
+      for(std::size_t j = 0; j < n[1]; ++j)
+        for(std::size_t i = 0; i < n[0]; ++i, ++g) {
+          if(i + 1 < n[0] && dense[g] == dense[g + st[0]]) gu.unite(std::uint32_t(g), std::uint32_t(g + st[0]));
+          if(j + 1 < n[1] && dense[g] == dense[g + st[1]]) gu.unite(std::uint32_t(g), std::uint32_t(g + st[1]));
+          if(k + 1 < n[2] && dense[g] == dense[g + st[2]]) gu.unite(std::uint32_t(g), std::uint32_t(g + st[2]));
+        }
+    // Grid point of each mesh vertex, if it is exactly one.
+    std::vector<std::uint32_t> grid_of(P.size(), NONE);
+    for(std::size_t v = 0; v < P.size(); ++v) {
+      std::size_t idx[3];
+      bool exact = true;
+      for(int d = 0; d < 3 && exact; ++d) {
+        const double g = std::round((P[v][d] - org[d]) / sp[d]);
+        if(!(g >= 0 && g < double(n[d])) || org[d] + g * sp[d] != P[v][d]) exact = false;
+        else idx[d] = std::size_t(g);
+      }
+      if(exact) grid_of[v] = std::uint32_t(idx[0] + n[0] * (idx[1] + n[1] * idx[2]));
+    }
+    std::vector<char> present(N, 0);
+    for(std::size_t t = 0; t < NT; ++t)
+      for(int i = 0; i < 4; ++i) {
+        const std::uint32_t g = grid_of[T[t][i]];
+        if(g != NONE && dense[g] == tmat[t]) present[gu.find(g)] = 1;
+      }
+    for(std::size_t g = 0; g < N; ++g) {
+      if(!gu.is_root(std::uint32_t(g))) continue;
+      ++grains[dense[g]];
+      if(!meshed_label(labels[dense[g]]) || present[g]) continue;
+      ++lost[dense[g]];
+      ++R.lost_grains;
+      const std::size_t i = g % n[0], j = (g / n[0]) % n[1], k = g / (n[0] * n[1]);
+      std::ostringstream o;
+      o << std::setprecision(12) << "grain of label " << labels[dense[g]] << " containing grid point (" << i << "," << j
+        << "," << k << ") at (" << org[0] + double(i) * sp[0] << ", " << org[1] + double(j) * sp[1] << ", "
+        << org[2] + double(k) * sp[2] << ") has no tet of its material at any of its grid points";
+      R.fail(Check_3::lost_grain, o.str());
+    }
+  }
+
+  // Per material figures and the topology comparison.
+  for(std::size_t li = 0; li < L; ++li) {
+    if(!meshed_label(labels[li])) continue;
+    Material_report_3 m;
+    m.label = labels[li];
+    m.tetrahedra = std::size_t(Tm[li]);
+    m.components = comps[li];
+    m.euler = Vm[li] - Em[li] + Fm[li] - Tm[li];
+    m.grains = grains[li];
+    m.lost_grains = lost[li];
+    if(reference) {
+      m.has_reference = true;
+      m.reference_components = ref.components[li];
+      m.reference_euler = ref.euler(li);
+      if(m.components != m.reference_components || m.euler != m.reference_euler) {
+        std::ostringstream o;
+        o << "material " << m.label << ": mesh has " << m.components << " components and Euler characteristic "
+          << m.euler << ", the reference " << m.reference_components << " and " << m.reference_euler;
+        R.fail(Check_3::topology, o.str());
+      }
+    }
+    if(m.tetrahedra == 0) {
+      R.lost_labels.push_back(m.label);
+      if(!reference) R.fail(Check_3::lost_grain, "label " + std::to_string(m.label) + " has no tetrahedron");
+    }
+    R.materials.push_back(m);
+  }
+
+  // ---- 7. Locality of the tetrahedra.
+  if(reference)
+    for(std::size_t t = 0; t < NT; ++t)
+      if(tmat[t] < L && !near_label(T[t].data(), 4, tmat[t]))
+        R.fail(Check_3::locality, tet_str(t) + " is more than a cell away from every grid point of its material");
+
+  // ---- 6. Interface triangles: exactly the expected faces, right pair, right orientation.
+  {
+    struct Given { std::uint32_t v[3]; std::uint32_t id; };
+    std::vector<Given> given(F.size());
+    for(std::size_t f = 0; f < F.size(); ++f) {
+      given[f] = {{F[f][0], F[f][1], F[f][2]}, std::uint32_t(f)};
+      internal::sort3(given[f].v);
+    }
+    auto less3 = [](const std::uint32_t* a, const std::uint32_t* b) {
+      return a[0] != b[0] ? a[0] < b[0] : (a[1] != b[1] ? a[1] < b[1] : a[2] < b[2]);
+    };
+    std::sort(given.begin(), given.end(), [&](const Given& a, const Given& b) {
+      return less3(a.v, b.v) || (!less3(b.v, a.v) && a.id < b.id);
+    });
+    auto tri_str = [&](std::uint32_t f) {
+      std::ostringstream o;
+      o << "interface triangle " << f << " [" << F[f][0] << " " << F[f][1] << " " << F[f][2] << "] pair ("
+        << lab(FM[f][0]) << "," << lab(FM[f][1]) << ") at " << pt(F[f][0]) << " " << pt(F[f][1]) << " " << pt(F[f][2]);
+      return o.str();
+    };
+    std::size_t e = 0;
+    for(std::size_t g = 0; g < given.size(); ++g) {
+      const std::uint32_t f = given[g].id;
+      const std::uint32_t* v = given[g].v;
+      if(v[0] == v[1] || v[1] == v[2]) { R.fail(Check_3::interface, tri_str(f) + " is degenerate"); continue; }
+      if(g > 0 && !less3(given[g - 1].v, v)) { R.fail(Check_3::interface, tri_str(f) + " duplicates triangle " + std::to_string(given[g - 1].id)); continue; }
+      while(e < expected.size() && less3(faces[expected[e].first].v, v)) {
+        const Expected& x = expected[e];
+        R.fail(Check_3::interface, "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
+        ++e;
+      }
+      if(e < expected.size() && !less3(v, faces[expected[e].first].v)) {
+        const Expected& x = expected[e];
+        ++e;
+        if(FM[f][0] != x.a || FM[f][1] != x.b) {
+          R.fail(Check_3::interface, tri_str(f) + " should have the pair (" + lab(x.a) + "," + lab(x.b) + ")");
+          continue;
+        }
+        const std::uint32_t t = x.side_a / 4;
+        const std::uint32_t apex = T[t][x.side_a % 4];
+        if(CGAL::orientation(P[F[f][0]], P[F[f][1]], P[F[f][2]], P[apex]) != CGAL::NEGATIVE)
+          R.fail(Check_3::interface, tri_str(f) + " is oriented towards material " + lab(x.a) + " (its normal must point from the first material to the second)");
+        // Its sides are where they should be: near grid points of both labels, or on the box.
+        const std::size_t ib = x.b == outside_label ? L : index_of(x.b);
+        if(reference && x.b != outside_label && !near_label(F[f].data(), 3, ib))
+          R.fail(Check_3::locality, tri_str(f) + " is more than a cell away from every grid point of label " + lab(x.b));
+        continue;
+      }
+      // Not an expected face: say why.
+      auto it = std::lower_bound(faces.begin(), faces.end(), v, [&](const internal::Validator_face_3& a, const std::uint32_t* b) { return less3(a.v, b); });
+      if(it == faces.end() || less3(v, it->v))
+        R.fail(Check_3::interface, tri_str(f) + " is not a face of any tetrahedron");
+      else if(it + 1 == faces.end() || !(it + 1)->same(*it))
+        R.fail(Check_3::interface, tri_str(f) + " is on a hole (a face of one tet, off the box)");
+      else
+        R.fail(Check_3::interface, tri_str(f) + " lies inside material " + lab(TM[it->owner / 4]));
+    }
+    for(; e < expected.size(); ++e) {
+      const Expected& x = expected[e];
+      R.fail(Check_3::interface, "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
+    }
+
+    // Closure: around every edge, each side's interface triangles come in even number (the
+    // boundary of a union of tetrahedra is a cycle). Unmeshed sides (background, outside) are
+    // bounded by the box too, so on the box their count may be odd.
+    struct Edge_side { std::uint32_t a, b, side, tri; };
+    std::vector<Edge_side> es;
+    es.reserve(6 * F.size());
+    for(std::size_t f = 0; f < F.size(); ++f)
+      for(int i = 0; i < 3; ++i) {
+        std::uint32_t a = F[f][i], b = F[f][(i + 1) % 3];
+        if(a > b) std::swap(a, b);
+        if(a == b) continue;
+        es.push_back({a, b, FM[f][0], std::uint32_t(f)});
+        if(FM[f][1] != FM[f][0]) es.push_back({a, b, FM[f][1], std::uint32_t(f)});
+      }
+    std::sort(es.begin(), es.end(), [](const Edge_side& x, const Edge_side& y) {
+      return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : (x.side != y.side ? x.side < y.side : x.tri < y.tri));
+    });
+    for(std::size_t i = 0; i < es.size();) {
+      std::size_t j = i + 1;
+      while(j < es.size() && es[j].a == es[i].a && es[j].b == es[i].b && es[j].side == es[i].side) ++j;
+      if((j - i) % 2 == 1) {
+        const std::uint32_t ends[2] = {es[i].a, es[i].b};
+        if(meshed_label(es[i].side) || !on_box_plane(ends, 2)) {
+          std::ostringstream o;
+          o << "the interface of " << lab(es[i].side) << " is open at edge " << es[i].a << "-" << es[i].b << " "
+            << pt(es[i].a) << " " << pt(es[i].b) << " (" << (j - i) << " triangles, first " << es[i].tri << ")";
+          R.fail(Check_3::interface_closed, o.str());
+        }
+      }
+      i = j;
+    }
+  }
+  return R;
+}
+
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif

@@ -1,0 +1,206 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// ldcmesh mesh2d: triangle mesh of a 2D label image (hybrid quadtree dual contouring).
+#ifndef LDCMESH_CMD_MESH_2_H
+#define LDCMESH_CMD_MESH_2_H
+
+#include "cli_common.h"
+
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/IO/write_triangle_mesh_2.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_image_2.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_2.h>
+#include <CGAL/Labeled_dual_contouring/validate_triangle_mesh_2.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstdlib>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace ldcmesh {
+
+inline void mesh_2_usage(std::ostream& out)
+{
+  out << "usage: ldcmesh mesh2d IMAGE -o OUT.{mesh,vtu,svg} [-o more] [--cell-size N]\n"
+         "                      [--adaptive [--max-cell-size N]] [--mesh-background] [--no-qef]\n"
+         "                      [--validate] [--json]\n"
+         "Triangle mesh of a 2D label image (nz = 1): one region per label, conforming across\n"
+         "interfaces, filling the pixel rectangle. Label 0 is background and left out unless\n"
+         "--mesh-background.\n"
+         "options:\n"
+         "  -o OUT              output file, by extension: .mesh (medit, Dimension 2; triangle\n"
+         "                      reference = label, edge reference = id of the label pair), .vtu\n"
+         "                      (VTK, label as cell data 'material'), .svg (picture); repeatable\n"
+         "  --cell-size N       leaf cell edge in pixels (default 1: every pixel centre is a vertex)\n"
+         "  --adaptive          coarsen regions of one label in a 2:1 balanced quadtree\n"
+         "  --max-cell-size N   largest adaptive cell, in pixels (default 16 x cell size; rounded\n"
+         "                      down to cell size times a power of two)\n"
+         "  --mesh-background   mesh label 0 too\n"
+         "  --no-qef            minimizers at cell centres instead of the QEF\n"
+         "  --validate          check the mesh (orientation, conformity, interfaces, topology per\n"
+         "                      label against the image); exit 1 if it fails\n"
+         "  --json              print the statistics as one JSON object\n";
+}
+
+namespace mesh_2_internal {
+
+inline std::size_t parse_count(const std::string& option, const char* text)
+{
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text, &end, 10);
+  if(errno != 0 || end == text || *end != '\0' || v == 0 || text[0] == '-' || v > (1ull << 30))
+    throw Usage_error(option + " expects a positive integer, got '" + text + "'");
+  return std::size_t(v);
+}
+
+inline std::string num(double x)
+{
+  char buf[64];
+  std::snprintf(buf, sizeof(buf), "%.6g", x);
+  return buf;
+}
+
+inline std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for(unsigned char c : s) {
+    if(c == '"' || c == '\\') { out += '\\'; out += char(c); }
+    else if(c < 0x20) { char buf[8]; std::snprintf(buf, sizeof(buf), "\\u%04x", c); out += buf; }
+    else out += char(c);
+  }
+  return out + "\"";
+}
+
+} // namespace mesh_2_internal
+
+inline int cmd_mesh_2(int argc, char** argv)
+{
+  namespace LDC = CGAL::Labeled_dual_contouring;
+  namespace IO = CGAL::Labeled_dual_contouring::IO;
+  using namespace mesh_2_internal;
+  std::string image_path;
+  std::vector<std::string> outputs;
+  std::size_t cell_size = 1, max_cell_size = 0;
+  bool adaptive = false, background = false, json = false, qef = true, validate = false;
+  for(int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    auto value = [&]() -> const char* {
+      if(a + 1 >= argc) throw Usage_error(arg + " expects a value");
+      return argv[++a];
+    };
+    if(arg == "--help" || arg == "-h") { mesh_2_usage(std::cout); return 0; }
+    else if(arg == "-o" || arg == "--output") {
+      const std::string out = value();
+      if(!ends_with(out, ".mesh") && !ends_with(out, ".vtu") && !ends_with(out, ".svg"))
+        throw Usage_error("output '" + out + "' must end in .mesh, .vtu or .svg");
+      outputs.push_back(out);
+    }
+    else if(arg == "--cell-size") cell_size = parse_count(arg, value());
+    else if(arg == "--max-cell-size") max_cell_size = parse_count(arg, value());
+    else if(arg == "--adaptive") adaptive = true;
+    else if(arg == "--mesh-background") background = true;
+    else if(arg == "--no-qef") qef = false;
+    else if(arg == "--validate") validate = true;
+    else if(arg == "--json") json = true;
+    else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh mesh2d --help')");
+    else if(image_path.empty()) image_path = arg;
+    else throw Usage_error("more than one image given ('" + image_path + "' and '" + arg + "')");
+  }
+  if(image_path.empty()) throw Usage_error("no image given (try 'ldcmesh mesh2d --help')");
+  if(outputs.empty()) throw Usage_error("no output given (-o OUT.mesh, OUT.vtu or OUT.svg)");
+  if(max_cell_size != 0 && !adaptive) throw Usage_error("--max-cell-size needs --adaptive");
+  if(adaptive && max_cell_size == 0) max_cell_size = 16 * cell_size;
+  if(adaptive && max_cell_size < cell_size)
+    throw Usage_error("--max-cell-size " + std::to_string(max_cell_size) + " is below --cell-size " + std::to_string(cell_size));
+
+  const IO::Any_label_image_3 image = IO::read_label_image(image_path);
+  auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
+  if(adaptive) np.max_cell_size(max_cell_size);
+  LDC::Mesh_statistics_2 st;
+  np.statistics(&st);
+  LDC::Triangle_mesh_2 mesh;
+  LDC::Triangle_mesh_2_report report;
+  std::array<std::size_t, 2> dims{0, 0};
+  std::array<double, 2> spacing{1, 1};
+  std::visit([&](const auto& im) {
+    const auto& d = im.dimensions();
+    if(d[2] != 1)
+      throw std::runtime_error(image_path + ": a 3D image (" + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
+                               " x " + std::to_string(d[2]) + "); mesh2d needs nz = 1 (use 'ldcmesh mesh')");
+    typedef typename std::decay_t<decltype(im)>::Label Label;
+    LDC::Labeled_image_2<Label> img(d[0], d[1], {im.spacing()[0], im.spacing()[1]}, {im.origin()[0], im.origin()[1]});
+    img.data() = im.data();
+    dims = {d[0], d[1]};
+    spacing = img.spacing();
+    mesh = LDC::labeled_dual_contouring_2(img, np);
+    if(validate) report = LDC::validate_triangle_mesh_2(mesh, img, np);
+  }, image);
+  if(mesh.triangles.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
+
+  for(const std::string& out : outputs)
+    write_atomically(out, [&](std::ostream& s) {
+      if(ends_with(out, ".mesh")) IO::write_medit_2(s, mesh);
+      else if(ends_with(out, ".vtu")) IO::write_vtu_2(s, mesh);
+      else IO::write_svg_2(s, mesh);
+    });
+
+  static const char* const bins[] = {"0.0", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"};
+  std::ostringstream o;
+  if(json) {
+    o << "{\"file\": " << json_string(image_path) << ", \"dimensions\": [" << dims[0] << ", " << dims[1] << "]"
+      << ", \"cell_size\": " << cell_size << ", \"adaptive\": " << (adaptive ? "true" : "false")
+      << ", \"max_cell_size\": " << (adaptive ? max_cell_size : cell_size)
+      << ", \"mesh_background\": " << (background ? "true" : "false")
+      << ", \"vertices\": " << st.vertices << ", \"triangles\": " << st.triangles
+      << ", \"interface_segments\": " << st.interface_segments << ", \"materials\": " << st.materials
+      << ", \"leaf_quads\": " << st.leaf_quads << ", \"finest_leaf_quads\": " << st.finest_leaf_quads
+      << ", \"largest_leaf\": " << st.coarsest_leaf_size << ", \"pad_cells\": " << st.pad_cells
+      << ", \"split_quads\": " << st.split_quads << ", \"ambiguous_cells\": " << st.ambiguous_cells()
+      << ", \"cells_by_case\": {";
+    for(std::size_t c = 0; c < LDC::number_of_quad_cases_2; ++c)
+      o << (c ? ", " : "") << "\"" << LDC::quad_case_name(LDC::Quad_case_2(c)) << "\": " << st.cells_by_case[c];
+    o << "}, \"aspect_ratio\": {\"worst\": " << num(st.worst_aspect_ratio) << ", \"mean\": " << num(st.mean_aspect_ratio)
+      << ", \"best\": " << num(st.best_aspect_ratio) << ", \"histogram\": [";
+    for(std::size_t b = 0; b < 10; ++b) o << (b ? ", " : "") << st.aspect_histogram[b];
+    o << "]}, \"minimizers_reset\": " << st.minimizers_reset << ", \"seconds\": " << num(st.seconds);
+    if(validate) o << ", \"valid\": " << (report.valid() ? "true" : "false") << ", \"errors\": " << report.number_of_errors;
+    o << ", \"outputs\": [";
+    for(std::size_t k = 0; k < outputs.size(); ++k) o << (k ? ", " : "") << json_string(outputs[k]);
+    o << "]}\n";
+  } else {
+    o << "image:        " << image_path << " (" << dims[0] << " x " << dims[1] << " pixels, spacing "
+      << num(spacing[0]) << " " << num(spacing[1]) << ")\n"
+      << "quadtree:     " << st.leaf_quads << " leaves (" << st.finest_leaf_quads << " at cell size " << cell_size
+      << ", largest " << st.coarsest_leaf_size << " px), " << st.pad_cells << " pad cells\n"
+      << "cases:       ";
+    for(std::size_t c = 0; c < LDC::number_of_quad_cases_2; ++c)
+      o << " " << LDC::quad_case_name(LDC::Quad_case_2(c)) << ": " << st.cells_by_case[c];
+    o << "\nambiguous:    " << st.ambiguous_cells() << " cells, split into " << 2 * st.split_quads << " triangles\n"
+      << "mesh:         " << st.vertices << " vertices, " << st.triangles << " triangles, " << st.interface_segments
+      << " interface segments, " << st.materials << " materials\n"
+      << "aspect ratio: worst " << num(st.worst_aspect_ratio) << ", mean " << num(st.mean_aspect_ratio) << ", best "
+      << num(st.best_aspect_ratio) << " (2 r_in / r_out)\n"
+      << "histogram:   ";
+    for(std::size_t b = 0; b < 10; ++b) o << " [" << bins[b] << ",): " << st.aspect_histogram[b];
+    o << "\ntime:         " << num(st.seconds) << " s\n";
+    if(validate) o << "validation:   " << (report.valid() ? "ok" : report.summary()) << "\n";
+    for(const std::string& out : outputs) o << "wrote:        " << out << "\n";
+  }
+  std::cout << o.str() << std::flush;
+  if(validate && !report.valid()) {
+    std::cerr << "ldcmesh mesh2d: the mesh failed validation (" << report.number_of_errors << " errors)\n";
+    return 1;
+  }
+  return 0;
+}
+
+} // namespace ldcmesh
+
+#endif

@@ -1,0 +1,254 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The large 3D sweeps (CTest label "slow"): 100,000 random 2x2x2 labelings with 3 to 8 materials,
+// thousands of random 4^3 / 6^3 / 8^3 grids, one-voxel-thick images, Voronoi polycrystals of 20
+// to 300 grains, and the real label volumes of shared/data, each with the background meshed and
+// not. A failure prints the seed, the labeling, and a shrunk labeling failing the same checks.
+
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/validate_sweep_3.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdint>
+#include <cstdio>
+#include <random>
+#include <string>
+#include <vector>
+#include <variant>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+typedef LDC::Labeled_image_3<std::uint16_t> Image;
+
+namespace {
+
+LDC::parameters::Named_parameters params(bool bg, bool parallel = false)
+{
+  return LDC::parameters::mesh_background(bg).parallel(parallel);
+}
+
+template <class Oracle>
+bool run_case(const Oracle& oracle, bool bg, std::string* what, LDC::Validation_report_3* out = nullptr,
+              bool parallel = false)
+{
+  try {
+    const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(oracle, params(bg, parallel));
+    LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, oracle, params(bg));
+    if(what) *what = r.text();
+    const bool ok = r.ok();
+    if(out) *out = std::move(r);
+    return ok;
+  } catch(const std::exception& e) {
+    if(what) *what = std::string("mesher threw: ") + e.what();
+    return false;
+  }
+}
+
+template <class Oracle>
+unsigned failure_signature(const Oracle& oracle, bool bg)
+{
+  LDC::Validation_report_3 r;
+  std::string what;
+  if(run_case(oracle, bg, &what, &r)) return 0;
+  if(what.compare(0, 12, "mesher threw") == 0) return 1u << 31;
+  unsigned s = 0;
+  for(int c = 0; c < int(LDC::Check_3::number_of_checks); ++c)
+    if(r.count(LDC::Check_3(c))) s |= 1u << c;
+  return s;
+}
+
+void report_failure(const Image& img, bool bg, const std::string& context, const std::string& what,
+                    std::size_t min_dim = 2)
+{
+  const unsigned sig = failure_signature(img, bg);
+  auto fails = [bg, sig](const Image& c) { return failure_signature(c, bg) == sig; };
+  const Image small = LDC::internal::minimize_failing_labeling_3(img, fails, 1500, min_dim);
+  std::string small_what;
+  run_case(small, bg, &small_what);
+  ADD_FAILURE() << context << ", mesh_background " << bg << "\n  labeling: " << LDC::internal::describe_labeling_3(img)
+                << "\n  report: " << what.substr(0, 3000) << "\n  shrunk: " << LDC::internal::describe_labeling_3(small)
+                << "\n  shrunk report: " << small_what.substr(0, 3000);
+}
+
+bool sweep_case(const Image& img, bool bg, const std::string& context, int& reported, int max_reports = 5,
+                std::size_t min_dim = 2)
+{
+  std::string what;
+  if(run_case(img, bg, &what)) return true;
+  if(reported++ < max_reports) report_failure(img, bg, context, what, min_dim);
+  return false;
+}
+
+Image random_image(std::size_t nx, std::size_t ny, std::size_t nz, int materials, std::mt19937_64& rng)
+{
+  Image img(nx, ny, nz);
+  for(auto& x : img.data()) x = std::uint16_t(rng() % std::uint64_t(materials));
+  return img;
+}
+
+} // namespace
+
+TEST(Slow_topology_3, HundredThousandRandomCells)
+{
+  std::mt19937_64 rng(777);
+  int reported = 0, failures = 0;
+  for(int it = 0; it < 100000; ++it) {
+    const int materials = 3 + int(rng() % 6);
+    const Image img = random_image(2, 2, 2, materials, rng);
+    failures += !sweep_case(img, it % 2 == 1, "random 2x2x2 case " + std::to_string(it) + " (seed 777)", reported);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Slow_topology_3, RandomGrids)
+{
+  std::mt19937_64 rng(99);
+  int reported = 0, failures = 0;
+  for(int it = 0; it < 3000; ++it) {
+    const std::size_t n = it < 2000 ? 4 : (it < 2800 ? 6 : 8);
+    const int materials = 2 + int(rng() % 4);
+    const Image img = random_image(n, n, n, materials, rng);
+    failures += !sweep_case(img, it % 2 == 1, "random " + std::to_string(n) + "^3 case " + std::to_string(it) + " (seed 99)", reported);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Slow_topology_3, RandomGridsWithFewMaterialsAndBlobs)
+{
+  // Smoother labelings than iid noise: each voxel copies a random earlier neighbour half the time.
+  std::mt19937_64 rng(31337);
+  int reported = 0, failures = 0;
+  for(int it = 0; it < 600; ++it) {
+    const std::size_t n = 5 + std::size_t(rng() % 4);
+    const int materials = 2 + int(rng() % 5);
+    Image img(n, n, n);
+    for(std::size_t k = 0; k < n; ++k)
+      for(std::size_t j = 0; j < n; ++j)
+        for(std::size_t i = 0; i < n; ++i) {
+          std::uint16_t l = std::uint16_t(rng() % std::uint64_t(materials));
+          const int pick = int(rng() % 6);
+          if(pick == 0 && i > 0) l = img.label(i - 1, j, k);
+          if(pick == 1 && j > 0) l = img.label(i, j - 1, k);
+          if(pick == 2 && k > 0) l = img.label(i, j, k - 1);
+          img.set_label(i, j, k, l);
+        }
+    failures += !sweep_case(img, it % 2 == 1, "blobby " + std::to_string(n) + "^3 case " + std::to_string(it) + " (seed 31337)", reported);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Slow_topology_3, OneVoxelThickImages)
+{
+  // Images with a dimension of 1 have no image cell: every cell is a pad cell.
+  std::mt19937_64 rng(5);
+  int reported = 0, failures = 0;
+  for(int it = 0; it < 600; ++it) {
+    const int flat = it % 3;
+    std::size_t d[3] = {2 + std::size_t(rng() % 4), 2 + std::size_t(rng() % 4), 2 + std::size_t(rng() % 4)};
+    d[flat] = 1;
+    const Image img = random_image(d[0], d[1], d[2], 2 + int(rng() % 3), rng);
+    failures += !sweep_case(img, it % 2 == 1, "thin case " + std::to_string(it) + " (seed 5)", reported, 5, 1);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Slow_topology_3, VoronoiPolycrystals)
+{
+  struct Case { std::size_t n; std::size_t grains; std::uint64_t seed; };
+  for(const Case c : {Case{24, 20, 1}, Case{32, 50, 2}, Case{40, 100, 3}, Case{48, 200, 4}, Case{56, 300, 5}}) {
+    Image img = LDC::voronoi_polycrystal_3({c.n, c.n, c.n}, c.grains, c.seed);
+    for(bool bg : {false, true}) {
+      if(bg) // grain 1 becomes the background
+        for(auto& x : img.data()) x = x == 1 ? 0 : x;
+      const auto t0 = std::chrono::steady_clock::now();
+      std::string what;
+      EXPECT_TRUE(run_case(img, bg, &what, nullptr, true))
+          << "voronoi " << c.n << "^3, " << c.grains << " grains, seed " << c.seed << ", background " << bg << "\n" << what;
+      std::printf("voronoi %zu^3 %zu grains bg %d: %.2f s\n", c.n, c.grains, int(bg),
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }
+}
+
+namespace {
+void real_volume(const std::string& rel)
+{
+  const std::string path = std::string(LDC_SHARED_DATA_DIR) + "/" + rel;
+  auto any = LDC::IO::read_label_image(path);
+  std::visit([&](const auto& img) {
+    for(bool bg : {false, true}) {
+      const auto t0 = std::chrono::steady_clock::now();
+      LDC::Validation_report_3 r;
+      std::string what;
+      EXPECT_TRUE(run_case(img, bg, &what, &r, true)) << rel << " background " << bg << "\n" << what;
+      std::printf("%s bg %d: %zu tets, %zu materials, %.2f s\n", rel.c_str(), int(bg), r.number_of_tetrahedra,
+                  r.materials.size(), std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+    }
+  }, any);
+}
+} // namespace
+
+TEST(Slow_topology_3, LabDctAl1050) { real_volume("labdct_al1050/al1050_grainid.nrrd"); }
+TEST(Slow_topology_3, In100CropOriginalIds) { real_volume("in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd"); }
+TEST(Slow_topology_3, In100CropConnected) { real_volume("in100_ebsd_crop/smallin100_crop60x80x100_connected406.nrrd"); }
+TEST(Slow_topology_3, NeperN100) { real_volume("neper_polycrystals/n100_grains.nrrd"); }
+TEST(Slow_topology_3, CleaverMickey) { real_volume("cleaver_mickey/mickey.nrrd"); }
+TEST(Slow_topology_3, CgalQuadDomainCube) { real_volume("cgal_quad_domain_cube/quadDomainCube.inr"); }
+
+TEST(Slow_topology_3, AnisotropicSpacingAndOddOrigins)
+{
+  // Spacings and origins that are not binary fractions: grid points must still be exact and the
+  // box planes planar; orientation under stretched cells.
+  std::mt19937_64 rng(123);
+  int reported = 0, failures = 0;
+  const double spacings[] = {0.1, 0.3, 2.5, 0.007, 1.0 / 3.0};
+  for(int it = 0; it < 1000; ++it) {
+    const std::size_t n = 3 + std::size_t(rng() % 3);
+    Image img(n, n + 1, n, {spacings[rng() % 5], spacings[rng() % 5], spacings[rng() % 5]},
+              {0.1 * double(rng() % 100) - 5, 0.37 * double(rng() % 10), -1.3});
+    const int materials = 2 + int(rng() % 4);
+    for(auto& x : img.data()) x = std::uint16_t(rng() % std::uint64_t(materials));
+    failures += !sweep_case(img, it % 2 == 1, "anisotropic case " + std::to_string(it) + " (seed 123)", reported);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Slow_topology_3, RandomOverlappingBalls)
+{
+  // Smooth interfaces with real Hermite data (bisection crossings, estimated normals): the QEF
+  // minimizers move off the safe positions, which is where inverted tets would come from.
+  std::mt19937_64 rng(8080);
+  int failures = 0;
+  for(int it = 0; it < 200; ++it) {
+    struct Ball { double x, y, z, r; };
+    std::vector<Ball> balls(2 + rng() % 5);
+    for(auto& b : balls) {
+      b.x = double(rng() % 1000) / 100.0;
+      b.y = double(rng() % 1000) / 100.0;
+      b.z = double(rng() % 1000) / 100.0;
+      b.r = 1.0 + double(rng() % 400) / 100.0;
+    }
+    auto f = [balls](const CGAL::Epick::Point_3& p) -> std::uint32_t {
+      for(std::size_t i = 0; i < balls.size(); ++i) {
+        const double dx = p.x() - balls[i].x, dy = p.y() - balls[i].y, dz = p.z() - balls[i].z;
+        if(dx * dx + dy * dy + dz * dz < balls[i].r * balls[i].r) return std::uint32_t(i + 1);
+      }
+      return 0;
+    };
+    auto oracle = LDC::make_implicit_labeling_oracle_3(f, {11, 11, 11}, {1, 1, 1}, {0, 0, 0});
+    for(bool bg : {false, true}) {
+      std::string what;
+      if(!run_case(oracle, bg, &what)) {
+        if(++failures <= 3) ADD_FAILURE() << "balls case " << it << " (seed 8080), background " << bg << "\n" << what.substr(0, 3000);
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}

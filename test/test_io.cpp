@@ -1,0 +1,1051 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Image readers and writers, label statistics and `ldcmesh info`: round trips per format and label
+// width (files of other formats are produced here with their own library or byte by byte), real
+// files written by others, and a corpus of malformed files that must be refused cleanly, in one
+// line, with a non-zero exit and without allocating more than 64 MB.
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/IO/write_label_image.h>
+#include <CGAL/Labeled_dual_contouring/label_image_statistics.h>
+
+#ifdef LDC_HAS_NIFTI
+#include <nifti2_io.h>
+#endif
+#ifdef LDC_HAS_TIFF
+#include <tiffio.h>
+#endif
+
+#include <gtest/gtest.h>
+#include <zlib.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+#include <vector>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+namespace IO = LDC::IO;
+
+namespace {
+
+// ------------------------------------------------------------------------------------------------
+// Files and bytes.
+
+// One directory per process, since CTest may run the tests of this file in parallel processes;
+// removed when every test passed, kept for inspection otherwise.
+const std::string& tmp_dir()
+{
+  static const std::string dir = [] {
+    const std::string top = std::string(LDC_BINARY_DIR) + "/test_io_files";
+    ::mkdir(top.c_str(), 0755);
+    const std::string d = top + "/p" + std::to_string(::getpid());
+    ::mkdir(d.c_str(), 0755);
+    return d;
+  }();
+  return dir;
+}
+
+std::string tmp(const std::string& name) { return tmp_dir() + "/" + name; }
+
+struct Remove_files_if_passed : ::testing::Environment
+{
+  void TearDown() override
+  {
+    if(::testing::UnitTest::GetInstance()->Passed()) std::filesystem::remove_all(tmp_dir());
+  }
+};
+const auto* const remove_files_if_passed = ::testing::AddGlobalTestEnvironment(new Remove_files_if_passed);
+
+void write_bytes(const std::string& path, const std::string& bytes)
+{
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), std::streamsize(bytes.size()));
+  ASSERT_TRUE(bool(out)) << path;
+}
+
+std::string read_bytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string deflate_bytes(const std::string& in, bool gzip_wrapper)
+{
+  z_stream z;
+  std::memset(&z, 0, sizeof(z));
+  deflateInit2(&z, 9, Z_DEFLATED, gzip_wrapper ? 31 : 15, 8, Z_DEFAULT_STRATEGY);
+  std::string out(deflateBound(&z, uLong(in.size())) + 64, '\0');
+  z.next_in = reinterpret_cast<Bytef*>(const_cast<char*>(in.data()));
+  z.avail_in = uInt(in.size());
+  z.next_out = reinterpret_cast<Bytef*>(&out[0]);
+  z.avail_out = uInt(out.size());
+  EXPECT_EQ(deflate(&z, Z_FINISH), Z_STREAM_END);
+  out.resize(z.total_out);
+  deflateEnd(&z);
+  return out;
+}
+std::string gzip_bytes(const std::string& in) { return deflate_bytes(in, true); }
+
+template <class T>
+std::string bytes_of(const std::vector<T>& v, bool big_endian = false)
+{
+  std::string s(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  if(big_endian)
+    for(std::size_t i = 0; i < v.size(); ++i) std::reverse(&s[i * sizeof(T)], &s[i * sizeof(T)] + sizeof(T));
+  return s;
+}
+
+template <class T>
+std::string pod(const T& x) { return std::string(reinterpret_cast<const char*>(&x), sizeof(T)); }
+
+// ------------------------------------------------------------------------------------------------
+// Test images.
+
+/// Labels that use the whole width: 0, 1, 2, top/2, top-1, top, in a pattern without symmetry.
+template <class L>
+LDC::Labeled_image_3<L> pattern_image(std::size_t nx, std::size_t ny, std::size_t nz, std::uint64_t top,
+                                      std::array<double, 3> spacing = {0.5, 1.25, 2},
+                                      std::array<double, 3> origin = {-3, 4.5, 10.25})
+{
+  const std::uint64_t table[6] = {0, 1, 2, top / 2, top - 1, top};
+  LDC::Labeled_image_3<L> im(nx, ny, nz, spacing, origin);
+  for(std::size_t k = 0; k < nz; ++k)
+    for(std::size_t j = 0; j < ny; ++j)
+      for(std::size_t i = 0; i < nx; ++i) im.set_label(i, j, k, L(table[(i + 2 * j + 3 * k + (i * j * k) % 3) % 6]));
+  return im;
+}
+
+template <class L>
+std::uint64_t top_label() { return sizeof(L) == 4 ? 0xFFFFFFFEull : std::uint64_t(std::numeric_limits<L>::max()); }
+
+template <class L>
+void expect_image(const IO::Any_label_image_3& got, const LDC::Labeled_image_3<L>& want, bool geometry = true)
+{
+  ASSERT_TRUE(std::holds_alternative<LDC::Labeled_image_3<L>>(got))
+    << "read as " << IO::voxel_type_name(got) << ", expected " << 8 * sizeof(L) << " bits";
+  const auto& im = std::get<LDC::Labeled_image_3<L>>(got);
+  ASSERT_EQ(im.dimensions(), want.dimensions());
+  if(geometry)
+    for(int d = 0; d < 3; ++d) {
+      EXPECT_DOUBLE_EQ(im.spacing()[d], want.spacing()[d]) << "axis " << d;
+      EXPECT_DOUBLE_EQ(im.origin()[d], want.origin()[d]) << "axis " << d;
+    }
+  std::size_t first_diff = im.data().size();
+  for(std::size_t v = 0; v < im.data().size() && first_diff == im.data().size(); ++v)
+    if(im.data()[v] != want.data()[v]) first_diff = v;
+  EXPECT_EQ(first_diff, im.data().size()) << "first differing voxel " << first_diff;
+}
+
+/// Label histogram and 6-connected components by breadth-first search: the plain algorithm the
+/// run-based union-find of label_image_statistics() is checked against.
+template <class L>
+std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>> reference_statistics(const LDC::Labeled_image_3<L>& im)
+{
+  std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>> result;
+  const auto d = im.dimensions();
+  const std::size_t n = im.number_of_voxels();
+  std::vector<char> seen(n, 0);
+  std::vector<std::size_t> stack;
+  for(std::size_t v = 0; v < n; ++v) {
+    const L l = im.data()[v];
+    ++result[l].first;
+    if(seen[v]) continue;
+    ++result[l].second;
+    seen[v] = 1;
+    stack.assign(1, v);
+    while(!stack.empty()) {
+      const std::size_t w = stack.back();
+      stack.pop_back();
+      const std::size_t i = w % d[0], j = (w / d[0]) % d[1], k = w / (d[0] * d[1]);
+      const std::size_t nb[6] = {i > 0 ? w - 1 : n, i + 1 < d[0] ? w + 1 : n,
+                                 j > 0 ? w - d[0] : n, j + 1 < d[1] ? w + d[0] : n,
+                                 k > 0 ? w - d[0] * d[1] : n, k + 1 < d[2] ? w + d[0] * d[1] : n};
+      for(std::size_t u : nb)
+        if(u < n && !seen[u] && im.data()[u] == l) {
+          seen[u] = 1;
+          stack.push_back(u);
+        }
+    }
+  }
+  return result;
+}
+
+template <class L>
+void expect_statistics_match_reference(const LDC::Labeled_image_3<L>& im)
+{
+  const auto ref = reference_statistics(im);
+  const auto st = LDC::label_image_statistics(im);
+  EXPECT_EQ(st.number_of_voxels, im.number_of_voxels());
+  ASSERT_EQ(st.labels.size(), ref.size());
+  auto it = ref.begin();
+  for(const auto& l : st.labels) {
+    EXPECT_EQ(l.label, it->first);
+    EXPECT_EQ(l.voxels, it->second.first) << "label " << l.label;
+    EXPECT_EQ(l.components, it->second.second) << "label " << l.label;
+    ++it;
+  }
+}
+
+std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>> as_map(const LDC::Label_image_statistics& st)
+{
+  std::map<std::uint32_t, std::pair<std::uint64_t, std::uint64_t>> m;
+  for(const auto& l : st.labels) m[l.label] = {l.voxels, l.components};
+  return m;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Running ldcmesh in a child whose address space is limited (setrlimit(RLIMIT_AS) after fork):
+// any allocation beyond the limit fails, so an expected error message proves none was needed.
+
+struct Child_run
+{
+  int exit_code = -1;  // -1 when killed by a signal
+  std::string out, err;
+};
+
+const rlim_t limit_64mb = rlim_t(64) << 20;
+
+Child_run run_ldcmesh(const std::vector<std::string>& args, rlim_t address_space = limit_64mb)
+{
+  const std::string out_path = tmp("ldcmesh.stdout"), err_path = tmp("ldcmesh.stderr");
+  std::vector<std::string> full{LDC_LDCMESH};
+  full.insert(full.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for(auto& a : full) argv.push_back(&a[0]);
+  argv.push_back(nullptr);
+  const pid_t pid = ::fork();
+  if(pid == 0) {
+    const int o = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int e = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    ::dup2(o, 1);
+    ::dup2(e, 2);
+    struct rlimit rl = {address_space, address_space};
+    ::setrlimit(RLIMIT_AS, &rl);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  Child_run r;
+  int status = 0;
+  ::waitpid(pid, &status, 0);
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  r.out = read_bytes(out_path);
+  r.err = read_bytes(err_path);
+  return r;
+}
+
+// ------------------------------------------------------------------------------------------------
+// Headers of the formats written here byte by byte.
+
+std::string inr_header(const std::string& fields)
+{
+  std::string h = "#INRIMAGE-4#{\n" + fields;
+  const std::size_t total = (h.size() + 4 + 255) / 256 * 256;
+  return h + std::string(total - h.size() - 4, '\n') + "##}\n";
+}
+
+std::string nrrd_header(const std::string& fields) { return "NRRD0004\n" + fields + "\n"; }
+
+/// A 348-byte Analyze 7.5 header.
+std::string analyze_header(std::array<std::int16_t, 3> dims, std::int16_t datatype, std::int16_t bitpix,
+                           std::array<float, 3> spacing)
+{
+  std::string h(348, '\0');
+  const std::int32_t size = 348;
+  std::memcpy(&h[0], &size, 4);
+  h[38] = 'r';
+  const std::int16_t dim[8] = {4, dims[0], dims[1], dims[2], 1, 0, 0, 0};
+  std::memcpy(&h[40], dim, sizeof(dim));
+  std::memcpy(&h[70], &datatype, 2);
+  std::memcpy(&h[72], &bitpix, 2);
+  const float pixdim[8] = {0, spacing[0], spacing[1], spacing[2], 0, 0, 0, 0};
+  std::memcpy(&h[76], pixdim, sizeof(pixdim));
+  return h;
+}
+
+#ifdef LDC_HAS_NIFTI
+/// A NIfTI-1 single-file header followed by the 4-byte extension flag.
+std::string nifti1_header(std::array<std::int16_t, 4> dim, std::int16_t datatype, std::int16_t bitpix)
+{
+  nifti_1_header h;
+  std::memset(&h, 0, sizeof(h));
+  h.sizeof_hdr = 348;
+  h.dim[0] = dim[0];
+  for(int i = 1; i <= 3; ++i) h.dim[i] = dim[i];
+  for(int i = 4; i < 8; ++i) h.dim[i] = 1;
+  h.datatype = datatype;
+  h.bitpix = bitpix;
+  for(int i = 0; i < 8; ++i) h.pixdim[i] = 1;
+  h.vox_offset = 352;
+  std::memcpy(h.magic, "n+1", 4);
+  return pod(h) + std::string(4, '\0');
+}
+#endif
+
+std::string mha_header(const std::string& fields, const std::string& data_file = "LOCAL")
+{
+  return "ObjectType = Image\n" + fields + "ElementDataFile = " + data_file + "\n";
+}
+
+} // namespace
+
+// ================================================================================================
+// Statistics.
+
+TEST(Label_image_statistics, HandmadeComponents)
+{
+  // Label 1: a U whose two arms (x = 0 and x = 4, slices z = 0, 1) meet only through a row of the
+  // top slice, so that union-find merges them late; plus voxel (1,2,2), which touches an arm only
+  // along an edge and so is a second component. Label 7: two voxels touching along an edge.
+  LDC::Labeled_image_3<std::uint8_t> im(5, 4, 3);
+  for(std::size_t k = 0; k < 2; ++k)
+    for(std::size_t j = 0; j < 4; ++j) {
+      im.set_label(0, j, k, 1);
+      im.set_label(4, j, k, 1);
+    }
+  for(std::size_t i = 0; i < 5; ++i) im.set_label(i, 0, 2, 1);
+  im.set_label(1, 2, 2, 1);
+  im.set_label(2, 3, 2, 7);
+  im.set_label(3, 2, 2, 7);
+  const auto st = as_map(LDC::label_image_statistics(im));
+  ASSERT_EQ(st.size(), 3u);
+  EXPECT_EQ(st.at(1), std::make_pair(std::uint64_t(22), std::uint64_t(2)));
+  EXPECT_EQ(st.at(7), std::make_pair(std::uint64_t(2), std::uint64_t(2)));
+  // Label 0: the inside of the U (x = 1..3, slices 0-1) joins the top slice around the row, one piece.
+  EXPECT_EQ(st.at(0), std::make_pair(std::uint64_t(60 - 22 - 2), std::uint64_t(1)));
+  expect_statistics_match_reference(im);
+}
+
+TEST(Label_image_statistics, RandomImagesMatchBreadthFirstSearch)
+{
+  std::mt19937 rng(12345);
+  for(int trial = 0; trial < 6; ++trial) {
+    const std::size_t nx = 3 + rng() % 20, ny = 1 + rng() % 15, nz = 1 + rng() % 12;
+    const unsigned labels = 2 + rng() % 4;
+    LDC::Labeled_image_3<std::uint32_t> im32(nx, ny, nz);
+    for(auto& v : im32.data()) v = (rng() % labels) * 1000003u;  // sparse 32-bit labels: the hash path
+    expect_statistics_match_reference(im32);
+    LDC::Labeled_image_3<std::uint16_t> im16(nx, ny, nz);
+    for(auto& v : im16.data()) v = std::uint16_t(rng() % labels + 60000);
+    expect_statistics_match_reference(im16);
+    LDC::Labeled_image_3<std::uint8_t> im8(nx, ny, nz);
+    // Mostly one label with holes: long runs and many merges.
+    for(auto& v : im8.data()) v = rng() % 10 == 0 ? 2 : 9;
+    expect_statistics_match_reference(im8);
+  }
+}
+
+TEST(Label_image_statistics, TwoDimensionalImageIsFourConnected)
+{
+  LDC::Labeled_image_2<std::uint8_t> im(4, 4);
+  im.set_label(0, 0, 1);
+  im.set_label(1, 1, 1);  // diagonal: separate
+  im.set_label(2, 1, 1);  // joins (1,1)
+  const auto st = as_map(LDC::label_image_statistics(im));
+  EXPECT_EQ(st.at(1), std::make_pair(std::uint64_t(3), std::uint64_t(2)));
+  EXPECT_EQ(st.at(0), std::make_pair(std::uint64_t(13), std::uint64_t(1)));
+}
+
+TEST(Label_image_statistics, TwentyFiveMillionVoxelsInSeconds)
+{
+  // 300 x 300 x 280 voxels in 10^3 blocks; face-adjacent blocks always differ in label
+  // ((bx + 2 by + 4 bz) mod 8 changes by 1, 2 or 4), so every block is one component.
+  const std::size_t b = 10, nbx = 30, nby = 30, nbz = 28;
+  LDC::Labeled_image_3<std::uint8_t> im(b * nbx, b * nby, b * nbz);
+  auto& data = im.data();
+  std::size_t v = 0;
+  for(std::size_t k = 0; k < b * nbz; ++k)
+    for(std::size_t j = 0; j < b * nby; ++j)
+      for(std::size_t i = 0; i < b * nbx; ++i) data[v++] = std::uint8_t((i / b + 2 * (j / b) + 4 * (k / b)) % 8 + 1);
+  std::map<std::uint32_t, std::uint64_t> blocks;
+  for(std::size_t bz = 0; bz < nbz; ++bz)
+    for(std::size_t by = 0; by < nby; ++by)
+      for(std::size_t bx = 0; bx < nbx; ++bx) ++blocks[(bx + 2 * by + 4 * bz) % 8 + 1];
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto st = LDC::label_image_statistics(im);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_LT(seconds, 10.0);
+  ASSERT_EQ(st.labels.size(), 8u);
+  for(const auto& l : st.labels) {
+    EXPECT_EQ(l.components, blocks.at(l.label)) << "label " << l.label;
+    EXPECT_EQ(l.voxels, blocks.at(l.label) * b * b * b) << "label " << l.label;
+  }
+}
+
+// ================================================================================================
+// Round trips, per format and label width.
+
+template <class L>
+void inr_round_trip(const std::string& name)
+{
+  const auto im = pattern_image<L>(7, 5, 4, top_label<L>());
+  IO::write_inr(tmp(name), im);
+  IO::Image_file_info info;
+  expect_image(IO::read_label_image(tmp(name), {}, info), im);
+  EXPECT_EQ(info.file_voxel_type, "uint" + std::to_string(8 * sizeof(L)));
+}
+
+TEST(Round_trip, InrEveryWidthThroughImageIO)
+{
+  inr_round_trip<std::uint8_t>("rt8.inr");
+  inr_round_trip<std::uint16_t>("rt16.inr");
+  inr_round_trip<std::uint32_t>("rt32.inr");
+  inr_round_trip<std::uint16_t>("rt16.inr.gz");
+  EXPECT_EQ(read_bytes(tmp("rt16.inr.gz")).substr(0, 2), "\x1f\x8b");
+  EXPECT_EQ(read_bytes(tmp("rt8.inr")).size(), 256u + 7 * 5 * 4);
+}
+
+TEST(Round_trip, InrSignedAndBigEndianHeaders)
+{
+  // Big-endian signed 16-bit with non-negative labels: read into the smallest type (uint16 here).
+  std::vector<std::int16_t> v(3 * 2 * 2);
+  for(std::size_t i = 0; i < v.size(); ++i) v[i] = std::int16_t(i * 1000);
+  write_bytes(tmp("be16.inr"), inr_header("XDIM=3\nYDIM=2\nZDIM=2\nVDIM=1\nTYPE=signed fixed\nPIXSIZE=16 bits\n"
+                                          "CPU=sun\nVX=1\nVY=1\nVZ=1\n") + bytes_of(v, true));
+  LDC::Labeled_image_3<std::uint16_t> want(3, 2, 2);
+  for(std::size_t i = 0; i < v.size(); ++i) want.data()[i] = std::uint16_t(v[i]);
+  expect_image(IO::read_label_image(tmp("be16.inr")), want);
+  // int32 labels below 256 come back as uint8.
+  std::vector<std::int32_t> w(8, 200);
+  write_bytes(tmp("i32small.inr"), inr_header("XDIM=2\nYDIM=2\nZDIM=2\nTYPE=signed fixed\nPIXSIZE=32 bits\nCPU=decm\n")
+                                     + bytes_of(w));
+  EXPECT_EQ(IO::voxel_type_name(IO::read_label_image(tmp("i32small.inr"))), "uint8");
+}
+
+template <class L>
+void nrrd_round_trip(const std::string& name, bool gzip, std::size_t nz)
+{
+  const auto im = pattern_image<L>(9, 6, nz, top_label<L>());
+  IO::write_nrrd(tmp(name), im, gzip);
+  const auto got = IO::read_label_image(tmp(name));
+  if(nz > 1) {
+    expect_image(got, im);
+  } else {
+    // A single slice is written as a 2D NRRD: x and y geometry kept, z reset.
+    LDC::Labeled_image_3<L> want = im;
+    want.set_spacing({im.spacing()[0], im.spacing()[1], 1});
+    want.set_origin({im.origin()[0], im.origin()[1], 0});
+    expect_image(got, want);
+    EXPECT_NE(read_bytes(tmp(name)).find("dimension: 2\n"), std::string::npos);
+  }
+}
+
+TEST(Round_trip, NrrdEveryWidthThroughTeem)
+{
+  nrrd_round_trip<std::uint8_t>("rt8.nrrd", true, 5);
+  nrrd_round_trip<std::uint16_t>("rt16.nrrd", true, 5);
+  nrrd_round_trip<std::uint32_t>("rt32.nrrd", true, 5);
+  nrrd_round_trip<std::uint32_t>("rt32raw.nrrd", false, 5);
+  nrrd_round_trip<std::uint16_t>("rt16_2d.nrrd", true, 1);
+}
+
+TEST(Round_trip, NrrdWrittenByHand)
+{
+  // Big-endian int16, raw, spacings; a detached header with a relative data file and a line skip;
+  // ascii encoding.
+  std::vector<std::int16_t> v(4 * 3 * 2);
+  for(std::size_t i = 0; i < v.size(); ++i) v[i] = std::int16_t(300 + 7 * i);
+  LDC::Labeled_image_3<std::uint16_t> want(4, 3, 2, {0.5, 0.25, 3}, {0, 0, 0});
+  for(std::size_t i = 0; i < v.size(); ++i) want.data()[i] = std::uint16_t(v[i]);
+  write_bytes(tmp("be16.nrrd"), nrrd_header("type: short\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
+                                            "endian: big\nencoding: raw\n") + bytes_of(v, true));
+  expect_image(IO::read_label_image(tmp("be16.nrrd")), want);
+
+  write_bytes(tmp("detached_data.bin"), "first line to skip\n" + bytes_of(v));
+  write_bytes(tmp("detached.nhdr"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
+                                    "endian: little\nencoding: raw\nline skip: 1\ndata file: detached_data.bin\n");
+  expect_image(IO::read_label_image(tmp("detached.nhdr")), want);
+
+  // gzip data with a byte skip, which applies to the decompressed bytes.
+  write_bytes(tmp("skip_gzip.nrrd"), nrrd_header("type: int16\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
+                                                 "endian: little\nencoding: gzip\nbyte skip: 6\n")
+                                       + gzip_bytes("skipme" + bytes_of(v)));
+  expect_image(IO::read_label_image(tmp("skip_gzip.nrrd")), want);
+
+  std::string text;
+  for(auto x : v) text += std::to_string(x) + "\n";
+  write_bytes(tmp("ascii.nrrd"), nrrd_header("type: ushort\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
+                                             "encoding: ascii\n") + text);
+  expect_image(IO::read_label_image(tmp("ascii.nrrd")), want);
+}
+
+#ifdef LDC_HAS_NIFTI
+template <class L>
+void nifti_round_trip(const std::string& name, int datatype)
+{
+  const auto im = pattern_image<L>(6, 5, 4, top_label<L>());
+  const std::int64_t dims[8] = {3, 6, 5, 4, 1, 1, 1, 1};
+  nifti_image* nim = nifti_make_new_nim(dims, datatype, 1);
+  ASSERT_NE(nim, nullptr);
+  std::memcpy(nim->data, im.data().data(), im.data().size() * sizeof(L));
+  nim->dx = nim->pixdim[1] = im.spacing()[0];
+  nim->dy = nim->pixdim[2] = im.spacing()[1];
+  nim->dz = nim->pixdim[3] = im.spacing()[2];
+  nim->qform_code = 1;
+  nim->quatern_b = nim->quatern_c = nim->quatern_d = 0;
+  nim->qfac = 1;
+  nim->qoffset_x = im.origin()[0];
+  nim->qoffset_y = im.origin()[1];
+  nim->qoffset_z = im.origin()[2];
+  ASSERT_EQ(nifti_set_filenames(nim, tmp(name).c_str(), 0, 1), 0);
+  nifti_image_write(nim);
+  nifti_image_free(nim);
+  expect_image(IO::read_label_image(tmp(name)), im);
+}
+
+TEST(Round_trip, NiftiEveryWidthWrittenByNiftilib)
+{
+  nifti_round_trip<std::uint8_t>("rt8.nii", DT_UINT8);
+  nifti_round_trip<std::uint16_t>("rt16.nii", DT_UINT16);
+  nifti_round_trip<std::uint32_t>("rt32.nii", DT_UINT32);
+  nifti_round_trip<std::uint16_t>("rt16.nii.gz", DT_UINT16);
+  EXPECT_EQ(read_bytes(tmp("rt16.nii.gz")).substr(0, 2), "\x1f\x8b");
+
+  // A 2D NIfTI (dim[0] = 2) is an image with nz = 1.
+  const std::vector<std::uint8_t> px = {1, 2, 3, 4, 5, 6};
+  write_bytes(tmp("flat.nii"), nifti1_header({2, 3, 2, 9}, DT_UINT8, 8) + bytes_of(px));
+  const auto flat = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(tmp("flat.nii")));
+  EXPECT_EQ(flat.dimensions(), (std::array<std::size_t, 3>{3, 2, 1}));
+  EXPECT_EQ(flat.data(), px);
+}
+#endif
+
+#ifdef LDC_HAS_TIFF
+template <class L>
+void write_tiff_stack(const std::string& path, const LDC::Labeled_image_3<L>& im, std::uint16_t compression,
+                      std::uint32_t tile = 0)
+{
+  TIFF* t = TIFFOpen(path.c_str(), "w");
+  ASSERT_NE(t, nullptr);
+  const auto d = im.dimensions();
+  for(std::size_t k = 0; k < d[2]; ++k) {
+    TIFFSetField(t, TIFFTAG_IMAGEWIDTH, std::uint32_t(d[0]));
+    TIFFSetField(t, TIFFTAG_IMAGELENGTH, std::uint32_t(d[1]));
+    TIFFSetField(t, TIFFTAG_BITSPERSAMPLE, std::uint16_t(8 * sizeof(L)));
+    TIFFSetField(t, TIFFTAG_SAMPLESPERPIXEL, std::uint16_t(1));
+    TIFFSetField(t, TIFFTAG_SAMPLEFORMAT, std::uint16_t(SAMPLEFORMAT_UINT));
+    TIFFSetField(t, TIFFTAG_PHOTOMETRIC, std::uint16_t(PHOTOMETRIC_MINISBLACK));
+    TIFFSetField(t, TIFFTAG_PLANARCONFIG, std::uint16_t(PLANARCONFIG_CONTIG));
+    TIFFSetField(t, TIFFTAG_COMPRESSION, compression);
+    TIFFSetField(t, TIFFTAG_SUBFILETYPE, std::uint32_t(FILETYPE_PAGE));
+    TIFFSetField(t, TIFFTAG_PAGENUMBER, std::uint16_t(k), std::uint16_t(d[2]));
+    const L* slice = im.data().data() + k * d[0] * d[1];
+    if(tile) {
+      TIFFSetField(t, TIFFTAG_TILEWIDTH, tile);
+      TIFFSetField(t, TIFFTAG_TILELENGTH, tile);
+      std::vector<L> buf(tile * tile);
+      for(std::uint32_t y0 = 0; y0 < d[1]; y0 += tile)
+        for(std::uint32_t x0 = 0; x0 < d[0]; x0 += tile) {
+          std::fill(buf.begin(), buf.end(), L(0));
+          for(std::uint32_t y = y0; y < std::min<std::size_t>(y0 + tile, d[1]); ++y)
+            for(std::uint32_t x = x0; x < std::min<std::size_t>(x0 + tile, d[0]); ++x)
+              buf[(y - y0) * tile + (x - x0)] = slice[y * d[0] + x];
+          ASSERT_GT(TIFFWriteTile(t, buf.data(), x0, y0, 0, 0), 0);
+        }
+    } else {
+      TIFFSetField(t, TIFFTAG_ROWSPERSTRIP, std::uint32_t(2));
+      for(std::size_t j = 0; j < d[1]; ++j)
+        ASSERT_EQ(TIFFWriteScanline(t, const_cast<L*>(slice + j * d[0]), std::uint32_t(j), 0), 1);
+    }
+    ASSERT_TRUE(TIFFWriteDirectory(t));
+  }
+  TIFFClose(t);
+}
+
+TEST(Round_trip, TiffStacksWrittenByLibtiff)
+{
+  const auto im8 = pattern_image<std::uint8_t>(11, 7, 3, 255, {1, 1, 1}, {0, 0, 0});
+  write_tiff_stack(tmp("rt8.tif"), im8, COMPRESSION_NONE);
+  expect_image(IO::read_label_image(tmp("rt8.tif")), im8);
+  const auto im16 = pattern_image<std::uint16_t>(40, 24, 2, 65535, {1, 1, 1}, {0, 0, 0});
+  write_tiff_stack(tmp("rt16_lzw.tiff"), im16, COMPRESSION_LZW);
+  expect_image(IO::read_label_image(tmp("rt16_lzw.tiff")), im16);
+  write_tiff_stack(tmp("rt16_tiled.tif"), im16, COMPRESSION_ADOBE_DEFLATE, 16);
+  expect_image(IO::read_label_image(tmp("rt16_tiled.tif")), im16);
+  const auto im32 = pattern_image<std::uint32_t>(9, 8, 4, 0xFFFFFFFEull, {1, 1, 1}, {0, 0, 0});
+  write_tiff_stack(tmp("rt32.tif"), im32, COMPRESSION_ADOBE_DEFLATE);
+  IO::Image_file_info info;
+  expect_image(IO::read_label_image(tmp("rt32.tif"), {}, info), im32);
+  EXPECT_EQ(info.format, "TIFF stack (4 pages)");
+}
+#endif
+
+template <class L>
+void metaimage_round_trip(const std::string& type, bool compressed, bool msb)
+{
+  const auto im = pattern_image<L>(5, 4, 3, top_label<L>());
+  const std::string fields = "NDims = 3\nDimSize = 5 4 3\nElementSpacing = 0.5 1.25 2\nOffset = -3 4.5 10.25\n"
+                             "ElementType = " + type + "\nBinaryData = True\nBinaryDataByteOrderMSB = "
+                             + (msb ? "True" : "False") + "\nCompressedData = " + (compressed ? "True" : "False") + "\n";
+  std::string data = bytes_of(im.data(), msb);
+  if(compressed) data = deflate_bytes(data, false);
+  const std::string name = "rt_" + type + (compressed ? "_z" : "") + (msb ? "_msb" : "");
+  write_bytes(tmp(name + ".mha"), mha_header(fields) + data);
+  expect_image(IO::read_label_image(tmp(name + ".mha")), im);
+  write_bytes(tmp(name + ".zraw"), data);
+  write_bytes(tmp(name + ".mhd"), mha_header(fields, name + ".zraw"));
+  expect_image(IO::read_label_image(tmp(name + ".mhd")), im);
+}
+
+TEST(Round_trip, MetaImageEveryWidthWrittenByHand)
+{
+  metaimage_round_trip<std::uint8_t>("MET_UCHAR", false, false);
+  metaimage_round_trip<std::uint16_t>("MET_USHORT", true, false);
+  metaimage_round_trip<std::uint32_t>("MET_UINT", false, true);
+  metaimage_round_trip<std::uint32_t>("MET_UINT", true, false);
+}
+
+TEST(Round_trip, AnalyzeEveryWidthWrittenByHandReadByImageIO)
+{
+  // Analyze has no unsigned 16/32-bit types: 16 and 32-bit labels travel as signed integers.
+  const auto im8 = pattern_image<std::uint8_t>(6, 5, 4, 255, {0.5, 1.25, 2}, {0, 0, 0});
+  write_bytes(tmp("rt8.hdr"), analyze_header({6, 5, 4}, 2, 8, {0.5f, 1.25f, 2.f}));
+  write_bytes(tmp("rt8.img"), bytes_of(im8.data()));
+  expect_image(IO::read_label_image(tmp("rt8.hdr")), im8, false);
+  expect_image(IO::read_label_image(tmp("rt8.img")), im8, false);
+  const auto s = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(tmp("rt8.hdr"))).spacing();
+  EXPECT_EQ(s, (std::array<double, 3>{0.5, 1.25, 2}));
+
+  const auto im16 = pattern_image<std::uint16_t>(6, 5, 4, 32767, {1, 1, 1}, {0, 0, 0});
+  std::vector<std::int16_t> v16(im16.data().begin(), im16.data().end());
+  write_bytes(tmp("rt16.hdr"), analyze_header({6, 5, 4}, 4, 16, {1, 1, 1}));
+  write_bytes(tmp("rt16.img"), bytes_of(v16));
+  expect_image(IO::read_label_image(tmp("rt16.hdr")), im16, false);
+
+  const auto im32 = pattern_image<std::uint32_t>(6, 5, 4, 2147483647u, {1, 1, 1}, {0, 0, 0});
+  std::vector<std::int32_t> v32(im32.data().begin(), im32.data().end());
+  write_bytes(tmp("rt32.hdr"), analyze_header({6, 5, 4}, 8, 32, {1, 1, 1}));
+  write_bytes(tmp("rt32.img"), bytes_of(v32));
+  expect_image(IO::read_label_image(tmp("rt32.hdr")), im32, false);
+}
+
+TEST(Round_trip, RawEveryWidth)
+{
+  auto check = [](auto tag, const char* type) {
+    typedef decltype(tag) L;
+    const auto im = pattern_image<L>(7, 3, 2, top_label<L>(), {2, 3, 4}, {0, 0, 0});
+    const std::string path = tmp(std::string("rt_") + type + ".raw");
+    write_bytes(path, bytes_of(im.data()));
+    IO::Read_options o;
+    o.raw_dims = {7, 3, 2};
+    o.raw_type = type;
+    o.raw_spacing = {2, 3, 4};
+    expect_image(IO::read_label_image(path, o), im);
+    o.raw_dims = {7, 3, 3};
+    EXPECT_THROW(IO::read_label_image(path, o), IO::Read_error);
+  };
+  check(std::uint8_t(), "uint8");
+  check(std::uint16_t(), "uint16");
+  check(std::uint32_t(), "uint32");
+}
+
+TEST(Conversion, FloatNeedsRoundingAndLabelsAreNonNegative)
+{
+  std::vector<float> f = {0.f, 1.f, 2.4f, 2.6f, 299.5f, 7.f, 0.2f, 1.f};
+  write_bytes(tmp("float.nrrd"), nrrd_header("type: float\ndimension: 3\nsizes: 2 2 2\nendian: little\nencoding: raw\n")
+                                   + bytes_of(f));
+  try {
+    IO::read_label_image(tmp("float.nrrd"));
+    ADD_FAILURE() << "float image accepted without round_float";
+  } catch(const IO::Read_error& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(tmp("float.nrrd") + ": voxel type float32 is not a label image", 0), 0u) << e.what();
+  }
+  IO::Read_options o;
+  o.round_float = true;
+  const auto im = std::get<LDC::Labeled_image_3<std::uint16_t>>(IO::read_label_image(tmp("float.nrrd"), o));
+  EXPECT_EQ(im.data(), (std::vector<std::uint16_t>{0, 1, 2, 3, 300, 7, 0, 1}));
+
+  std::vector<std::int16_t> neg = {0, 3, -2, 5};
+  write_bytes(tmp("negative.nrrd"), nrrd_header("type: int16\ndimension: 2\nsizes: 2 2\nendian: little\nencoding: raw\n")
+                                      + bytes_of(neg));
+  try {
+    IO::read_label_image(tmp("negative.nrrd"));
+    ADD_FAILURE() << "negative label accepted";
+  } catch(const IO::Read_error& e) {
+    EXPECT_NE(std::string(e.what()).find("negative label -2 at voxel (0, 1, 0)"), std::string::npos) << e.what();
+  }
+
+  std::vector<std::uint32_t> reserved = {1, 0xFFFFFFFFu};
+  write_bytes(tmp("reserved.nrrd"), nrrd_header("type: uint32\ndimension: 2\nsizes: 2 1\nendian: little\nencoding: raw\n")
+                                      + bytes_of(reserved));
+  EXPECT_THROW(IO::read_label_image(tmp("reserved.nrrd")), IO::Read_error);
+  // The largest allowed label survives (it is in every 32-bit round trip too).
+  reserved[1] = 0xFFFFFFFEu;
+  write_bytes(tmp("largest.nrrd"), nrrd_header("type: uint32\ndimension: 2\nsizes: 2 1\nendian: little\nencoding: raw\n")
+                                     + bytes_of(reserved));
+  EXPECT_EQ(std::get<LDC::Labeled_image_3<std::uint32_t>>(IO::read_label_image(tmp("largest.nrrd"))).data()[1],
+            0xFFFFFFFEu);
+}
+
+// ================================================================================================
+// Real files written by others.
+
+namespace {
+/// CGAL's liver image, from the data archive of Debian's libcgal-demo (0.4 s to extract).
+std::string extract_liver()
+{
+  const std::string cmd = "tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + tmp_dir() + "' data/images/liver.inr.gz";
+  EXPECT_EQ(std::system(cmd.c_str()), 0) << cmd;
+  return tmp("data/images/liver.inr.gz");
+}
+} // namespace
+
+TEST(Real_files, CgalLiverHistogram)
+{
+  const std::string liver = extract_liver();
+  IO::Image_file_info info;
+  const auto any = IO::read_label_image(liver, {}, info);
+  ASSERT_TRUE(std::holds_alternative<LDC::Labeled_image_3<std::uint8_t>>(any));
+  const auto& im = std::get<LDC::Labeled_image_3<std::uint8_t>>(any);
+  EXPECT_EQ(im.dimensions(), (std::array<std::size_t, 3>{438, 353, 165}));
+  EXPECT_EQ(info.format, "INR (gzip)");
+  const auto st = as_map(LDC::label_image_statistics(im));
+  ASSERT_EQ(st.size(), 5u);
+  EXPECT_EQ(st.at(0).first, 22019024u);
+  EXPECT_EQ(st.at(84).first, 2u);
+  EXPECT_EQ(st.at(85).first, 17702u);
+  EXPECT_EQ(st.at(127).first, 314086u);
+  EXPECT_EQ(st.at(255).first, 3160496u);
+
+  // The same through the command line, in JSON.
+  const Child_run r = run_ldcmesh({"info", liver, "--json"}, rlim_t(1) << 32);
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for(const char* s : {"\"dimensions\": [438, 353, 165]", "\"voxel_type\": \"uint8\"", "\"number_of_labels\": 5",
+                       "{\"label\": 0, \"voxels\": 22019024, ", "{\"label\": 84, \"voxels\": 2, \"components\": 1}",
+                       "{\"label\": 85, \"voxels\": 17702, ", "{\"label\": 127, \"voxels\": 314086, ",
+                       "{\"label\": 255, \"voxels\": 3160496, "})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(Real_files, SharedNrrdVolumesMatchTheirReadme)
+{
+  const std::string d = LDC_SHARED_DATA_DIR;
+  struct Expect
+  {
+    const char* file;
+    std::array<std::size_t, 3> dims;
+    std::size_t labels;
+    const char* type;
+  };
+  const Expect expected[] = {
+    {"/neper_polycrystals/n27-id1_grain_map.nrrd", {64, 64, 64}, 27, "uint8"},
+    {"/neper_polycrystals/n100_grains.nrrd", {54, 65, 75}, 100, "uint8"},
+    {"/labdct_al1050/al1050_grainid.nrrd", {109, 103, 64}, 106, "uint8"},
+    {"/in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd", {60, 80, 100}, 373, "uint16"},
+    {"/in100_ebsd_crop/smallin100_crop60x80x100_connected406.nrrd", {60, 80, 100}, 406, "uint16"},
+    {"/cleaver_mickey/mickey.nrrd", {63, 63, 63}, 5, "uint16"},
+  };
+  for(const auto& e : expected) {
+    SCOPED_TRACE(e.file);
+    const auto any = IO::read_label_image(d + e.file);
+    EXPECT_EQ(IO::voxel_type_name(any), e.type);
+    std::visit([&](const auto& im) {
+      EXPECT_EQ(im.dimensions(), e.dims);
+      EXPECT_EQ(LDC::label_image_statistics(im).labels.size(), e.labels);
+    }, any);
+  }
+  // README: al1050 has 105 grains and label 0 on 542 voxels, spacing 2.5 um (in mm).
+  const auto al = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(d + "/labdct_al1050/al1050_grainid.nrrd"));
+  const auto st = as_map(LDC::label_image_statistics(al));
+  EXPECT_EQ(st.at(0).first, 542u);
+  EXPECT_DOUBLE_EQ(al.spacing()[0], 0.0025);
+  // mickey: no label 0, labels 1..5.
+  const auto mickey = std::get<LDC::Labeled_image_3<std::uint16_t>>(IO::read_label_image(d + "/cleaver_mickey/mickey.nrrd"));
+  const auto ms = as_map(LDC::label_image_statistics(mickey));
+  EXPECT_EQ(ms.begin()->first, 1u);
+  EXPECT_EQ(ms.rbegin()->first, 5u);
+}
+
+TEST(Real_files, In100ComponentsAgreeWithDream3dConnectedFeatures)
+{
+  // DREAM3D split the crop's features into face-connected pieces (the *_connected406 file). Each
+  // original id must have as many 6-connected components as there are connected-feature ids on its
+  // voxels; and every connected feature is a single component.
+  const std::string d = std::string(LDC_SHARED_DATA_DIR) + "/in100_ebsd_crop/";
+  const auto orig = std::get<LDC::Labeled_image_3<std::uint16_t>>(IO::read_label_image(d + "smallin100_crop60x80x100_origids.nrrd"));
+  const auto conn = std::get<LDC::Labeled_image_3<std::uint16_t>>(IO::read_label_image(d + "smallin100_crop60x80x100_connected406.nrrd"));
+  std::map<std::uint32_t, std::set<std::uint32_t>> pieces;
+  for(std::size_t v = 0; v < orig.number_of_voxels(); ++v) pieces[orig.data()[v]].insert(conn.data()[v]);
+  std::size_t multi = 0;
+  for(const auto& l : LDC::label_image_statistics(orig).labels) {
+    EXPECT_EQ(l.components, pieces.at(l.label).size()) << "original id " << l.label;
+    multi += l.components > 1;
+  }
+  EXPECT_GT(multi, 10u);  // README: some ids have several disconnected pieces
+  for(const auto& l : LDC::label_image_statistics(conn).labels) EXPECT_EQ(l.components, 1u) << "feature " << l.label;
+  expect_statistics_match_reference(orig);
+}
+
+// ================================================================================================
+// Hostile input: generated here, one file per failure kind.
+
+namespace {
+
+struct Malformed
+{
+  std::string name;     // file name in the temporary directory
+  std::string bytes;    // its content
+  std::string message;  // what the one-line error must say
+  std::vector<std::string> extra_args = {};
+  int exit_code = 1;
+};
+
+std::vector<Malformed> malformed_corpus()
+{
+  std::vector<Malformed> c;
+  const std::string inr_u8 = "TYPE=unsigned fixed\nPIXSIZE=8 bits\nCPU=decm\n";
+  const std::string gzip_garbage = std::string("\x1f\x8b\x08\x00\x00\x00\x00\x00\x00\x03", 10) + "\xff\xff\xff garbage";
+  // 10^12 voxels claimed.
+  c.push_back({"huge.nrrd", nrrd_header("type: uint8\ndimension: 3\nsizes: 10000 10000 10000\nencoding: raw\n") + "x",
+               "claim 1000000000000 voxels, more than the limit"});
+  c.push_back({"huge.inr", inr_header("XDIM=10000\nYDIM=10000\nZDIM=10000\n" + inr_u8) + "x",
+               "claim 1000000000000 voxels, more than the limit"});
+  c.push_back({"huge.mha", mha_header("NDims = 3\nDimSize = 10000 10000 10000\nElementType = MET_UCHAR\n") + "x",
+               "claim 1000000000000 voxels, more than the limit"});
+  c.push_back({"overflow.nrrd", nrrd_header("type: uint8\ndimension: 3\nsizes: 4294967296 4294967296 4294967296\nencoding: raw\n"),
+               "overflow the voxel count"});
+#ifdef LDC_HAS_NIFTI
+  c.push_back({"huge.nii", nifti1_header({3, 10000, 10000, 10000}, 2, 8) + "x",
+               "claim 1000000000000 voxels, more than the limit"});
+#endif
+#ifdef LDC_HAS_TIFF
+  {
+    // Hand-made one-page TIFFs: W x H pixels in one strip of `count` bytes at `offset` (0: right
+    // after the directory), followed by 16 bytes of data.
+    auto tiff = [](std::uint32_t w, std::uint32_t h, std::uint32_t offset, std::uint32_t count,
+                   std::uint32_t compression = 1) {
+      std::string t = "II";
+      t += pod(std::uint16_t(42)) + pod(std::uint32_t(8));
+      struct E { std::uint16_t tag, type; std::uint32_t count, value; };
+      const std::uint32_t data_at = offset ? offset : 8 + 2 + 8 * 12 + 4;
+      const E e[8] = {{256, 4, 1, w}, {257, 4, 1, h}, {258, 3, 1, 8}, {259, 3, 1, compression},
+                      {262, 3, 1, 1}, {273, 4, 1, data_at}, {278, 4, 1, h}, {279, 4, 1, count}};
+      t += pod(std::uint16_t(8));
+      for(const E& x : e) t += pod(x.tag) + pod(x.type) + pod(x.count) + pod(x.value);
+      return t + pod(std::uint32_t(0)) + std::string(16, '\0');
+    };
+    c.push_back({"huge.tif", tiff(1000000, 1000000, 0, 16), "claim 1000000000000 voxels, more than the limit"});
+    c.push_back({"short_strip.tif", tiff(1000, 1000, 0, 16, COMPRESSION_ADOBE_DEFLATE),
+                 "truncated data: TIFF page 0 strip 0 has 16 bytes for 1000000 decoded bytes"});
+    c.push_back({"far_strip.tif", tiff(100, 100, 100000, 10000), "truncated data: TIFF page 0 strip 0 lies beyond the end of the file"});
+  }
+#endif
+#ifdef LDC_HAS_TIFF
+  {
+    // A real stack cut in half: the later pages' strips and directories are gone.
+    const auto im = pattern_image<std::uint16_t>(64, 64, 8, 65535, {1, 1, 1}, {0, 0, 0});
+    write_tiff_stack(tmp("whole.tif"), im, COMPRESSION_NONE);
+    const std::string whole = read_bytes(tmp("whole.tif"));
+    c.push_back({"truncated.tif", whole.substr(0, whole.size() / 2), "truncated"});
+    c.push_back({"garbage.tif", std::string("II*\0\x10\0\0\0", 8) + std::string(40, '\x7f'), "not a readable TIFF file"});
+  }
+#endif
+  // Negative and zero dimensions.
+  c.push_back({"negative.nrrd", nrrd_header("type: uint8\ndimension: 3\nsizes: -5 64 64\nencoding: raw\n"),
+               "dimension x is -5 (dimensions must be positive)"});
+  c.push_back({"negative.inr", inr_header("XDIM=64\nYDIM=-5\nZDIM=64\n" + inr_u8), "dimension y is -5"});
+  c.push_back({"zero.mha", mha_header("NDims = 3\nDimSize = 4 4 0\nElementType = MET_UCHAR\n"), "dimension z is 0"});
+#ifdef LDC_HAS_NIFTI
+  c.push_back({"negative.nii", nifti1_header({3, 4, -7, 4}, 2, 8), "dimension y is -7"});
+#endif
+  {
+    std::string h = analyze_header({4, 4, 0}, 2, 8, {1, 1, 1});
+    c.push_back({"zero.hdr", h, "dimension z is 0"});
+  }
+  // Unknown voxel types.
+  c.push_back({"type.nrrd", nrrd_header("type: complex\ndimension: 3\nsizes: 2 2 2\nencoding: raw\n"), "unknown voxel type 'complex'"});
+  c.push_back({"type.inr", inr_header("XDIM=2\nYDIM=2\nZDIM=2\nTYPE=packed bits\nPIXSIZE=8 bits\nCPU=decm\n"),
+               "unknown voxel type 'TYPE=packed bits'"});
+  c.push_back({"type.mha", mha_header("NDims = 3\nDimSize = 2 2 2\nElementType = MET_STRING\n"), "unknown voxel type 'MET_STRING'"});
+#ifdef LDC_HAS_NIFTI
+  c.push_back({"type.nii", nifti1_header({3, 2, 2, 2}, 32, 64) + std::string(64, '\0'), "unknown or unsupported NIfTI voxel type (datatype 32)"});
+#endif
+  // Truncated data: plausible headers (10^9 voxels, under the limit) over almost no data.
+  c.push_back({"truncated.nrrd", nrrd_header("type: uint16\ndimension: 3\nsizes: 1000 1000 1000\nendian: little\nencoding: raw\n")
+                                   + std::string(100, '\0'), "truncated data: 100 of 2000000000 bytes present"});
+  c.push_back({"truncated.inr", inr_header("XDIM=1000\nYDIM=1000\nZDIM=1000\n" + inr_u8) + std::string(10, '\0'),
+               "truncated data"});
+  c.push_back({"truncated.mha", mha_header("NDims = 3\nDimSize = 1000 1000 1000\nElementType = MET_UINT\n") + "abc",
+               "truncated data: 3 of 4000000000 bytes present"});
+  {
+    std::string full = inr_header("XDIM=100\nYDIM=100\nZDIM=100\n" + inr_u8) + std::string(1000000, '\7');
+    const std::string gz = gzip_bytes(full);
+    c.push_back({"truncated.inr.gz", gz.substr(0, gz.size() / 2), "truncated compressed data"});
+    c.push_back({"truncated_gzip.nrrd", nrrd_header("type: uint8\ndimension: 3\nsizes: 1000 1000 1000\nencoding: gzip\n")
+                                          + gzip_bytes(std::string(100000, '\1')),
+                 "truncated data: 100000 of 1000000000 decompressed bytes present"});
+  }
+#ifdef LDC_HAS_NIFTI
+  c.push_back({"truncated.nii", nifti1_header({3, 1000, 1000, 1000}, 512, 16) + std::string(64, '\0'), "truncated data"});
+#endif
+  c.push_back({"truncated.hdr", analyze_header({1000, 1000, 1000}, 2, 8, {1, 1, 1}), "truncated data"});
+  // Garbage gzip.
+  c.push_back({"garbage.inr.gz", gzip_garbage, "corrupt compressed data"});
+  c.push_back({"garbage_gzip.nrrd", nrrd_header("type: uint8\ndimension: 3\nsizes: 10 10 10\nencoding: gzip\n") + gzip_garbage,
+               "corrupt compressed data"});
+  c.push_back({"nogzip.nrrd", nrrd_header("type: uint8\ndimension: 3\nsizes: 10 10 10\nencoding: gzip\n") + std::string(2000, 'z'),
+               "does not start with the gzip magic bytes"});
+  c.push_back({"garbage.mha", mha_header("NDims = 3\nDimSize = 10 10 10\nElementType = MET_UCHAR\nCompressedData = True\n")
+                                + "\x78\x9c\xff\xff\xff\xff garbage", "corrupt compressed data"});
+#ifdef LDC_HAS_NIFTI
+  c.push_back({"garbage.nii.gz", gzip_garbage, "corrupt compressed data"});
+  c.push_back({"notgzip.nii.gz", nifti1_header({3, 2, 2, 2}, 2, 8) + std::string(8, '\0'), "not a gzip file"});
+#endif
+  // Float data without round_float.
+  c.push_back({"float.nrrd", nrrd_header("type: float\ndimension: 3\nsizes: 2 2 2\nendian: little\nencoding: raw\n") + std::string(32, '\0'),
+               "voxel type float32 is not a label image"});
+  c.push_back({"float.inr", inr_header("XDIM=2\nYDIM=2\nZDIM=2\nTYPE=float\nPIXSIZE=64 bits\nCPU=decm\n") + std::string(64, '\0'),
+               "voxel type float64 is not a label image"});
+#ifdef LDC_HAS_NIFTI
+  c.push_back({"float.nii", nifti1_header({3, 2, 2, 2}, 16, 32) + std::string(32, '\0'), "voxel type float32 is not a label image"});
+#endif
+  // Labels the meshers cannot take.
+  c.push_back({"reserved.nrrd", nrrd_header("type: uint32\ndimension: 2\nsizes: 1 1\nendian: little\nencoding: raw\n")
+                                  + std::string(4, '\xff'), "uses label 4294967295 (0xFFFFFFFF), which is reserved"});
+  c.push_back({"negative_label.mha", mha_header("NDims = 2\nDimSize = 2 1\nElementType = MET_CHAR\n") + "\x01\xfe",
+               "negative label -2 at voxel (1, 0, 0)"});
+  // Not what the extension says, or no known extension.
+  c.push_back({"notnrrd.nrrd", "P5 this is a PGM\n", "not a NRRD file"});
+  c.push_back({"notinr.inr", std::string(300, 'a'), "not an INR file"});
+  c.push_back({"unknown.xyz", "data", "unknown image format"});
+  // Wrong options: exit 2.
+  c.push_back({"options.nrrd", nrrd_header("type: uint8\ndimension: 2\nsizes: 1 1\nencoding: raw\n") + "\1", "unknown option '--bogus'",
+               {"--bogus"}, 2});
+  c.push_back({"options2.nrrd", nrrd_header("type: uint8\ndimension: 2\nsizes: 1 1\nencoding: raw\n") + "\1",
+               "--dims, --type and --spacing apply to .raw files only", {"--dims", "1", "1", "1"}, 2});
+  c.push_back({"options.raw", std::string(8, '\0'), "--type must be uint8, uint16 or uint32, not 'float32'",
+               {"--dims", "2", "2", "2", "--type", "float32"}, 2});
+  c.push_back({"options2.raw", std::string(8, '\0'), "--dims expects positive integers, got '-2'",
+               {"--dims", "2", "-2", "2", "--type", "uint8"}, 2});
+  c.push_back({"missing.raw", std::string(8, '\0'), "a .raw file needs --dims X Y Z and --type", {}, 2});
+  c.push_back({"size.raw", std::string(7, '\0'), "raw file has 7 bytes, but 2 x 2 x 2 uint8 voxels are 8 bytes",
+               {"--dims", "2", "2", "2", "--type", "uint8"}});
+  return c;
+}
+
+} // namespace
+
+TEST(Malformed_input, RefusedInOneLineWithinSixtyFourMegabytes)
+{
+  for(const Malformed& m : malformed_corpus()) {
+    SCOPED_TRACE(m.name);
+    const std::string path = tmp("bad_" + m.name);
+    write_bytes(path, m.bytes);
+    if(m.name == "truncated.hdr") write_bytes(tmp("bad_truncated.img"), std::string(1000, '\0'));
+    std::vector<std::string> args{"info", path};
+    args.insert(args.end(), m.extra_args.begin(), m.extra_args.end());
+    const Child_run r = run_ldcmesh(args);
+    EXPECT_EQ(r.exit_code, m.exit_code) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    // One line: "ldcmesh info: PATH: problem" for bad input, "ldcmesh info: problem" for bad options.
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    const std::string prefix = m.exit_code == 1 ? "ldcmesh info: " + path + ": " : "ldcmesh info: ";
+    EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(m.message), std::string::npos) << "expected '" << m.message << "' in: " << r.err;
+    EXPECT_EQ(r.err.find("out of memory"), std::string::npos) << r.err;
+  }
+}
+
+TEST(Malformed_input, TheMemoryLimitIsReal)
+{
+  // A valid image that needs more than 64 MB (8 M voxels of uint32: 32 MB stored, copied once)
+  // must fail under the limit the corpus runs with, and pass without it.
+  const std::size_t n = 200;
+  LDC::Labeled_image_3<std::uint32_t> im(n, n, n);
+  im.data()[12345] = 7;
+  IO::write_nrrd(tmp("big_valid.nrrd"), im);
+  const Child_run limited = run_ldcmesh({"info", tmp("big_valid.nrrd")});
+  EXPECT_NE(limited.exit_code, 0);
+  const Child_run unlimited = run_ldcmesh({"info", tmp("big_valid.nrrd"), "--json"}, RLIM_INFINITY);
+  EXPECT_EQ(unlimited.exit_code, 0) << unlimited.err;
+  EXPECT_NE(unlimited.out.find("{\"label\": 7, \"voxels\": 1, \"components\": 1}"), std::string::npos) << unlimited.out;
+}
+
+TEST(Malformed_input, LibraryThrowsReadErrorNamingTheFile)
+{
+  for(const Malformed& m : malformed_corpus()) {
+    if(m.exit_code != 1) continue;
+    SCOPED_TRACE(m.name);
+    const std::string path = tmp("lib_" + m.name);
+    write_bytes(path, m.bytes);
+    if(m.name == "truncated.hdr") write_bytes(tmp("lib_truncated.img"), std::string(1000, '\0'));
+    IO::Read_options o;
+    if(m.name == "size.raw") {
+      o.raw_dims = {2, 2, 2};
+      o.raw_type = "uint8";
+    }
+    try {
+      IO::read_label_image(path, o);
+      ADD_FAILURE() << "accepted";
+    } catch(const IO::Read_error& e) {
+      EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
+      EXPECT_NE(std::string(e.what()).find(m.message), std::string::npos) << e.what();
+    }
+  }
+}
+
+TEST(Ldcmesh_info, TextOutputAndHelp)
+{
+  const auto im = pattern_image<std::uint16_t>(4, 3, 1, 65535, {0.5, 2, 1}, {1, 2, 0});
+  IO::write_nrrd(tmp("info2d.nrrd"), im);
+  const Child_run r = run_ldcmesh({"info", tmp("info2d.nrrd")});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for(const char* s : {"dimensions:  4 x 3 x 1 (2D)\n", "spacing:     0.5 2 1\n", "origin:      1 2 0\n",
+                       "voxel type:  uint16\n", "voxels:      12\n", "labels:      6\n"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  const auto ref = reference_statistics(im);
+  for(const auto& [label, counts] : ref) {
+    const std::string line = "  " + std::to_string(label) + ": " + std::to_string(counts.first) + ", "
+                             + std::to_string(counts.second) + (counts.second == 1 ? " component\n" : " components\n");
+    EXPECT_NE(r.out.find(line), std::string::npos) << line << r.out;
+  }
+  const Child_run h = run_ldcmesh({"info", "--help"});
+  EXPECT_EQ(h.exit_code, 0);
+  for(const char* key : {"file", "format", "dimensions", "spacing", "voxel_type", "file_voxel_type", "number_of_voxels",
+                         "number_of_labels", "labels", "components"})
+    EXPECT_NE(h.out.find(key), std::string::npos) << key;
+  // The example data shipped with the package.
+  const Child_run ex = run_ldcmesh({"info", std::string(LDC_SOURCE_DIR) + "/examples/data/grains_2d.nrrd", "--json"});
+  EXPECT_EQ(ex.exit_code, 0) << ex.err;
+  EXPECT_NE(ex.out.find("\"dimensions\": [54, 65, 1]"), std::string::npos) << ex.out;
+  EXPECT_NE(ex.out.find("\"number_of_labels\": 24"), std::string::npos) << ex.out;
+  const Child_run ex3 = run_ldcmesh({"info", std::string(LDC_SOURCE_DIR) + "/examples/data/n27_grains.nrrd", "--json"});
+  EXPECT_EQ(ex3.exit_code, 0) << ex3.err;
+  EXPECT_NE(ex3.out.find("\"number_of_labels\": 27"), std::string::npos) << ex3.out;
+}
+
+TEST(Example_data, IsWhatItsReadmeSays)
+{
+  // grains_2d.nrrd is slice z = 37 of the shared 100-grain polycrystal; n27_grains.nrrd a copy.
+  const std::string ex = std::string(LDC_SOURCE_DIR) + "/examples/data/";
+  const std::string shared = std::string(LDC_SHARED_DATA_DIR) + "/neper_polycrystals/";
+  const auto slice = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(ex + "grains_2d.nrrd"));
+  const auto volume = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(shared + "n100_grains.nrrd"));
+  ASSERT_EQ(slice.dimensions(), (std::array<std::size_t, 3>{54, 65, 1}));
+  std::size_t differ = 0;
+  for(std::size_t j = 0; j < 65; ++j)
+    for(std::size_t i = 0; i < 54; ++i) differ += slice.label(i, j, 0) != volume.label(i, j, 37);
+  EXPECT_EQ(differ, 0u);
+  EXPECT_DOUBLE_EQ(slice.spacing()[0], volume.spacing()[0]);
+  EXPECT_DOUBLE_EQ(slice.spacing()[1], volume.spacing()[1]);
+  const auto st = LDC::label_image_statistics(slice);
+  EXPECT_EQ(st.labels.size(), 24u);
+  for(const auto& l : st.labels) EXPECT_EQ(l.components, 1u) << "grain " << l.label;
+  EXPECT_EQ(read_bytes(ex + "n27_grains.nrrd"), read_bytes(shared + "n27-id1_grain_map.nrrd"));
+  EXPECT_LT(read_bytes(ex + "n27_grains.nrrd").size(), 200u * 1024);
+}

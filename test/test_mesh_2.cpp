@@ -1,0 +1,758 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Labeled_dual_contouring/IO/write_triangle_mesh_2.h>
+#include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_2.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_image_2.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/ambiguity_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/quadtree_2.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_2.h>
+#include <CGAL/Labeled_dual_contouring/validate_triangle_mesh_2.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <fstream>
+#include <sys/wait.h>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+namespace P = CGAL::Labeled_dual_contouring::parameters;
+using Image = LDC::Labeled_image_2<std::uint8_t>;
+
+namespace {
+
+Image make_image(std::size_t nx, std::size_t ny, const std::vector<int>& labels_row_major,
+                 std::array<double, 2> spacing = {1, 1}, std::array<double, 2> origin = {0, 0})
+{
+  Image img(nx, ny, spacing, origin);
+  for(std::size_t j = 0; j < ny; ++j)
+    for(std::size_t i = 0; i < nx; ++i) img.set_label(i, j, std::uint8_t(labels_row_major[i + nx * j]));
+  return img;
+}
+
+double box_area(const std::array<std::size_t, 2>& d, const std::array<double, 2>& s)
+{ return double(d[0]) * s[0] * double(d[1]) * s[1]; }
+
+// Meshes and validates; returns the report (and the mesh through `out`).
+template <class Oracle>
+LDC::Triangle_mesh_2_report mesh_and_check(const Oracle& o, const P::Named_parameters& np,
+                                           LDC::Triangle_mesh_2* out = nullptr, LDC::Mesh_statistics_2* st = nullptr)
+{
+  P::Named_parameters q = np;
+  LDC::Mesh_statistics_2 local;
+  q.statistics(st ? st : &local);
+  LDC::Triangle_mesh_2 m = LDC::labeled_dual_contouring_2(o, q);
+  auto r = LDC::validate_triangle_mesh_2(m, o, q);
+  if(out) *out = std::move(m);
+  return r;
+}
+
+std::uint32_t topo(const std::vector<LDC::Material_topology_2>& t, std::uint32_t material, long* euler)
+{
+  for(const auto& x : t)
+    if(x.material == material) {
+      *euler = x.euler_characteristic;
+      return std::uint32_t(x.components);
+    }
+  *euler = 0;
+  return 0;
+}
+
+} // namespace
+
+// ---------------------------------------------------------------------------------------------
+// Cases and the diagonal rule, worked out by hand from the paper's definitions.
+
+TEST(Ambiguity_2, EightCases)
+{
+  using LDC::internal::classify_quad_2;
+  using LDC::internal::quad_centre_label_2;
+  using C = LDC::Quad_case_2;
+  struct Row { std::uint32_t c[4]; C expected; std::uint32_t centre; bool ambiguous; };
+  const Row rows[] = {
+    {{3, 3, 3, 3}, C::case_1, 3, false},
+    {{1, 1, 1, 2}, C::case_2_1, 1, false},
+    {{1, 1, 2, 2}, C::case_2_1, 1, false},
+    {{2, 5, 2, 5}, C::case_2_2_1, 2, true},
+    {{5, 2, 5, 2}, C::case_2_2_1, 2, true},
+    {{1, 1, 2, 3}, C::case_3_1, 1, false},
+    {{4, 1, 4, 3}, C::case_3_2_1, 4, true},
+    {{1, 7, 2, 7}, C::case_3_2_1, 7, true},
+    {{1, 2, 3, 4}, C::case_4, 1, false},
+  };
+  for(const Row& r : rows) {
+    EXPECT_EQ(quad_centre_label_2(r.c), r.centre) << r.c[0] << r.c[1] << r.c[2] << r.c[3];
+    EXPECT_EQ(classify_quad_2(r.c, quad_centre_label_2(r.c)), r.expected) << r.c[0] << r.c[1] << r.c[2] << r.c[3];
+    EXPECT_EQ(LDC::internal::quad_is_ambiguous_2(r.c), r.ambiguous);
+  }
+  // The two cases the indicator argmax never produces, with another centre label.
+  const std::uint32_t two[4] = {2, 5, 2, 5}, three[4] = {4, 1, 4, 3};
+  EXPECT_EQ(classify_quad_2(two, 5), C::case_2_2_2);
+  EXPECT_EQ(classify_quad_2(three, 1), C::case_3_2_2);
+  // Diagonal: along the centre material; the fixed rule c0-c2 otherwise.
+  const std::uint32_t a[4] = {5, 2, 5, 2}, b[4] = {1, 7, 2, 7};
+  EXPECT_EQ(LDC::internal::quad_diagonal_2(a, 2), 1);
+  EXPECT_EQ(LDC::internal::quad_diagonal_2(b, 7), 1);
+  EXPECT_EQ(LDC::internal::quad_diagonal_2(three, 4), 0);
+  EXPECT_EQ(LDC::internal::quad_diagonal_2(three, 1), 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Counts worked out by hand.
+
+TEST(Mesh_2, SingleCellByHand)
+{
+  // 2x2 pixels, one material: one image cell, 8 pad cells. Triangles: 4 interior cell edges x 2,
+  // and one per grid-point-to-outside edge (8). Vertices: 4 grid points + 9 minimizers.
+  // Interface: the 8 outside edges give 8 segments around the rectangle.
+  const Image img = make_image(2, 2, {1, 1, 1, 1});
+  LDC::Triangle_mesh_2 m;
+  LDC::Mesh_statistics_2 st;
+  const auto r = mesh_and_check(img, P::default_values(), &m, &st);
+  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_EQ(m.triangles.size(), 16u);
+  EXPECT_EQ(m.points.size(), 13u);
+  EXPECT_EQ(m.interface_segments.size(), 8u);
+  for(const auto& sm : m.segment_materials) {
+    EXPECT_EQ(sm[0], 1u);
+    EXPECT_EQ(sm[1], LDC::outside_label);
+  }
+  EXPECT_NEAR(r.area, 4.0, 1e-12);
+  EXPECT_EQ(st.cells_by_case[0], 1u);
+  EXPECT_EQ(st.pad_cells, 8u);
+  // The rectangle corners are mesh vertices: the corner pads' minimizers.
+  int corners = 0;
+  for(const auto& p : m.points)
+    if((p.x() == -0.5 || p.x() == 1.5) && (p.y() == -0.5 || p.y() == 1.5)) ++corners;
+  EXPECT_EQ(corners, 4);
+}
+
+TEST(Mesh_2, CheckerCellIsSplitAlongLowerLabel)
+{
+  // 1 2 / 2 1 (row j=0 is "1 2"): corners c0=1, c1=2, c2=1, c3=2: case 2-2-1, material 1 joined.
+  const Image img = make_image(2, 2, {1, 2, 2, 1});
+  LDC::Triangle_mesh_2 m;
+  LDC::Mesh_statistics_2 st;
+  const auto r = mesh_and_check(img, P::default_values(), &m, &st);
+  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_EQ(st.split_quads, 1u);
+  EXPECT_EQ(st.cells_by_case[std::size_t(LDC::Quad_case_2::case_2_2_1)], 1u);
+  long e1 = 0, e2 = 0;
+  EXPECT_EQ(topo(r.mesh_topology, 1, &e1), 1u);
+  EXPECT_EQ(e1, 1);
+  EXPECT_EQ(topo(r.mesh_topology, 2, &e2), 2u);
+  EXPECT_EQ(e2, 2);
+  // Splitting adds a minimizer: 4 grid points + 2 triangles + 8 pads.
+  EXPECT_EQ(m.points.size(), 14u);
+}
+
+TEST(Mesh_2, BackgroundIsLeftOut)
+{
+  // A 3x3 image with a single material pixel in the middle, background around.
+  const Image img = make_image(3, 3, {0, 0, 0, 0, 1, 0, 0, 0, 0});
+  LDC::Triangle_mesh_2 m;
+  auto r = mesh_and_check(img, P::mesh_background(false), &m);
+  EXPECT_TRUE(r.valid()) << r.summary();
+  // The material region: the four triangles (p, m_R, m_L) around the centre pixel's 4 edges.
+  EXPECT_EQ(m.triangles.size(), 4u);
+  EXPECT_EQ(m.interface_segments.size(), 4u);
+  for(auto mat : m.triangle_materials) EXPECT_EQ(mat, 1u);
+  for(const auto& sm : m.segment_materials) EXPECT_EQ((std::array<std::uint32_t, 2>{sm[0], sm[1]}), (std::array<std::uint32_t, 2>{1u, 0u}));
+  r = mesh_and_check(img, P::mesh_background(true), &m);
+  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_NEAR(r.area, 9.0, 1e-12);
+  long e0 = 0;
+  EXPECT_EQ(topo(r.mesh_topology, 0, &e0), 1u);
+  EXPECT_EQ(e0, 0); // an annulus
+}
+
+TEST(Mesh_2, ThinImagesAndCellSize)
+{
+  // 1-pixel-wide images have only pad cells.
+  for(auto dims : {std::array<std::size_t, 2>{1, 1}, {1, 5}, {7, 1}}) {
+    Image img(dims[0], dims[1]);
+    for(std::size_t j = 0; j < dims[1]; ++j)
+      for(std::size_t i = 0; i < dims[0]; ++i) img.set_label(i, j, std::uint8_t(1 + (i + j) / 3));
+    LDC::Triangle_mesh_2 m;
+    const auto r = mesh_and_check(img, P::default_values(), &m);
+    EXPECT_TRUE(r.valid()) << dims[0] << "x" << dims[1] << " " << r.summary();
+    EXPECT_NEAR(r.area, double(dims[0] * dims[1]), 1e-12);
+  }
+  // cell_size 3 on a 10x8 image: grid 4x3; the mesh still fills the pixel rectangle.
+  Image img(10, 8, {0.5, 2.0}, {3, -1});
+  for(std::size_t j = 0; j < 8; ++j)
+    for(std::size_t i = 0; i < 10; ++i) img.set_label(i, j, std::uint8_t(i < 5 ? 1 : (j < 4 ? 2 : 3)));
+  LDC::Triangle_mesh_2 m;
+  const auto r = mesh_and_check(img, P::cell_size(3).mesh_background(true), &m);
+  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_NEAR(r.area, box_area(img.dimensions(), img.spacing()), 1e-9);
+}
+
+TEST(Mesh_2, RefusesTheOutsideLabel)
+{
+  LDC::Labeled_image_2<std::uint32_t> img(3, 3);
+  img.set_label(1, 1, LDC::outside_label);
+  EXPECT_THROW(LDC::labeled_dual_contouring_2(img), std::invalid_argument);
+  EXPECT_THROW(LDC::labeled_dual_contouring_2(img, P::cell_size(0)), std::invalid_argument);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Exhaustive small grids.
+
+TEST(Mesh_2, Exhaustive2x2FourLabels)
+{
+  for(int bg = 0; bg < 2; ++bg)
+    for(int code = 0; code < 256; ++code) {
+      std::vector<int> l(4);
+      for(int k = 0, c = code; k < 4; ++k, c /= 4) l[k] = c % 4;
+      const Image img = make_image(2, 2, l);
+      LDC::Triangle_mesh_2 m;
+      const auto r = mesh_and_check(img, P::mesh_background(bg != 0), &m);
+      ASSERT_TRUE(r.valid()) << "labels " << l[0] << l[1] << l[2] << l[3] << " bg " << bg << ": " << r.summary();
+      double background = 0;
+      if(!bg) {
+        // The unmeshed background is exactly the complement: its area is what the mesh lacks,
+        // so with no label 0 the mesh fills the rectangle.
+        bool any0 = false;
+        for(int x : l) any0 = any0 || x == 0;
+        if(!any0) EXPECT_NEAR(r.area, 4.0, 1e-12);
+        background = 4.0 - r.area;
+        EXPECT_GE(background, -1e-12);
+      } else {
+        EXPECT_NEAR(r.area, 4.0, 1e-12);
+      }
+    }
+}
+
+TEST(Mesh_2, Exhaustive3x3ThreeLabels)
+{
+  for(int bg = 0; bg < 2; ++bg) {
+    std::size_t triangles = 0;
+    for(int code = 0; code < 19683; ++code) {
+      std::vector<int> l(9);
+      for(int k = 0, c = code; k < 9; ++k, c /= 3) l[k] = c % 3;
+      const Image img = make_image(3, 3, l);
+      LDC::Triangle_mesh_2 m;
+      const auto r = mesh_and_check(img, P::mesh_background(bg != 0), &m);
+      ASSERT_TRUE(r.valid()) << "code " << code << " bg " << bg << ": " << r.summary();
+      if(bg) ASSERT_NEAR(r.area, 9.0, 1e-12) << code;
+      triangles += m.triangles.size();
+    }
+    EXPECT_GT(triangles, 0u);
+  }
+}
+
+TEST(Mesh_2, Exhaustive3x3WithoutQef)
+{
+  // Safe positions only: the orientation argument of algorithm.md section 4 without the QEF.
+  for(int code = 0; code < 19683; code += 7) {
+    std::vector<int> l(9);
+    for(int k = 0, c = code; k < 9; ++k, c /= 3) l[k] = c % 3;
+    const Image img = make_image(3, 3, l);
+    const auto r = mesh_and_check(img, P::use_qef(false).mesh_background(code % 2 == 0));
+    ASSERT_TRUE(r.valid()) << "code " << code << ": " << r.summary();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Random images, uniform and adaptive.
+
+namespace {
+
+Image random_image(std::mt19937& rng, std::size_t nx, std::size_t ny, int materials, bool blocky)
+{
+  Image img(nx, ny);
+  std::uniform_int_distribution<int> lab(0, materials - 1);
+  if(!blocky) {
+    for(std::size_t j = 0; j < ny; ++j)
+      for(std::size_t i = 0; i < nx; ++i) img.set_label(i, j, std::uint8_t(lab(rng)));
+    return img;
+  }
+  // Overlapping rectangles: large homogeneous regions, so that the adaptive tree coarsens.
+  std::uniform_int_distribution<std::size_t> px(0, nx - 1), py(0, ny - 1);
+  const int rects = 3 + int(rng() % 6);
+  for(int r = 0; r < rects; ++r) {
+    std::size_t x0 = px(rng), x1 = px(rng), y0 = py(rng), y1 = py(rng);
+    if(x0 > x1) std::swap(x0, x1);
+    if(y0 > y1) std::swap(y0, y1);
+    const auto l = std::uint8_t(lab(rng));
+    for(std::size_t j = y0; j <= y1; ++j)
+      for(std::size_t i = x0; i <= x1; ++i) img.set_label(i, j, l);
+  }
+  return img;
+}
+
+} // namespace
+
+TEST(Mesh_2, Random16x16)
+{
+  const unsigned base = 20260501u;
+  for(unsigned it = 0; it < 300; ++it) {
+    const unsigned seed = base + it;
+    std::mt19937 rng(seed);
+    const int materials = 2 + int(rng() % 5);
+    const bool blocky = rng() % 2 == 0;
+    const Image img = random_image(rng, 16, 16, materials, blocky);
+    const std::size_t cell = 1 + rng() % 2;
+    const std::size_t maxc = cell << (rng() % 5);
+    const bool bg = rng() % 2 == 0;
+    const auto np = P::cell_size(cell).max_cell_size(maxc).mesh_background(bg);
+    LDC::Triangle_mesh_2 m;
+    const auto r = mesh_and_check(img, np, &m);
+    ASSERT_TRUE(r.valid()) << "seed " << seed << " cell " << cell << " max " << maxc << " bg " << bg << ": " << r.summary();
+    if(bg) ASSERT_NEAR(r.area, 256.0, 1e-9) << "seed " << seed;
+  }
+}
+
+TEST(Mesh_2, AdaptiveAgreesWithUniformAndCoarsens)
+{
+  std::size_t uniform_tris = 0, adaptive_tris = 0;
+  for(unsigned seed = 7; seed < 57; ++seed) {
+    std::mt19937 rng(seed);
+    const Image img = random_image(rng, 16 + rng() % 20, 16 + rng() % 20, 2 + int(rng() % 5), true);
+    for(int bg = 0; bg < 2; ++bg) {
+      LDC::Mesh_statistics_2 su, sa;
+      LDC::Triangle_mesh_2 mu, ma;
+      const auto ru = mesh_and_check(img, P::mesh_background(bg != 0), &mu, &su);
+      const auto ra = mesh_and_check(img, P::mesh_background(bg != 0).max_cell_size(8), &ma, &sa);
+      ASSERT_TRUE(ru.valid()) << "seed " << seed << ru.summary();
+      ASSERT_TRUE(ra.valid()) << "seed " << seed << ra.summary();
+      EXPECT_EQ(ru.mesh_topology, ra.mesh_topology) << "seed " << seed;
+      EXPECT_LE(sa.leaf_quads, su.leaf_quads);
+      EXPECT_EQ(su.leaf_quads, (img.dimensions()[0] - 1) * (img.dimensions()[1] - 1));
+      EXPECT_EQ(sa.split_quads, su.split_quads); // ambiguous cells are always finest
+      if(bg) EXPECT_NEAR(ra.area, ru.area, 1e-9);
+      uniform_tris += mu.triangles.size();
+      adaptive_tris += ma.triangles.size();
+    }
+  }
+  EXPECT_LT(double(adaptive_tris), 0.8 * double(uniform_tris));
+}
+
+TEST(Quadtree_2, BalancedCoveringAndHomogeneous)
+{
+  // A disc on a non-power-of-two grid: leaves cover every extended cell once, coarse leaves are
+  // homogeneous (sides included), side neighbours differ by at most one level.
+  LDC::internal::Grid_2 grid;
+  Image img(45, 29);
+  for(std::size_t j = 0; j < 29; ++j)
+    for(std::size_t i = 0; i < 45; ++i)
+      img.set_label(i, j, (double(i) - 30) * (double(i) - 30) + (double(j) - 12) * (double(j) - 12) < 64 ? 2 : 1);
+  LDC::internal::sample_grid_2(img, 1, grid);
+  LDC::internal::Quadtree_2 tree;
+  LDC::internal::build_quadtree_2(grid, 4, tree);
+  std::vector<int> cover(std::size_t(tree.ex * tree.ey), 0);
+  int max_level = 0;
+  for(const auto& leaf : tree.leaves) {
+    for(long j = leaf.y0; j < leaf.y0 + leaf.h; ++j)
+      for(long i = leaf.x0; i < leaf.x0 + leaf.w; ++i) ++cover[std::size_t((i + 1) + tree.ex * (j + 1))];
+    if(leaf.pad()) continue;
+    max_level = std::max(max_level, leaf.level);
+    EXPECT_EQ(leaf.w, 1L << leaf.level);
+    EXPECT_EQ(leaf.x0 % leaf.w, 0);
+    EXPECT_EQ(leaf.y0 % leaf.w, 0);
+    EXPECT_LE(leaf.x0 + leaf.w, 44);
+    EXPECT_LE(leaf.y0 + leaf.h, 28);
+    if(leaf.level > 0)
+      for(long j = leaf.y0; j <= leaf.y0 + leaf.h; ++j)
+        for(long i = leaf.x0; i <= leaf.x0 + leaf.w; ++i) ASSERT_EQ(grid.label(i, j), grid.label(leaf.x0, leaf.y0));
+    for(long k = 0; k < leaf.w; ++k) {
+      const long nb[4][2] = {{leaf.x0 + k, leaf.y0 - 1}, {leaf.x0 + k, leaf.y0 + leaf.h}, {leaf.x0 - 1, leaf.y0 + k}, {leaf.x0 + leaf.w, leaf.y0 + k}};
+      for(const auto& n : nb) {
+        const auto& o = tree.leaves[tree.leaf_at(n[0], n[1])];
+        if(!o.pad()) EXPECT_LE(std::abs(o.level - leaf.level), 1);
+      }
+    }
+  }
+  for(int c : cover) ASSERT_EQ(c, 1);
+  EXPECT_GE(max_level, 3); // the disc's refinement and the 2:1 balance cap it
+}
+
+// ---------------------------------------------------------------------------------------------
+// Analytic shapes with known topology.
+
+namespace {
+
+struct Shape
+{
+  int kind;
+  std::uint32_t operator()(const CGAL::Epick::Point_2& p) const
+  {
+    const double x = p.x(), y = p.y();
+    auto d = [&](double cx, double cy) { return std::hypot(x - cx, y - cy); };
+    switch(kind) {
+    case 0: return d(10.3, 9.7) < 6.2 ? 1 : 2;                                 // disc in a square
+    case 1: { const double r = d(12.1, 11.8); return r < 3.5 ? 2 : (r < 7.5 ? 1 : 0); } // annulus
+    case 2: return d(7, 10) < 4.6 ? 1 : (d(15.5, 10) < 4.6 ? 2 : 0);          // two touching discs
+    case 3: return std::uint32_t(((int(std::floor(x / 4)) + int(std::floor(y / 4))) % 2) + 1); // checkerboard 1/2
+    default: return std::uint32_t((int(std::floor(x / 4)) + int(std::floor(y / 4))) % 2);     // checkerboard 0/1
+    }
+  }
+};
+
+} // namespace
+
+TEST(Mesh_2, AnalyticShapes)
+{
+  struct Expect { int kind; bool bg; std::vector<std::array<long, 3>> topo; }; // material, components, euler
+  const Expect cases[] = {
+    {0, false, {{1, 1, 1}, {2, 1, 0}}},
+    {1, false, {{1, 1, 0}, {2, 1, 1}}},
+    {1, true, {{0, 1, 0}, {1, 1, 0}, {2, 1, 1}}},
+    {2, false, {{1, 1, 1}, {2, 1, 1}}},
+    {2, true, {{0, 1, 0}, {1, 1, 1}, {2, 1, 1}}},
+    // 4x4 blocks of 4 pixels: the lower label joins at every block corner, so material 1 is one
+    // piece around the two interior 2-blocks (euler 1 - 2) and the eight 2-blocks stay apart.
+    {3, false, {{1, 1, -1}, {2, 8, 8}}},
+    {4, true, {{0, 1, -1}, {1, 8, 8}}},
+    {4, false, {{1, 8, 8}}},
+  };
+  for(const Expect& e : cases)
+    for(std::size_t maxc : {std::size_t(1), std::size_t(4)}) {
+      const std::array<std::size_t, 2> dims = e.kind >= 3 ? std::array<std::size_t, 2>{16, 16} : std::array<std::size_t, 2>{23, 21};
+      const auto oracle = LDC::make_implicit_labeling_oracle_2(Shape{e.kind}, dims);
+      LDC::Triangle_mesh_2 m;
+      const auto r = mesh_and_check(oracle, P::mesh_background(e.bg).max_cell_size(maxc), &m);
+      EXPECT_TRUE(r.valid()) << "shape " << e.kind << ": " << r.summary();
+      ASSERT_EQ(r.mesh_topology.size(), e.topo.size()) << "shape " << e.kind;
+      for(std::size_t k = 0; k < e.topo.size(); ++k) {
+        EXPECT_EQ(r.mesh_topology[k].material, std::uint32_t(e.topo[k][0])) << "shape " << e.kind;
+        EXPECT_EQ(long(r.mesh_topology[k].components), e.topo[k][1]) << "shape " << e.kind << " material " << e.topo[k][0];
+        EXPECT_EQ(r.mesh_topology[k].euler_characteristic, e.topo[k][2]) << "shape " << e.kind << " material " << e.topo[k][0];
+      }
+    }
+}
+
+TEST(Mesh_2, DiscInterfaceFollowsTheCircle)
+{
+  // QEF minimizers on the interface of a disc of radius 6.2 lie within a quarter of the smaller
+  // pixel spacing of the circle (pixel centres are up to half a pixel diagonal off it);
+  // anisotropic spacing included.
+  struct Disc { std::uint32_t operator()(const CGAL::Epick::Point_2& p) const { return std::hypot(p.x() - 10.3, p.y() - 9.7) < 6.2 ? 1 : 2; } };
+  const auto oracle = LDC::make_implicit_labeling_oracle_2(Disc{}, {41, 21}, {0.5, 1.0});
+  LDC::Triangle_mesh_2 m;
+  const auto r = mesh_and_check(oracle, P::default_values(), &m);
+  EXPECT_TRUE(r.valid()) << r.summary();
+  double worst = 0;
+  std::size_t n = 0;
+  for(std::size_t s = 0; s < m.interface_segments.size(); ++s) {
+    if(m.segment_materials[s][1] != 2) continue;
+    for(auto v : m.interface_segments[s]) {
+      worst = std::max(worst, std::abs(std::hypot(m.points[v].x() - 10.3, m.points[v].y() - 9.7) - 6.2));
+      ++n;
+    }
+  }
+  EXPECT_GT(n, 40u);
+  EXPECT_LT(worst, 0.125);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Output.
+
+namespace {
+
+struct Medit_2
+{
+  std::vector<std::array<double, 2>> points;
+  std::vector<std::array<std::uint32_t, 4>> triangles;
+  std::vector<std::array<std::uint32_t, 3>> edges;
+  int dimension = 0;
+};
+
+Medit_2 read_medit_2(std::istream& in)
+{
+  Medit_2 m;
+  std::string w;
+  while(in >> w) {
+    if(w[0] == '#') { std::getline(in, w); continue; }
+    std::size_t n = 0;
+    if(w == "Dimension") in >> m.dimension;
+    else if(w == "Vertices") {
+      in >> n;
+      m.points.resize(n);
+      double z;
+      for(auto& p : m.points) in >> p[0] >> p[1] >> z;
+    } else if(w == "Triangles") {
+      in >> n;
+      m.triangles.resize(n);
+      for(auto& t : m.triangles) in >> t[0] >> t[1] >> t[2] >> t[3];
+    } else if(w == "Edges") {
+      in >> n;
+      m.edges.resize(n);
+      for(auto& e : m.edges) in >> e[0] >> e[1] >> e[2];
+    }
+  }
+  return m;
+}
+
+std::size_t count(const std::string& s, const std::string& what)
+{
+  std::size_t n = 0;
+  for(std::size_t p = s.find(what); p != std::string::npos; p = s.find(what, p + 1)) ++n;
+  return n;
+}
+
+} // namespace
+
+TEST(Output_2, MeditRoundTripVtuSvg)
+{
+  const auto oracle = LDC::make_implicit_labeling_oracle_2(Shape{1}, {27, 21}, {0.7, 1.3}, {2, 1});
+  LDC::Triangle_mesh_2 m;
+  const auto r = mesh_and_check(oracle, P::mesh_background(false), &m);
+  ASSERT_TRUE(r.valid()) << r.summary();
+  std::stringstream s;
+  LDC::IO::write_medit_2(s, m);
+  const Medit_2 back = read_medit_2(s);
+  EXPECT_EQ(back.dimension, 2);
+  ASSERT_EQ(back.points.size(), m.points.size());
+  ASSERT_EQ(back.triangles.size(), m.triangles.size());
+  ASSERT_EQ(back.edges.size(), m.interface_segments.size());
+  for(std::size_t v = 0; v < m.points.size(); ++v) {
+    EXPECT_EQ(back.points[v][0], m.points[v].x());
+    EXPECT_EQ(back.points[v][1], m.points[v].y());
+  }
+  for(std::size_t t = 0; t < m.triangles.size(); ++t) {
+    for(int k = 0; k < 3; ++k) EXPECT_EQ(back.triangles[t][k], m.triangles[t][k] + 1);
+    EXPECT_EQ(back.triangles[t][3], m.triangle_materials[t]);
+  }
+  // Edge references: one id per (material, material) pair. The annulus stays off the image border
+  // and the unmeshed background does not meet the outside in a segment: ids for 1|0 and 1|2 only.
+  const auto pairs = LDC::IO::interface_pairs_2(m);
+  ASSERT_EQ(pairs.size(), 2u);
+  EXPECT_EQ(pairs[0], (std::array<std::uint32_t, 2>{1, 0}));
+  EXPECT_EQ(pairs[1], (std::array<std::uint32_t, 2>{1, 2}));
+  for(std::size_t e = 0; e < back.edges.size(); ++e)
+    EXPECT_EQ(back.edges[e][2], m.segment_materials[e][1] == 0 ? 1u : 2u);
+
+  std::stringstream vtu;
+  LDC::IO::write_vtu_2(vtu, m);
+  EXPECT_EQ(count(vtu.str(), "NumberOfCells=\"" + std::to_string(m.triangles.size()) + "\""), 1u);
+  std::stringstream svg;
+  LDC::IO::write_svg_2(svg, m);
+  EXPECT_EQ(count(svg.str(), "<polygon"), m.triangles.size());
+  EXPECT_EQ(count(svg.str(), "<line"), m.interface_segments.size());
+}
+
+TEST(Statistics_2, CasesAndQuality)
+{
+  const auto oracle = LDC::make_implicit_labeling_oracle_2(Shape{3}, {16, 16});
+  LDC::Mesh_statistics_2 st;
+  LDC::Triangle_mesh_2 m;
+  const auto r = mesh_and_check(oracle, P::default_values(), &m, &st);
+  ASSERT_TRUE(r.valid()) << r.summary();
+  // 15x15 cells; block boundaries at pixel 3|4, 7|8, 11|12: 3 vertical and 3 horizontal lines of
+  // cells cross at 9 block corners (case 2-2-1), the other 3*15*2 - 2*9 = 72 cells on a line are 2-1.
+  EXPECT_EQ(st.leaf_quads, 225u);
+  EXPECT_EQ(st.cells_by_case[std::size_t(LDC::Quad_case_2::case_2_2_1)], 9u);
+  EXPECT_EQ(st.cells_by_case[std::size_t(LDC::Quad_case_2::case_2_1)], 72u);
+  EXPECT_EQ(st.cells_by_case[0], 225u - 81u);
+  EXPECT_EQ(st.split_quads, 9u);
+  EXPECT_EQ(st.ambiguous_cells(), 9u);
+  EXPECT_EQ(st.triangles, m.triangles.size());
+  EXPECT_EQ(st.vertices, m.points.size());
+  std::size_t h = 0;
+  for(auto c : st.aspect_histogram) h += c;
+  EXPECT_EQ(h, m.triangles.size());
+  EXPECT_GT(st.worst_aspect_ratio, 0.0);
+  EXPECT_LE(st.worst_aspect_ratio, st.mean_aspect_ratio);
+  EXPECT_LE(st.best_aspect_ratio, 1.0 + 1e-12);
+  EXPECT_EQ(st.materials, 2u);
+}
+
+// ---------------------------------------------------------------------------------------------
+// The validator itself: the reference by hand, and broken meshes it must reject.
+
+TEST(Validator_2, ReferenceByHand)
+{
+  // A ring of 1 around a 2: every square has three 1-corners and is split along its 1-1
+  // diagonal, giving material 1 V = 8, E = 8 + 4, F = 4: one component, euler 0.
+  const std::vector<int> ring = {1, 1, 1, 1, 2, 1, 1, 1, 1};
+  auto r = LDC::internal::reference_topology_2([&](long i, long j) { return std::uint32_t(ring[std::size_t(i + 3 * j)]); }, 3, 3, false);
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[1].vertices, 8);
+  EXPECT_EQ(r[1].edges, 12);
+  EXPECT_EQ(r[1].triangles, 4);
+  EXPECT_EQ(r[1].components, 1u);
+  EXPECT_EQ(r[2].components, 1u);
+  // 1 2 / 2 1: the lower label joins, the other one is cut in two.
+  const std::vector<int> chk = {1, 2, 2, 1};
+  r = LDC::internal::reference_topology_2([&](long i, long j) { return std::uint32_t(chk[std::size_t(i + 2 * j)]); }, 2, 2, true);
+  EXPECT_EQ(r[1].components, 1u);
+  EXPECT_EQ(r[1].edges, 1);
+  EXPECT_EQ(r[2].components, 2u);
+  EXPECT_EQ(r[2].edges, 0);
+  // Background dropped unless meshed.
+  const std::vector<int> bg = {0, 0, 1, 0};
+  r = LDC::internal::reference_topology_2([&](long i, long j) { return std::uint32_t(bg[std::size_t(i + 2 * j)]); }, 2, 2, false);
+  EXPECT_EQ(r.size(), 1u);
+  EXPECT_EQ(r.count(0u), 0u);
+}
+
+namespace {
+
+bool has_error(const LDC::Triangle_mesh_2_report& r, const std::string& what)
+{
+  for(const auto& e : r.errors)
+    if(e.find(what) != std::string::npos) return true;
+  return false;
+}
+
+} // namespace
+
+TEST(Validator_2, RejectsBrokenMeshes)
+{
+  // 0 and three materials, with an interior region and interfaces of every kind.
+  const Image img = make_image(5, 4, {1, 1, 2, 2, 0,
+                                      1, 1, 2, 3, 3,
+                                      0, 1, 3, 3, 3,
+                                      1, 1, 3, 2, 2});
+  const auto np = P::mesh_background(false);
+  const LDC::Triangle_mesh_2 good = LDC::labeled_dual_contouring_2(img, np);
+  ASSERT_TRUE(LDC::validate_triangle_mesh_2(good, img, np).valid());
+  // A triangle whose three vertices are not grid points' neighbours of the border: pick one of
+  // material 1 with an interior edge.
+  std::size_t t1 = 0;
+  while(good.triangle_materials[t1] != 1) ++t1;
+
+  {
+    auto m = good; // inverted
+    std::swap(m.triangles[t1][0], m.triangles[t1][1]);
+    const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+    EXPECT_FALSE(r.valid());
+    EXPECT_TRUE(has_error(r, "inverted")) << r.summary();
+  }
+  {
+    auto m = good; // flat: a vertex moved onto the line of the two others
+    const auto& t = m.triangles[t1];
+    const auto a = m.points[t[0]], b = m.points[t[1]];
+    m.points[t[2]] = CGAL::midpoint(a, b);
+    const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+    EXPECT_TRUE(has_error(r, "flat")) << r.summary();
+  }
+  {
+    auto m = good; // a hole
+    m.triangles.erase(m.triangles.begin() + long(t1));
+    m.triangle_materials.erase(m.triangle_materials.begin() + long(t1));
+    const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+    EXPECT_FALSE(r.valid());
+    EXPECT_TRUE(has_error(r, "bounds one triangle")) << r.summary();
+  }
+  {
+    auto m = good; // a triangle given to another material: interfaces no longer match
+    m.triangle_materials[t1] = 2;
+    EXPECT_FALSE(LDC::validate_triangle_mesh_2(m, img, np).valid());
+  }
+  {
+    auto m = good; // a missing interface segment
+    m.interface_segments.pop_back();
+    m.segment_materials.pop_back();
+    const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+    EXPECT_TRUE(has_error(r, "no interface segment")) << r.summary();
+  }
+  {
+    auto m = good; // a segment with its materials on the wrong sides
+    std::swap(m.interface_segments[0][0], m.interface_segments[0][1]);
+    const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+    EXPECT_TRUE(has_error(r, "interface segment 0 says")) << r.summary();
+  }
+  {
+    auto m = good; // a duplicated triangle
+    m.triangles.push_back(m.triangles[t1]);
+    m.triangle_materials.push_back(1);
+    EXPECT_FALSE(LDC::validate_triangle_mesh_2(m, img, np).valid());
+  }
+  {
+    // The right mesh for another image: only the topology comparison notices.
+    Image other = img;
+    other.set_label(2, 0, 1); // material 2's upper piece becomes 1: one component less
+    other.set_label(3, 0, 1);
+    other.set_label(2, 1, 1);
+    const auto r = LDC::validate_triangle_mesh_2(good, other, np);
+    EXPECT_FALSE(r.valid());
+    EXPECT_TRUE(has_error(r, "topology differs")) << r.summary();
+  }
+  {
+    // Two triangles of one material meeting at a single vertex.
+    LDC::Triangle_mesh_2 m;
+    m.points = {{0, 0}, {1, 0}, {0, 1}, {-1, 0}, {0, -1}};
+    m.triangles = {{0, 1, 2}, {0, 3, 4}};
+    m.triangle_materials = {1, 1};
+    const Image one = make_image(1, 1, {1});
+    const auto r = LDC::validate_triangle_mesh_2(m, one, np);
+    EXPECT_TRUE(has_error(r, "pinched")) << r.summary();
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// The command line.
+
+namespace {
+
+// A 2D image as a raw NRRD, written here so that the test does not depend on the writers.
+void write_nrrd_2(const std::string& path, std::size_t nx, std::size_t ny, std::size_t nz, const std::vector<std::uint8_t>& v)
+{
+  std::ofstream out(path, std::ios::binary);
+  out << "NRRD0004\ntype: uint8\ndimension: 3\nsizes: " << nx << " " << ny << " " << nz
+      << "\nspacings: 0.5 0.25 1\nendian: little\nencoding: raw\n\n";
+  out.write(reinterpret_cast<const char*>(v.data()), std::streamsize(v.size()));
+}
+
+int run(const std::string& args)
+{
+  const int rc = std::system((std::string(LDC_LDCMESH) + " " + args + " > " + LDC_BINARY_DIR + "/mesh2d_out.txt 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+std::string last_output()
+{
+  std::ifstream in(std::string(LDC_BINARY_DIR) + "/mesh2d_out.txt");
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+} // namespace
+
+TEST(Cli_2, Mesh2d)
+{
+  const std::string dir = LDC_BINARY_DIR;
+  const std::string img = dir + "/mesh2d_disc.nrrd", img3 = dir + "/mesh2d_3d.nrrd";
+  std::vector<std::uint8_t> v(30 * 20);
+  for(std::size_t j = 0; j < 20; ++j)
+    for(std::size_t i = 0; i < 30; ++i) v[i + 30 * j] = std::hypot(double(i) - 12, double(j) - 9) < 6 ? 2 : (i < 20 ? 1 : 0);
+  write_nrrd_2(img, 30, 20, 1, v);
+  write_nrrd_2(img3, 5, 4, 3, std::vector<std::uint8_t>(60, 1));
+  const std::string mesh = dir + "/mesh2d_disc.mesh", svg = dir + "/mesh2d_disc.svg", vtu = dir + "/mesh2d_disc.vtu";
+  ASSERT_EQ(run("mesh2d " + img + " -o " + mesh + " -o " + svg + " -o " + vtu + " --adaptive --max-cell-size 4 --validate --json"), 0) << last_output();
+  const std::string json = last_output();
+  EXPECT_NE(json.find("\"valid\": true"), std::string::npos) << json;
+  std::ifstream in(mesh);
+  const Medit_2 back = read_medit_2(in);
+  EXPECT_NE(json.find("\"triangles\": " + std::to_string(back.triangles.size()) + ","), std::string::npos) << json;
+  EXPECT_NE(json.find("\"vertices\": " + std::to_string(back.points.size()) + ","), std::string::npos) << json;
+  // The same as the library on the same image.
+  Image lib(30, 20, {0.5, 0.25});
+  lib.data().assign(v.begin(), v.end());
+  const auto m = LDC::labeled_dual_contouring_2(lib, P::max_cell_size(4));
+  EXPECT_EQ(back.triangles.size(), m.triangles.size());
+  EXPECT_EQ(back.edges.size(), m.interface_segments.size());
+  std::ifstream s(svg);
+  std::stringstream ss;
+  ss << s.rdbuf();
+  EXPECT_EQ(count(ss.str(), "<polygon"), m.triangles.size());
+
+  EXPECT_EQ(run("mesh2d " + img3 + " -o " + mesh), 1);
+  EXPECT_NE(last_output().find("nz = 1"), std::string::npos) << last_output();
+  EXPECT_EQ(run("mesh2d " + img + " -o " + dir + "/x.txt"), 2);
+  EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + " --max-cell-size 4"), 2);
+  EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + " --cell-size 0"), 2);
+  EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + " --frobnicate"), 2);
+  EXPECT_EQ(run("mesh2d " + dir + "/no_such_image.nrrd -o " + mesh), 1);
+  EXPECT_EQ(run("mesh2d --help"), 0);
+}

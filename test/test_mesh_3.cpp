@@ -1,0 +1,489 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#if __has_include(<CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>)
+#include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
+#define LDC_TEST_HAS_VALIDATOR 1
+#endif
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+namespace params = LDC::parameters;
+using Mesh = LDC::Tetrahedral_mesh_3;
+using Point_3 = Mesh::Point_3;
+
+namespace {
+
+// Box planes of an oracle's voxel box: lo[a] = origin - s/2, hi[a] = origin + (n - 1/2) s.
+template <class Oracle>
+void box_planes(const Oracle& o, double lo[3], double hi[3])
+{
+  for(int a = 0; a < 3; ++a) {
+    lo[a] = o.origin()[a] - 0.5 * o.spacing()[a];
+    hi[a] = o.origin()[a] + (double(o.dimensions()[a]) - 0.5) * o.spacing()[a];
+  }
+}
+
+double coord(const Point_3& p, int a) { return a == 0 ? p.x() : (a == 1 ? p.y() : p.z()); }
+
+// Plane (axis, side) that holds all three points exactly, or -1.
+int common_box_plane(const Point_3* p, const double lo[3], const double hi[3])
+{
+  for(int a = 0; a < 3; ++a) {
+    if(coord(p[0], a) == lo[a] && coord(p[1], a) == lo[a] && coord(p[2], a) == lo[a]) return 2 * a;
+    if(coord(p[0], a) == hi[a] && coord(p[1], a) == hi[a] && coord(p[2], a) == hi[a]) return 2 * a + 1;
+  }
+  return -1;
+}
+
+struct Check_result
+{
+  std::size_t boundary_faces = 0, box_faces = 0;
+  std::map<std::uint32_t, double> volume;
+};
+
+// Everything the mesher promises, checked independently of how it was built:
+// positive tets (exact), conformity (a face in at most two tets), boundary faces = interface
+// triangles against an unmeshed label, box-boundary faces on the box planes, interface triangle
+// normals from the first material to the second, every vertex used, vertices in the box.
+template <class Oracle>
+Check_result check_mesh(const Mesh& m, const Oracle& o, bool mesh_background = false, std::size_t cell_size = 1)
+{
+  Check_result r;
+#ifdef LDC_TEST_HAS_VALIDATOR
+  {
+    const auto report = LDC::validate_tetrahedral_mesh_3(m, o, params::mesh_background(mesh_background).cell_size(cell_size));
+    EXPECT_TRUE(report.ok()) << report.text();
+  }
+#endif
+  double lo[3], hi[3];
+  box_planes(o, lo, hi);
+  EXPECT_EQ(m.tetrahedra.size(), m.tetrahedron_materials.size());
+  EXPECT_EQ(m.interface_triangles.size(), m.triangle_materials.size());
+  std::vector<char> used(m.points.size(), 0);
+  for(const auto& p : m.points)
+    for(int a = 0; a < 3; ++a) {
+      EXPECT_GE(coord(p, a), lo[a]);
+      EXPECT_LE(coord(p, a), hi[a]);
+    }
+  typedef std::array<std::uint32_t, 3> Face;
+  // sorted face -> (tet, 4th vertex)
+  std::map<Face, std::vector<std::pair<std::size_t, std::uint32_t>>> faces;
+  std::size_t negative = 0;
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    const auto& T = m.tetrahedra[t];
+    bool in_range = true;
+    for(auto v : T) {
+      in_range &= v < m.points.size();
+      if(v < m.points.size()) used[v] = 1;
+    }
+    if(!in_range) { ADD_FAILURE() << "vertex index out of range"; return r; }
+    if(CGAL::orientation(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]) != CGAL::POSITIVE) ++negative;
+    const std::uint32_t mat = m.tetrahedron_materials[t];
+    EXPECT_TRUE(LDC::internal::is_meshed_label_3(mat, mesh_background));
+    for(int i = 0; i < 4; ++i) {
+      Face f = {T[(i + 1) % 4], T[(i + 2) % 4], T[(i + 3) % 4]};
+      std::sort(f.begin(), f.end());
+      faces[f].push_back({t, T[i]});
+    }
+    r.volume[mat] += CGAL::volume(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]);
+  }
+  EXPECT_EQ(negative, 0u) << "non-positive tetrahedra";
+  std::set<Face> boundary;
+  for(const auto& f : faces) {
+    EXPECT_LE(f.second.size(), 2u) << "a face in more than two tetrahedra";
+    if(f.second.size() == 1) boundary.insert(f.first);
+  }
+  r.boundary_faces = boundary.size();
+  std::set<Face> unmeshed_side;
+  for(std::size_t i = 0; i < m.interface_triangles.size(); ++i) {
+    const auto& tr = m.interface_triangles[i];
+    for(auto v : tr) {
+      EXPECT_LT(v, m.points.size());
+      used[v] = 1;
+    }
+    const auto a = m.triangle_materials[i][0], b = m.triangle_materials[i][1];
+    EXPECT_TRUE(LDC::internal::is_meshed_label_3(a, mesh_background));
+    const bool b_meshed = LDC::internal::is_meshed_label_3(b, mesh_background);
+    if(b_meshed) EXPECT_LT(a, b);
+    Face f = tr;
+    std::sort(f.begin(), f.end());
+    const auto it = faces.find(f);
+    if(it == faces.end()) { ADD_FAILURE() << "interface triangle is no tet face"; continue; }
+    EXPECT_EQ(it->second.size(), b_meshed ? 2u : 1u);
+    const Point_3 P[3] = {m.points[tr[0]], m.points[tr[1]], m.points[tr[2]]};
+    for(const auto& tv : it->second) {
+      const auto mat = m.tetrahedron_materials[tv.first];
+      const auto ori = CGAL::orientation(P[0], P[1], P[2], m.points[tv.second]);
+      if(mat == a) EXPECT_EQ(ori, CGAL::NEGATIVE) << "normal does not point away from the first material";
+      else if(mat == b) EXPECT_EQ(ori, CGAL::POSITIVE);
+      else ADD_FAILURE() << "tet of material " << mat << " at an interface " << a << "/" << b;
+    }
+    if(!b_meshed) {
+      unmeshed_side.insert(f);
+      const int plane = common_box_plane(P, lo, hi);
+      if(b == LDC::outside_label) { EXPECT_GE(plane, 0) << "box triangle off the box planes"; ++r.box_faces; }
+    }
+  }
+  EXPECT_EQ(unmeshed_side, boundary) << "boundary faces are not the interface triangles against unmeshed labels";
+  // Box planarity: every mesh vertex on a box plane is exactly on it (no vertex sticks out, checked
+  // above) and every boundary face touching the box lies in one plane.
+  std::size_t unused = 0;
+  for(char u : used) unused += !u;
+  EXPECT_EQ(unused, 0u) << "unused vertices";
+  return r;
+}
+
+template <class F>
+LDC::Labeled_image_3<std::uint16_t> make_image(std::size_t nx, std::size_t ny, std::size_t nz, const F& f,
+                                               std::array<double, 3> spacing = {1, 1, 1},
+                                               std::array<double, 3> origin = {0, 0, 0})
+{
+  LDC::Labeled_image_3<std::uint16_t> img(nx, ny, nz, spacing, origin);
+  for(std::size_t k = 0; k < nz; ++k)
+    for(std::size_t j = 0; j < ny; ++j)
+      for(std::size_t i = 0; i < nx; ++i) img.set_label(i, j, k, std::uint16_t(f(i, j, k)));
+  return img;
+}
+
+std::uint64_t splitmix(std::uint64_t& s)
+{
+  std::uint64_t z = (s += 0x9E3779B97F4A7C15ull);
+  z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ull;
+  z = (z ^ (z >> 27)) * 0x94D049BB133111EBull;
+  return z ^ (z >> 31);
+}
+
+LDC::Labeled_image_3<std::uint16_t> random_image(std::size_t n, int labels, std::uint64_t seed)
+{
+  return make_image(n, n, n, [&](std::size_t, std::size_t, std::size_t) { return splitmix(seed) % labels; });
+}
+
+double box_volume(const LDC::Labeled_image_3<std::uint16_t>& img)
+{
+  return double(img.dimensions()[0]) * img.spacing()[0] * double(img.dimensions()[1]) * img.spacing()[1]
+         * double(img.dimensions()[2]) * img.spacing()[2];
+}
+
+} // namespace
+
+TEST(Mesh_3, SingleVoxelInBackground)
+{
+  auto img = make_image(3, 3, 3, [](std::size_t i, std::size_t j, std::size_t k) { return i == 1 && j == 1 && k == 1; });
+  for(bool qef : {false, true}) {
+    LDC::Mesh_statistics_3 st;
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(qef).statistics(&st));
+    const auto r = check_mesh(m, img);
+    // Edges from the voxel: 6 change edges, each with a ring of 4 cubes -> 24 tets and 24 triangles.
+    EXPECT_EQ(m.tetrahedra.size(), 24u);
+    EXPECT_EQ(m.interface_triangles.size(), 24u);
+    EXPECT_EQ(r.boundary_faces, 24u);
+    EXPECT_EQ(r.box_faces, 0u);
+    // 1 grid point, 6 edge nodes, 8 cubes.
+    EXPECT_EQ(m.points.size(), 15u);
+    EXPECT_EQ(st.split_cells, 0u);
+    // Without QEF the minimizers are the cube centres and each tet is a pyramid of height 1/2 on a
+    // triangle of area 1/4: 24 / 24 = 1, the voxel's volume.
+    if(!qef) EXPECT_NEAR(r.volume.at(1), 1.0, 1e-12);
+  }
+}
+
+TEST(Mesh_3, TwoMaterialHalfSpaceFillsBox)
+{
+  // Material 1 below x + y + z = 6, material 2 above: no background, so the mesh fills the box.
+  auto img = make_image(5, 6, 4, [](std::size_t i, std::size_t j, std::size_t k) { return i + j + k < 6 ? 1 : 2; },
+                        {1.0, 0.5, 2.0}, {-3, 1, 7});
+  for(bool qef : {false, true}) {
+    LDC::Mesh_statistics_3 st;
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(qef).statistics(&st));
+    const auto r = check_mesh(m, img);
+    double total = 0;
+    for(const auto& v : r.volume) total += v.second;
+    EXPECT_NEAR(total, box_volume(img), 1e-9 * box_volume(img));
+    EXPECT_EQ(r.volume.size(), 2u);
+    EXPECT_GT(r.box_faces, 0u);
+    EXPECT_EQ(r.boundary_faces, r.box_faces);
+    if(!qef) EXPECT_EQ(st.minimizers_reset, 0u);
+  }
+}
+
+TEST(Mesh_3, CheckerboardSplitsEveryCell)
+{
+  // 2x2x2 checkerboard: the single image cell has diagonal faces.
+  auto img = make_image(2, 2, 2, [](std::size_t i, std::size_t j, std::size_t k) { return 1 + (i + j + k) % 2; });
+  LDC::Mesh_statistics_3 st;
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st));
+  const auto r = check_mesh(m, img);
+  EXPECT_EQ(st.image_cells, 1u);
+  EXPECT_EQ(st.split_cells, 1u);
+  EXPECT_EQ(st.ambiguous_face_cells, 1u);
+  EXPECT_EQ(st.split_pad_cells, 6u);
+  double total = 0;
+  for(const auto& v : r.volume) total += v.second;
+  EXPECT_NEAR(total, 8.0, 1e-12);
+  // Larger checkerboard with background: every image cell is ambiguous.
+  auto big = make_image(5, 4, 4, [](std::size_t i, std::size_t j, std::size_t k) { return (i + j + k) % 3; });
+  for(bool qef : {false, true}) {
+    const Mesh mb = LDC::labeled_dual_contouring_3(big, params::use_qef(qef).statistics(&st));
+    check_mesh(mb, big);
+    EXPECT_EQ(st.split_cells, 4u * 3u * 3u);
+  }
+}
+
+TEST(Mesh_3, BodyAmbiguity)
+{
+  // Two opposite corners of material 1 in a cube of material 2: no face has a diagonal pattern.
+  auto img = make_image(2, 2, 2, [](std::size_t i, std::size_t j, std::size_t k) { return (i + j + k == 0 || i + j + k == 3) ? 1 : 2; });
+  LDC::Mesh_statistics_3 st;
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st));
+  check_mesh(m, img);
+  EXPECT_EQ(st.ambiguous_body_cells, 1u);
+  EXPECT_EQ(st.ambiguous_face_cells, 0u);
+  EXPECT_EQ(st.split_cells, 1u);
+  // The body centre is material 2 (6 of 8 corners): the two material-1 corners stay apart.
+  EXPECT_EQ(st.materials.size(), 2u);
+}
+
+TEST(Mesh_3, BallFromImplicitOracle)
+{
+  const double R = 3.3;
+  auto ball = [R](const CGAL::Epick::Point_3& p) -> std::uint32_t {
+    const double r2 = p.x() * p.x() + p.y() * p.y() + p.z() * p.z();
+    return r2 < 1.5 * 1.5 ? 2 : (r2 < R * R ? 1 : 0);
+  };
+  auto oracle = LDC::make_implicit_labeling_oracle_3(ball, {11, 11, 11}, {1, 1, 1}, {-5, -5, -5});
+  for(bool qef : {false, true}) {
+    LDC::Mesh_statistics_3 st;
+    const Mesh m = LDC::labeled_dual_contouring_3(oracle, params::use_qef(qef).statistics(&st));
+    const auto r = check_mesh(m, oracle);
+    EXPECT_EQ(r.box_faces, 0u);
+    const double v = r.volume.at(1) + r.volume.at(2);
+    EXPECT_NEAR(v, 4.0 / 3.0 * M_PI * R * R * R, 0.15 * v);
+    EXPECT_NEAR(r.volume.at(2), 4.0 / 3.0 * M_PI * 1.5 * 1.5 * 1.5, 0.5 * r.volume.at(2));
+  }
+}
+
+TEST(Mesh_3, RandomLabelsAreValid)
+{
+  std::size_t total_split = 0;
+  for(std::uint64_t seed = 1; seed <= 6; ++seed) {
+    auto img = random_image(6, 4, seed);
+    for(int variant = 0; variant < 4; ++variant) {
+      params::Named_parameters np;
+      LDC::Mesh_statistics_3 st;
+      np.statistics(&st).use_qef(variant != 1).mesh_background(variant == 2).cell_size(variant == 3 ? 2 : 1);
+      const Mesh m = LDC::labeled_dual_contouring_3(img, np);
+      const auto r = check_mesh(m, img, variant == 2, variant == 3 ? 2 : 1);
+      if(variant == 2) {
+        double total = 0;
+        for(const auto& v : r.volume) total += v.second;
+        EXPECT_NEAR(total, box_volume(img), 1e-9 * box_volume(img));
+      }
+      if(variant == 1) EXPECT_EQ(st.minimizers_reset, 0u);
+      if(variant == 0) total_split += st.split_cells;
+    }
+  }
+  EXPECT_GT(total_split, 100u);
+}
+
+TEST(Mesh_3, BoxFacesArePlanar)
+{
+  auto img = random_image(7, 5, 42);
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::mesh_background(true));
+  double lo[3], hi[3];
+  box_planes(img, lo, hi);
+  const auto r = check_mesh(m, img, true);
+  // Every face on the box boundary has its three vertices on one box plane, and the box triangles
+  // cover each face of the box: their areas add up to the box faces' areas.
+  double area[6] = {0, 0, 0, 0, 0, 0};
+  for(std::size_t i = 0; i < m.interface_triangles.size(); ++i) {
+    const auto& t = m.interface_triangles[i];
+    const Point_3 P[3] = {m.points[t[0]], m.points[t[1]], m.points[t[2]]};
+    if(m.triangle_materials[i][1] != LDC::outside_label) {
+      EXPECT_LT(common_box_plane(P, lo, hi), 0) << "an interior interface triangle on a box plane";
+      continue;
+    }
+    const int plane = common_box_plane(P, lo, hi);
+    ASSERT_GE(plane, 0);
+    area[plane] += std::sqrt(CGAL::squared_area(P[0], P[1], P[2]));
+  }
+  for(int a = 0; a < 3; ++a) {
+    const double expect = (hi[(a + 1) % 3] - lo[(a + 1) % 3]) * (hi[(a + 2) % 3] - lo[(a + 2) % 3]);
+    EXPECT_NEAR(area[2 * a], expect, 1e-9);
+    EXPECT_NEAR(area[2 * a + 1], expect, 1e-9);
+  }
+  EXPECT_EQ(r.box_faces, r.boundary_faces);
+}
+
+TEST(Mesh_3, TwoSlabVolumesMatchVoxels)
+{
+  // z < 3 is material 4, the rest material 9: the interface is the plane z = 2.5.
+  auto img = make_image(4, 5, 7, [](std::size_t, std::size_t, std::size_t k) { return k < 3 ? 4 : 9; }, {0.5, 2.0, 1.5}, {1, 2, 3});
+  for(bool qef : {false, true}) {
+    LDC::Mesh_statistics_3 st;
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(qef).statistics(&st));
+    const auto r = check_mesh(m, img);
+    const double vox = 0.5 * 2.0 * 1.5;
+    EXPECT_NEAR(r.volume.at(4), 4 * 5 * 3 * vox, 1e-10);
+    EXPECT_NEAR(r.volume.at(9), 4 * 5 * 4 * vox, 1e-10);
+    ASSERT_EQ(st.materials.size(), 2u);
+    for(const auto& mat : st.materials) EXPECT_NEAR(mat.mesh_volume, mat.voxel_volume, 1e-10);
+  }
+}
+
+TEST(Mesh_3, CellSizeTwoKeepsTheBox)
+{
+  auto img = make_image(9, 8, 7, [](std::size_t i, std::size_t j, std::size_t k) { return 1 + (i / 3 + j / 4 + k / 2) % 3; });
+  LDC::Mesh_statistics_3 st;
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::cell_size(2).statistics(&st));
+  const auto r = check_mesh(m, img, false, 2);
+  EXPECT_EQ(st.grid_points[0], 5u); // 0 2 4 6 8
+  EXPECT_EQ(st.grid_points[1], 5u); // 0 2 4 6 7
+  EXPECT_EQ(st.grid_points[2], 4u); // 0 2 4 6
+  double total = 0;
+  for(const auto& v : r.volume) total += v.second;
+  EXPECT_NEAR(total, box_volume(img), 1e-9 * box_volume(img));
+}
+
+namespace {
+std::string file_bytes(const std::string& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+} // namespace
+
+TEST(Mesh_3, RunningTwiceGivesIdenticalFiles)
+{
+  auto img = random_image(12, 6, 7);
+  const std::string dir = LDC_BINARY_DIR;
+  std::vector<std::string> first;
+  for(int run = 0; run < 3; ++run) {
+    // Runs 0 and 1 parallel, run 2 sequential: the output never depends on the schedule.
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::parallel(run != 2));
+    std::vector<std::string> bytes;
+    for(const char* ext : {".mesh", ".vtu", ".off", ".ply"}) {
+      const std::string path = dir + "/test_mesh_3_twice" + ext;
+      LDC::IO::write_tetrahedral_mesh_3(path, m);
+      bytes.push_back(file_bytes(path));
+      EXPECT_GT(bytes.back().size(), 100u);
+    }
+    if(run == 0) first = bytes;
+    else
+      for(std::size_t i = 0; i < bytes.size(); ++i) EXPECT_TRUE(bytes[i] == first[i]) << "format " << i << " run " << run;
+  }
+}
+
+TEST(Mesh_3, MeditReadBack)
+{
+  auto img = random_image(5, 3, 11);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  std::ostringstream os;
+  LDC::IO::write_medit(os, m);
+  std::istringstream in(os.str());
+  std::string tok;
+  std::size_t nv = 0, ntri = 0, ntet = 0;
+  std::map<std::uint32_t, std::array<std::uint32_t, 2>> pair_of;
+  std::vector<std::array<double, 3>> pts;
+  std::vector<std::uint32_t> tri_ref, tet_ref;
+  std::vector<std::array<std::size_t, 4>> tets;
+  std::string line;
+  while(in >> tok) {
+    if(tok == "#") {
+      std::getline(in, line);
+      std::istringstream ls(line);
+      std::string w;
+      std::uint32_t id, a, b;
+      if(ls >> w && w == "pair" && ls >> id >> a >> b) pair_of[id] = {a, b};
+    } else if(tok == "Vertices") {
+      in >> nv;
+      pts.resize(nv);
+      int ref;
+      for(auto& p : pts) in >> p[0] >> p[1] >> p[2] >> ref;
+    } else if(tok == "Triangles") {
+      in >> ntri;
+      for(std::size_t i = 0; i < ntri; ++i) {
+        std::size_t a, b, c;
+        std::uint32_t ref;
+        in >> a >> b >> c >> ref;
+        tri_ref.push_back(ref);
+      }
+    } else if(tok == "Tetrahedra") {
+      in >> ntet;
+      for(std::size_t i = 0; i < ntet; ++i) {
+        std::array<std::size_t, 4> t;
+        std::uint32_t ref;
+        in >> t[0] >> t[1] >> t[2] >> t[3] >> ref;
+        tets.push_back(t);
+        tet_ref.push_back(ref);
+      }
+    }
+  }
+  EXPECT_EQ(nv, m.points.size());
+  EXPECT_EQ(ntri, m.interface_triangles.size());
+  EXPECT_EQ(ntet, m.tetrahedra.size());
+  ASSERT_EQ(tets.size(), m.tetrahedra.size());
+  for(std::size_t i = 0; i < tets.size(); ++i) {
+    for(int k = 0; k < 4; ++k) EXPECT_EQ(tets[i][k], m.tetrahedra[i][k] + 1);
+    EXPECT_EQ(tet_ref[i], m.tetrahedron_materials[i]);
+  }
+  for(std::size_t i = 0; i < tri_ref.size(); ++i) {
+    ASSERT_TRUE(pair_of.count(tri_ref[i]));
+    EXPECT_EQ(pair_of[tri_ref[i]], m.triangle_materials[i]);
+  }
+  // %.17g round-trips doubles exactly.
+  for(std::size_t i = 0; i < pts.size(); ++i) {
+    EXPECT_EQ(pts[i][0], m.points[i].x());
+    EXPECT_EQ(pts[i][2], m.points[i].z());
+  }
+}
+
+TEST(Mesh_3, StatisticsReport)
+{
+  auto img = random_image(6, 3, 5);
+  LDC::Mesh_statistics_3 st;
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st).mesh_background(true));
+  EXPECT_EQ(st.tetrahedra, m.tetrahedra.size());
+  EXPECT_EQ(st.vertices, m.points.size());
+  EXPECT_EQ(st.ambiguous_face_cells + st.ambiguous_body_cells, st.split_cells);
+  std::size_t hist = 0;
+  for(auto c : st.joe_liu.histogram) hist += c;
+  EXPECT_EQ(hist, m.tetrahedra.size());
+  EXPECT_GT(st.joe_liu.min, 0);
+  EXPECT_LE(st.joe_liu.max, 1 + 1e-12);
+  EXPECT_GT(st.min_dihedral.min, 0);
+  EXPECT_LT(st.max_dihedral.max, 180);
+  // Every voxel label is meshed (background too): volumes add up to the box.
+  double mv = 0, vv = 0;
+  for(const auto& mat : st.materials) { mv += mat.mesh_volume; vv += mat.voxel_volume; }
+  EXPECT_NEAR(mv, 216.0, 1e-9);
+  EXPECT_NEAR(vv, 216.0, 1e-12);
+  std::ostringstream json;
+  LDC::write_statistics_json(json, st);
+  EXPECT_NE(json.str().find("\"tetrahedra\": " + std::to_string(m.tetrahedra.size())), std::string::npos);
+}
+
+TEST(Mesh_3, RejectsReservedLabel)
+{
+  LDC::Labeled_image_3<std::uint32_t> img(2, 2, 2);
+  img.set_label(0, 0, 0, LDC::outside_label);
+  EXPECT_THROW(LDC::labeled_dual_contouring_3(img), std::invalid_argument);
+}

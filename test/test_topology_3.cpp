@@ -1,0 +1,342 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// The 3D mesher judged by the independent validator on sweeps of labelings: every 2-material
+// 2x2x2 grid, random 2x2x2 grids with 3 to 8 materials, random 4^3 and 6^3 grids, implicit
+// phantoms of known topology and a small Voronoi polycrystal, with the background meshed and not.
+// A failure prints the seed, the labeling, and a shrunk labeling that still fails.
+
+#include <CGAL/Labeled_dual_contouring/IO/read_medit_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/validate_sweep_3.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+typedef LDC::Labeled_image_3<std::uint16_t> Image;
+typedef LDC::Tetrahedral_mesh_3::Point_3 Point_3;
+
+namespace {
+
+LDC::parameters::Named_parameters params(bool bg) { return LDC::parameters::mesh_background(bg).parallel(false); }
+
+// The mesher and the validator; an exception of the mesher is a failure too.
+template <class Oracle>
+bool run_case(const Oracle& oracle, bool bg, std::string* what, LDC::Validation_report_3* out = nullptr)
+{
+  try {
+    const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(oracle, params(bg));
+    LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, oracle, params(bg));
+    if(what) *what = r.text();
+    const bool ok = r.ok();
+    if(out) *out = std::move(r);
+    return ok;
+  } catch(const std::exception& e) {
+    if(what) *what = std::string("mesher threw: ") + e.what();
+    return false;
+  }
+}
+
+// Which checks fail (bit per Check_3; the top bit: the mesher threw).
+template <class Oracle>
+unsigned failure_signature(const Oracle& oracle, bool bg)
+{
+  LDC::Validation_report_3 r;
+  std::string what;
+  if(run_case(oracle, bg, &what, &r)) return 0;
+  if(what.compare(0, 12, "mesher threw") == 0) return 1u << 31;
+  unsigned s = 0;
+  for(int c = 0; c < int(LDC::Check_3::number_of_checks); ++c)
+    if(r.count(LDC::Check_3(c))) s |= 1u << c;
+  return s;
+}
+
+// Reports a failing labeling with a shrunk copy that fails the same checks.
+void report_failure(const Image& img, bool bg, const std::string& context, const std::string& what)
+{
+  const unsigned sig = failure_signature(img, bg);
+  auto fails = [bg, sig](const Image& c) { return failure_signature(c, bg) == sig; };
+  const Image small = LDC::internal::minimize_failing_labeling_3(img, fails, 1500);
+  std::string small_what;
+  run_case(small, bg, &small_what);
+  ADD_FAILURE() << context << ", mesh_background " << bg << "\n  labeling: " << LDC::internal::describe_labeling_3(img)
+                << "\n  report: " << what.substr(0, 3000) << "\n  shrunk: " << LDC::internal::describe_labeling_3(small)
+                << "\n  shrunk report: " << small_what.substr(0, 3000);
+}
+
+// Runs one labeling; true if valid. At most `max_reports` failures are shrunk and printed.
+bool sweep_case(const Image& img, bool bg, const std::string& context, int& reported, int max_reports = 3)
+{
+  std::string what;
+  if(run_case(img, bg, &what)) return true;
+  if(reported++ < max_reports) report_failure(img, bg, context, what);
+  return false;
+}
+
+Image random_image(std::size_t n, int materials, std::mt19937_64& rng)
+{
+  Image img(n, n, n);
+  for(auto& x : img.data()) x = std::uint16_t(rng() % std::uint64_t(materials));
+  return img;
+}
+
+} // namespace
+
+TEST(Topology_3, AllTwoMaterialCells)
+{
+  int reported = 0, failures = 0;
+  for(bool bg : {false, true})
+    for(int bits = 0; bits < 256; ++bits) {
+      Image img(2, 2, 2);
+      for(int c = 0; c < 8; ++c) img.data()[c] = std::uint16_t((bits >> c) & 1);
+      failures += !sweep_case(img, bg, "2x2x2 bits " + std::to_string(bits), reported);
+    }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Topology_3, OneVoxelThickImages)
+{
+  // No image cell at all: every cell is a pad cell, and an ambiguous face must still be resolved
+  // (the reference is the 2D complex of the faces). Every 2- and 3-material 2x2 square, each axis flat.
+  int reported = 0, failures = 0;
+  for(int flat = 0; flat < 3; ++flat)
+    for(bool bg : {false, true})
+      for(int code = 0; code < 81; ++code) {
+        std::size_t d[3] = {2, 2, 2};
+        d[flat] = 1;
+        Image img(d[0], d[1], d[2]);
+        int c = code;
+        for(int v = 0; v < 4; ++v, c /= 3) img.data()[v] = std::uint16_t(c % 3);
+        failures += !sweep_case(img, bg, "thin square, flat axis " + std::to_string(flat), reported);
+      }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Topology_3, RandomCellsWithThreeToEightMaterials)
+{
+  std::mt19937_64 rng(20260401);
+  int reported = 0, failures = 0;
+  for(int it = 0; it < 20000; ++it) {
+    const int materials = 3 + int(rng() % 6);
+    const Image img = random_image(2, materials, rng);
+    failures += !sweep_case(img, it % 2 == 1, "random 2x2x2 case " + std::to_string(it) + " (seed 20260401)", reported);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Topology_3, RandomSmallGrids)
+{
+  std::mt19937_64 rng(4242);
+  int reported = 0, failures = 0;
+  for(int it = 0; it < 300; ++it) {
+    const std::size_t n = it < 200 ? 4 : 6;
+    const int materials = 2 + int(rng() % 4);
+    const Image img = random_image(n, materials, rng);
+    failures += !sweep_case(img, it % 2 == 1, "random " + std::to_string(n) + "^3 case " + std::to_string(it) + " (seed 4242)", reported);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+namespace {
+double len(double x, double y, double z) { return std::sqrt(x * x + y * y + z * z); }
+
+// Meshes a phantom, validates, and checks the mesh's own figures against the values known by hand.
+template <class F>
+void phantom(const char* name, const F& f, std::array<std::size_t, 3> dims, double h, std::array<double, 3> origin,
+             const std::vector<std::array<std::int64_t, 3>>& expected) // {label, components, euler}
+{
+  auto oracle = LDC::make_implicit_labeling_oracle_3(f, dims, {h, h, h}, origin);
+  for(bool bg : {false, true}) {
+    LDC::Validation_report_3 r;
+    std::string what;
+    EXPECT_TRUE(run_case(oracle, bg, &what, &r)) << name << " background " << bg << "\n" << what;
+    for(const auto& e : expected) {
+      if(e[0] == 0 && !bg) continue;
+      const LDC::Material_report_3* m = nullptr;
+      for(const auto& x : r.materials)
+        if(x.label == std::uint32_t(e[0])) m = &x;
+      ASSERT_TRUE(m != nullptr) << name << " label " << e[0];
+      EXPECT_EQ(m->components, e[1]) << name << " label " << e[0] << " background " << bg;
+      EXPECT_EQ(m->euler, e[2]) << name << " label " << e[0] << " background " << bg;
+    }
+  }
+}
+} // namespace
+
+TEST(Topology_3, Phantoms)
+{
+  phantom("ball", [](const Point_3& p) -> std::uint32_t { return len(p.x(), p.y(), p.z()) < 5 ? 1 : 0; },
+          {14, 14, 14}, 1, {-6.5, -6.5, -6.5}, {{1, 1, 1}, {0, 1, 2}});
+  phantom("shell", [](const Point_3& p) -> std::uint32_t {
+            const double r = len(p.x(), p.y(), p.z());
+            return (r >= 3.5 && r < 6.5) ? 1 : 0;
+          }, {18, 18, 18}, 1, {-8.5, -8.5, -8.5}, {{1, 1, 2}, {0, 2, 3}});
+  phantom("torus", [](const Point_3& p) -> std::uint32_t {
+            const double q = std::sqrt(p.x() * p.x() + p.y() * p.y()) - 6;
+            return q * q + p.z() * p.z() < 2.5 * 2.5 ? 1 : 0;
+          }, {22, 22, 12}, 1, {-10.5, -10.5, -5.5}, {{1, 1, 0}, {0, 1, 1}});
+  phantom("linked tori", [](const Point_3& p) -> std::uint32_t {
+            const double q1 = std::sqrt(p.x() * p.x() + p.y() * p.y()) - 5;
+            if(q1 * q1 + p.z() * p.z() < 1.6 * 1.6) return 1;
+            const double x = p.x() - 5;
+            const double q2 = std::sqrt(x * x + p.z() * p.z()) - 5;
+            if(q2 * q2 + p.y() * p.y() < 1.6 * 1.6) return 2;
+            return 0;
+          }, {48, 30, 30}, 0.5, {-7.75, -7.25, -7.25}, {{1, 1, 0}, {2, 1, 0}, {0, 1, 1}});
+  phantom("eight octants", [](const Point_3& p) -> std::uint32_t {
+            return 1 + (p.x() > 0 ? 1 : 0) + (p.y() > 0 ? 2 : 0) + (p.z() > 0 ? 4 : 0);
+          }, {8, 8, 8}, 1, {-3.5, -3.5, -3.5},
+          {{1, 1, 1}, {2, 1, 1}, {3, 1, 1}, {4, 1, 1}, {5, 1, 1}, {6, 1, 1}, {7, 1, 1}, {8, 1, 1}});
+}
+
+TEST(Topology_3, SmallVoronoiPolycrystal)
+{
+  Image img = LDC::voronoi_polycrystal_3({24, 24, 24}, 20, 2026, {0.5, 0.5, 0.5}, {1, 2, 3});
+  std::string what;
+  EXPECT_TRUE(run_case(img, false, &what)) << "voronoi 24^3 20 grains seed 2026\n" << what;
+  // Grain 1 as background: meshed, and not.
+  for(auto& x : img.data()) x = x == 1 ? 0 : x;
+  for(bool bg : {false, true}) {
+    LDC::Validation_report_3 r;
+    std::string what;
+    EXPECT_TRUE(run_case(img, bg, &what, &r)) << "voronoi with grain 1 as background, mesh_background " << bg << "\n" << what;
+    EXPECT_EQ(r.materials.size(), bg ? 20u : 19u);
+  }
+}
+
+TEST(Topology_3, MeditRoundTripOfTheMesherOutput)
+{
+  // The package's writer and this reader agree: same arrays back, and still valid.
+  Image img = LDC::voronoi_polycrystal_3({10, 9, 8}, 12, 3, {0.1, 0.25, 0.3}, {-1, 0.5, 2});
+  for(auto& x : img.data()) x = x == 2 ? 0 : x;
+  const auto mesh = LDC::labeled_dual_contouring_3(img, params(false));
+  std::stringstream io;
+  LDC::IO::write_medit(io, mesh);
+  LDC::IO::Medit_read_info_3 info;
+  const auto back = LDC::IO::read_medit_mesh_3(io, &info);
+  EXPECT_TRUE(info.has_pair_map);
+  EXPECT_EQ(back.points, mesh.points);
+  EXPECT_EQ(back.tetrahedra, mesh.tetrahedra);
+  EXPECT_EQ(back.tetrahedron_materials, mesh.tetrahedron_materials);
+  EXPECT_EQ(back.interface_triangles, mesh.interface_triangles);
+  EXPECT_EQ(back.triangle_materials, mesh.triangle_materials);
+  const auto r = LDC::validate_tetrahedral_mesh_3(back, img, params(false));
+  EXPECT_TRUE(r.ok()) << r.text();
+}
+
+TEST(Topology_3, AnisotropicSpacingAndOddOrigins)
+{
+  // Spacings and origins that are not binary fractions: grid points must still be exact and the
+  // box planes planar; orientation under stretched cells.
+  std::mt19937_64 rng(123);
+  int reported = 0, failures = 0;
+  const double spacings[] = {0.1, 0.3, 2.5, 0.007, 1.0 / 3.0};
+  for(int it = 0; it < 60; ++it) {
+    const std::size_t n = 3 + std::size_t(rng() % 3);
+    Image img(n, n + 1, n, {spacings[rng() % 5], spacings[rng() % 5], spacings[rng() % 5]},
+              {0.1 * double(rng() % 100) - 5, 0.37 * double(rng() % 10), -1.3});
+    const int materials = 2 + int(rng() % 4);
+    for(auto& x : img.data()) x = std::uint16_t(rng() % std::uint64_t(materials));
+    failures += !sweep_case(img, it % 2 == 1, "anisotropic case " + std::to_string(it) + " (seed 123)", reported);
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Topology_3, RandomOverlappingBalls)
+{
+  // Smooth interfaces with real Hermite data (bisection crossings, estimated normals): the QEF
+  // minimizers move off the safe positions, which is where inverted tets would come from.
+  std::mt19937_64 rng(8080);
+  int failures = 0;
+  for(int it = 0; it < 20; ++it) {
+    struct Ball { double x, y, z, r; };
+    std::vector<Ball> balls(2 + rng() % 5);
+    for(auto& b : balls) {
+      b.x = double(rng() % 1000) / 100.0;
+      b.y = double(rng() % 1000) / 100.0;
+      b.z = double(rng() % 1000) / 100.0;
+      b.r = 1.0 + double(rng() % 400) / 100.0;
+    }
+    auto f = [balls](const CGAL::Epick::Point_3& p) -> std::uint32_t {
+      for(std::size_t i = 0; i < balls.size(); ++i) {
+        const double dx = p.x() - balls[i].x, dy = p.y() - balls[i].y, dz = p.z() - balls[i].z;
+        if(dx * dx + dy * dy + dz * dz < balls[i].r * balls[i].r) return std::uint32_t(i + 1);
+      }
+      return 0;
+    };
+    auto oracle = LDC::make_implicit_labeling_oracle_3(f, {11, 11, 11}, {1, 1, 1}, {0, 0, 0});
+    for(bool bg : {false, true}) {
+      std::string what;
+      if(!run_case(oracle, bg, &what)) {
+        if(++failures <= 3) ADD_FAILURE() << "balls case " << it << " (seed 8080), background " << bg << "\n" << what.substr(0, 3000);
+      }
+    }
+  }
+  EXPECT_EQ(failures, 0);
+}
+
+TEST(Topology_3, ValidatorCatchesMutationsOfTheMesherOutput)
+{
+  // The validator on real (non-voxel) meshes: the mesher's output passes, small corruptions fail.
+  Image img = LDC::voronoi_polycrystal_3({8, 8, 8}, 6, 9);
+  for(auto& x : img.data()) x = x == 1 ? 0 : x;
+  const auto mesh = LDC::labeled_dual_contouring_3(img, params(false));
+  ASSERT_TRUE(LDC::validate_tetrahedral_mesh_3(mesh, img, params(false)).ok());
+  using LDC::Check_3;
+  {
+    auto m = mesh;
+    std::swap(m.tetrahedra[7][1], m.tetrahedra[7][2]);
+    EXPECT_EQ(LDC::validate_tetrahedral_mesh_3(m, img, params(false)).count(Check_3::orientation), 1u);
+  }
+  {
+    auto m = mesh;
+    m.interface_triangles.erase(m.interface_triangles.begin() + 11);
+    m.triangle_materials.erase(m.triangle_materials.begin() + 11);
+    const auto r = LDC::validate_tetrahedral_mesh_3(m, img, params(false));
+    EXPECT_EQ(r.count(Check_3::interface), 1u) << r.text();
+    EXPECT_GE(r.count(Check_3::interface_closed), 1u) << r.text();
+  }
+  {
+    // A crack: one tet gets its own copy of a vertex.
+    auto m = mesh;
+    m.points.push_back(m.points[m.tetrahedra[100][0]]);
+    m.tetrahedra[100][0] = std::uint32_t(m.points.size() - 1);
+    const auto r = LDC::validate_tetrahedral_mesh_3(m, img, params(false));
+    EXPECT_FALSE(r.ok());
+    EXPECT_GE(r.count(Check_3::interface) + r.count(Check_3::boundary), 1u) << r.text();
+  }
+  {
+    // Background meshed judged as if it were not: tets of label 0 are not allowed.
+    const auto m = LDC::labeled_dual_contouring_3(img, params(true));
+    EXPECT_TRUE(LDC::validate_tetrahedral_mesh_3(m, img, params(true)).ok());
+    EXPECT_GE(LDC::validate_tetrahedral_mesh_3(m, img, params(false)).count(Check_3::input), 1u);
+    // And the mesh without background judged as if the background were meshed: holes, coverage.
+    const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, params(true));
+    EXPECT_GE(r.count(Check_3::boundary), 1u);
+    EXPECT_EQ(r.count(Check_3::coverage), 1u);
+    EXPECT_EQ(r.lost_labels.size(), 1u);
+  }
+}
+
+TEST(Topology_3, CellSizeTwoSkipsTheReferenceButChecksGeometry)
+{
+  const Image img = LDC::voronoi_polycrystal_3({12, 12, 12}, 8, 4);
+  const auto np = params(false).cell_size(2);
+  const auto mesh = LDC::labeled_dual_contouring_3(img, np);
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, np);
+  EXPECT_TRUE(r.ok()) << r.text();
+  EXPECT_FALSE(r.reference_computed);
+  EXPECT_FALSE(r.notes.empty());
+}
