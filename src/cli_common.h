@@ -3,12 +3,14 @@
 #ifndef LDCMESH_CLI_COMMON_H
 #define LDCMESH_CLI_COMMON_H
 
+#include <CGAL/Labeled_dual_contouring/IO/internal/write_atomically.h>
+
+#include <cerrno>
+#include <cmath>
 #include <cstdio>
-#include <fstream>
-#include <functional>
+#include <cstdlib>
 #include <stdexcept>
 #include <string>
-#include <unistd.h>
 
 namespace ldcmesh {
 
@@ -18,28 +20,44 @@ struct Usage_error : std::runtime_error
   using std::runtime_error::runtime_error;
 };
 
-/// Writes through a temporary file in the same directory, renamed into place only when the writer
-/// succeeded, so that a failed run never leaves a half-written file behind.
-inline void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& writer)
+using CGAL::Labeled_dual_contouring::IO::internal::write_atomically;
+
+/// A positive integer option value (at most 2^30, which no grid axis or cell size exceeds).
+inline std::size_t parse_positive_size(const std::string& option, const char* text)
 {
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if(!out) throw std::runtime_error("cannot write '" + path + "'");
-    try {
-      writer(out);
-      out.flush();
-      if(!out) throw std::runtime_error("write error on '" + path + "'");
-    } catch(...) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw;
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long v = std::strtoull(text, &end, 10);
+  if(errno != 0 || end == text || *end != '\0' || v == 0 || text[0] == '-' || v > (1ull << 30))
+    throw Usage_error(option + " expects positive integers, got '" + text + "'");
+  return std::size_t(v);
+}
+
+inline double parse_positive_double(const std::string& option, const char* text)
+{
+  char* end = nullptr;
+  const double v = std::strtod(text, &end);
+  if(end == text || *end != '\0' || !(v > 0) || !std::isfinite(v))
+    throw Usage_error(option + " expects positive numbers, got '" + text + "'");
+  return v;
+}
+
+inline std::string json_string(const std::string& s)
+{
+  std::string out = "\"";
+  for(unsigned char c : s) {
+    if(c == '"' || c == '\\') {
+      out += '\\';
+      out += char(c);
+    } else if(c < 0x20) {
+      char buf[8];
+      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
+      out += buf;
+    } else {
+      out += char(c);
     }
   }
-  if(std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error("cannot rename temporary file to '" + path + "'");
-  }
+  return out + "\"";
 }
 
 inline bool ends_with(const std::string& s, const std::string& suffix)

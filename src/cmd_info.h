@@ -50,44 +50,7 @@ inline void info_usage(std::ostream& out)
 
 namespace info_internal {
 
-inline std::string json_string(const std::string& s)
-{
-  std::string out = "\"";
-  for(unsigned char c : s) {
-    if(c == '"' || c == '\\') {
-      out += '\\';
-      out += char(c);
-    } else if(c < 0x20) {
-      char buf[8];
-      std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-      out += buf;
-    } else {
-      out += char(c);
-    }
-  }
-  return out + "\"";
-}
-
 inline std::string number(double x) { return CGAL::Labeled_dual_contouring::IO::internal::shortest_decimal(x); }
-
-inline std::size_t parse_positive_size(const std::string& option, const char* text)
-{
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text, &end, 10);
-  if(errno != 0 || end == text || *end != '\0' || v == 0 || text[0] == '-')
-    throw Usage_error(option + " expects positive integers, got '" + text + "'");
-  return std::size_t(v);
-}
-
-inline double parse_positive_double(const std::string& option, const char* text)
-{
-  char* end = nullptr;
-  const double v = std::strtod(text, &end);
-  if(end == text || *end != '\0' || !(v > 0) || !std::isfinite(v))
-    throw Usage_error(option + " expects positive numbers, got '" + text + "'");
-  return v;
-}
 
 } // namespace info_internal
 

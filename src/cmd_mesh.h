@@ -44,20 +44,6 @@ inline void mesh_3_usage(std::ostream& out)
          "  --quiet             no progress display and no text report\n";
 }
 
-namespace mesh_3_internal {
-
-inline std::size_t parse_count(const std::string& option, const char* text)
-{
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text, &end, 10);
-  if(errno != 0 || end == text || *end != '\0' || v == 0 || text[0] == '-' || v > (1ull << 30))
-    throw Usage_error(option + " expects a positive integer, got '" + text + "'");
-  return std::size_t(v);
-}
-
-} // namespace mesh_3_internal
-
 inline int cmd_mesh(int argc, char** argv)
 {
   namespace LDC = CGAL::Labeled_dual_contouring;
@@ -85,7 +71,7 @@ inline int cmd_mesh(int argc, char** argv)
         throw Usage_error("surface output '" + out + "' must end in .off or .ply");
       surfaces.push_back(out);
     }
-    else if(arg == "--cell-size") cell_size = mesh_3_internal::parse_count(arg, value());
+    else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(arg == "--json") json = true;

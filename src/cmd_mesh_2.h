@@ -50,32 +50,11 @@ inline void mesh_2_usage(std::ostream& out)
 
 namespace mesh_2_internal {
 
-inline std::size_t parse_count(const std::string& option, const char* text)
-{
-  char* end = nullptr;
-  errno = 0;
-  const unsigned long long v = std::strtoull(text, &end, 10);
-  if(errno != 0 || end == text || *end != '\0' || v == 0 || text[0] == '-' || v > (1ull << 30))
-    throw Usage_error(option + " expects a positive integer, got '" + text + "'");
-  return std::size_t(v);
-}
-
 inline std::string num(double x)
 {
   char buf[64];
   std::snprintf(buf, sizeof(buf), "%.6g", x);
   return buf;
-}
-
-inline std::string json_string(const std::string& s)
-{
-  std::string out = "\"";
-  for(unsigned char c : s) {
-    if(c == '"' || c == '\\') { out += '\\'; out += char(c); }
-    else if(c < 0x20) { char buf[8]; std::snprintf(buf, sizeof(buf), "\\u%04x", c); out += buf; }
-    else out += char(c);
-  }
-  return out + "\"";
 }
 
 } // namespace mesh_2_internal
@@ -102,8 +81,8 @@ inline int cmd_mesh_2(int argc, char** argv)
         throw Usage_error("output '" + out + "' must end in .mesh, .vtu or .svg");
       outputs.push_back(out);
     }
-    else if(arg == "--cell-size") cell_size = parse_count(arg, value());
-    else if(arg == "--max-cell-size") max_cell_size = parse_count(arg, value());
+    else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
+    else if(arg == "--max-cell-size") max_cell_size = parse_positive_size(arg, value());
     else if(arg == "--adaptive") adaptive = true;
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
@@ -170,7 +149,7 @@ inline int cmd_mesh_2(int argc, char** argv)
       << ", \"best\": " << num(st.best_aspect_ratio) << ", \"histogram\": [";
     for(std::size_t b = 0; b < 10; ++b) o << (b ? ", " : "") << st.aspect_histogram[b];
     o << "]}, \"minimizers_reset\": " << st.minimizers_reset << ", \"seconds\": " << num(st.seconds);
-    if(validate) o << ", \"valid\": " << (report.valid() ? "true" : "false") << ", \"errors\": " << report.number_of_errors;
+    if(validate) o << ", \"valid\": " << (report.ok() ? "true" : "false") << ", \"errors\": " << report.number_of_errors;
     o << ", \"outputs\": [";
     for(std::size_t k = 0; k < outputs.size(); ++k) o << (k ? ", " : "") << json_string(outputs[k]);
     o << "]}\n";
@@ -190,11 +169,11 @@ inline int cmd_mesh_2(int argc, char** argv)
       << "histogram:   ";
     for(std::size_t b = 0; b < 10; ++b) o << " [" << bins[b] << ",): " << st.aspect_histogram[b];
     o << "\ntime:         " << num(st.seconds) << " s\n";
-    if(validate) o << "validation:   " << (report.valid() ? "ok" : report.summary()) << "\n";
+    if(validate) o << "validation:   " << (report.ok() ? "ok" : report.summary()) << "\n";
     for(const std::string& out : outputs) o << "wrote:        " << out << "\n";
   }
   std::cout << o.str() << std::flush;
-  if(validate && !report.valid()) {
+  if(validate && !report.ok()) {
     std::cerr << "ldcmesh mesh2d: the mesh failed validation (" << report.number_of_errors << " errors)\n";
     return 1;
   }

@@ -35,7 +35,7 @@ void exhaustive(std::size_t nx, std::size_t ny, int labels)
       const auto np = P::mesh_background(bg != 0).use_qef(code % 5 != 0);
       const auto m = LDC::labeled_dual_contouring_2(img, np);
       const auto r = LDC::validate_triangle_mesh_2(m, img, np);
-      ASSERT_TRUE(r.valid()) << nx << "x" << ny << " code " << code << " bg " << bg << ": " << r.summary();
+      ASSERT_TRUE(r.ok()) << nx << "x" << ny << " code " << code << " bg " << bg << ": " << r.summary();
       if(bg) ASSERT_NEAR(r.area, double(nx * ny), 1e-9) << code;
     }
 }
@@ -75,11 +75,11 @@ TEST(Slow_mesh_2, RandomLargeAdaptive)
     const auto np = P::cell_size(cell).max_cell_size(maxc).mesh_background(bg);
     const auto m = LDC::labeled_dual_contouring_2(img, np);
     const auto r = LDC::validate_triangle_mesh_2(m, img, np);
-    ASSERT_TRUE(r.valid()) << "seed " << seed << " " << nx << "x" << ny << " cell " << cell << " max " << maxc << ": " << r.summary();
+    ASSERT_TRUE(r.ok()) << "seed " << seed << " " << nx << "x" << ny << " cell " << cell << " max " << maxc << ": " << r.summary();
     // Adaptive and uniform: the same topology (coarsening only merges one-label blocks).
     const auto mu = LDC::labeled_dual_contouring_2(img, P::cell_size(cell).mesh_background(bg));
     const auto ru = LDC::validate_triangle_mesh_2(mu, img, np);
-    ASSERT_TRUE(ru.valid()) << "seed " << seed << ru.summary();
+    ASSERT_TRUE(ru.ok()) << "seed " << seed << ru.summary();
     ASSERT_EQ(r.mesh_topology, ru.mesh_topology) << "seed " << seed;
   }
 }
@@ -101,7 +101,7 @@ TEST(Slow_mesh_2, EveryThirdSliceOfTheSharedVolumes)
           const auto np = P::max_cell_size(maxc).mesh_background(z % 2 == 0);
           const auto m = LDC::labeled_dual_contouring_2(img, np);
           const auto r = LDC::validate_triangle_mesh_2(m, img, np);
-          ASSERT_TRUE(r.valid()) << file << " z " << z << " max " << maxc << ": " << r.summary();
+          ASSERT_TRUE(r.ok()) << file << " z " << z << " max " << maxc << ": " << r.summary();
         }
       }
     }, any);

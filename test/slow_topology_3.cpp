@@ -10,11 +10,12 @@
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 #include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
-#include <CGAL/Labeled_dual_contouring/internal/validate_sweep_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
 
 #include <gtest/gtest.h>
+
+#include "topology_sweep_3.h"
 
 #include <chrono>
 #include <cstdint>
@@ -27,73 +28,9 @@
 namespace LDC = CGAL::Labeled_dual_contouring;
 typedef LDC::Labeled_image_3<std::uint16_t> Image;
 
-namespace {
-
-LDC::parameters::Named_parameters params(bool bg, bool parallel = false)
-{
-  return LDC::parameters::mesh_background(bg).parallel(parallel);
-}
-
-template <class Oracle>
-bool run_case(const Oracle& oracle, bool bg, std::string* what, LDC::Validation_report_3* out = nullptr,
-              bool parallel = false)
-{
-  try {
-    const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(oracle, params(bg, parallel));
-    LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, oracle, params(bg));
-    if(what) *what = r.text();
-    const bool ok = r.ok();
-    if(out) *out = std::move(r);
-    return ok;
-  } catch(const std::exception& e) {
-    if(what) *what = std::string("mesher threw: ") + e.what();
-    return false;
-  }
-}
-
-template <class Oracle>
-unsigned failure_signature(const Oracle& oracle, bool bg)
-{
-  LDC::Validation_report_3 r;
-  std::string what;
-  if(run_case(oracle, bg, &what, &r)) return 0;
-  if(what.compare(0, 12, "mesher threw") == 0) return 1u << 31;
-  unsigned s = 0;
-  for(int c = 0; c < int(LDC::Check_3::number_of_checks); ++c)
-    if(r.count(LDC::Check_3(c))) s |= 1u << c;
-  return s;
-}
-
-void report_failure(const Image& img, bool bg, const std::string& context, const std::string& what,
-                    std::size_t min_dim = 2)
-{
-  const unsigned sig = failure_signature(img, bg);
-  auto fails = [bg, sig](const Image& c) { return failure_signature(c, bg) == sig; };
-  const Image small = LDC::internal::minimize_failing_labeling_3(img, fails, 1500, min_dim);
-  std::string small_what;
-  run_case(small, bg, &small_what);
-  ADD_FAILURE() << context << ", mesh_background " << bg << "\n  labeling: " << LDC::internal::describe_labeling_3(img)
-                << "\n  report: " << what.substr(0, 3000) << "\n  shrunk: " << LDC::internal::describe_labeling_3(small)
-                << "\n  shrunk report: " << small_what.substr(0, 3000);
-}
-
-bool sweep_case(const Image& img, bool bg, const std::string& context, int& reported, int max_reports = 5,
-                std::size_t min_dim = 2)
-{
-  std::string what;
-  if(run_case(img, bg, &what)) return true;
-  if(reported++ < max_reports) report_failure(img, bg, context, what, min_dim);
-  return false;
-}
-
-Image random_image(std::size_t nx, std::size_t ny, std::size_t nz, int materials, std::mt19937_64& rng)
-{
-  Image img(nx, ny, nz);
-  for(auto& x : img.data()) x = std::uint16_t(rng() % std::uint64_t(materials));
-  return img;
-}
-
-} // namespace
+using ldc_test::run_case;
+using ldc_test::sweep_case;
+using ldc_test::random_image;
 
 TEST(Slow_topology_3, HundredThousandRandomCells)
 {
@@ -102,7 +39,7 @@ TEST(Slow_topology_3, HundredThousandRandomCells)
   for(int it = 0; it < 100000; ++it) {
     const int materials = 3 + int(rng() % 6);
     const Image img = random_image(2, 2, 2, materials, rng);
-    failures += !sweep_case(img, it % 2 == 1, "random 2x2x2 case " + std::to_string(it) + " (seed 777)", reported);
+    failures += !sweep_case(img, it % 2 == 1, "random 2x2x2 case " + std::to_string(it) + " (seed 777)", reported, 5);
   }
   EXPECT_EQ(failures, 0);
 }
@@ -115,7 +52,7 @@ TEST(Slow_topology_3, RandomGrids)
     const std::size_t n = it < 2000 ? 4 : (it < 2800 ? 6 : 8);
     const int materials = 2 + int(rng() % 4);
     const Image img = random_image(n, n, n, materials, rng);
-    failures += !sweep_case(img, it % 2 == 1, "random " + std::to_string(n) + "^3 case " + std::to_string(it) + " (seed 99)", reported);
+    failures += !sweep_case(img, it % 2 == 1, "random " + std::to_string(n) + "^3 case " + std::to_string(it) + " (seed 99)", reported, 5);
   }
   EXPECT_EQ(failures, 0);
 }
@@ -139,7 +76,7 @@ TEST(Slow_topology_3, RandomGridsWithFewMaterialsAndBlobs)
           if(pick == 2 && k > 0) l = img.label(i, j, k - 1);
           img.set_label(i, j, k, l);
         }
-    failures += !sweep_case(img, it % 2 == 1, "blobby " + std::to_string(n) + "^3 case " + std::to_string(it) + " (seed 31337)", reported);
+    failures += !sweep_case(img, it % 2 == 1, "blobby " + std::to_string(n) + "^3 case " + std::to_string(it) + " (seed 31337)", reported, 5);
   }
   EXPECT_EQ(failures, 0);
 }
@@ -205,50 +142,14 @@ TEST(Slow_topology_3, CgalQuadDomainCube) { real_volume("cgal_quad_domain_cube/q
 TEST(Slow_topology_3, AnisotropicSpacingAndOddOrigins)
 {
   // Spacings and origins that are not binary fractions: grid points must still be exact and the
-  // box planes planar; orientation under stretched cells.
-  std::mt19937_64 rng(123);
-  int reported = 0, failures = 0;
-  const double spacings[] = {0.1, 0.3, 2.5, 0.007, 1.0 / 3.0};
-  for(int it = 0; it < 1000; ++it) {
-    const std::size_t n = 3 + std::size_t(rng() % 3);
-    Image img(n, n + 1, n, {spacings[rng() % 5], spacings[rng() % 5], spacings[rng() % 5]},
-              {0.1 * double(rng() % 100) - 5, 0.37 * double(rng() % 10), -1.3});
-    const int materials = 2 + int(rng() % 4);
-    for(auto& x : img.data()) x = std::uint16_t(rng() % std::uint64_t(materials));
-    failures += !sweep_case(img, it % 2 == 1, "anisotropic case " + std::to_string(it) + " (seed 123)", reported);
-  }
-  EXPECT_EQ(failures, 0);
+  // box planes planar; orientation under stretched cells. Not test_topology_3's seed: new cases.
+  EXPECT_EQ(ldc_test::anisotropic_sweep(124, 1000, 5), 0);
 }
 
 TEST(Slow_topology_3, RandomOverlappingBalls)
 {
   // Smooth interfaces with real Hermite data (bisection crossings, estimated normals): the QEF
   // minimizers move off the safe positions, which is where inverted tets would come from.
-  std::mt19937_64 rng(8080);
-  int failures = 0;
-  for(int it = 0; it < 200; ++it) {
-    struct Ball { double x, y, z, r; };
-    std::vector<Ball> balls(2 + rng() % 5);
-    for(auto& b : balls) {
-      b.x = double(rng() % 1000) / 100.0;
-      b.y = double(rng() % 1000) / 100.0;
-      b.z = double(rng() % 1000) / 100.0;
-      b.r = 1.0 + double(rng() % 400) / 100.0;
-    }
-    auto f = [balls](const CGAL::Epick::Point_3& p) -> std::uint32_t {
-      for(std::size_t i = 0; i < balls.size(); ++i) {
-        const double dx = p.x() - balls[i].x, dy = p.y() - balls[i].y, dz = p.z() - balls[i].z;
-        if(dx * dx + dy * dy + dz * dz < balls[i].r * balls[i].r) return std::uint32_t(i + 1);
-      }
-      return 0;
-    };
-    auto oracle = LDC::make_implicit_labeling_oracle_3(f, {11, 11, 11}, {1, 1, 1}, {0, 0, 0});
-    for(bool bg : {false, true}) {
-      std::string what;
-      if(!run_case(oracle, bg, &what)) {
-        if(++failures <= 3) ADD_FAILURE() << "balls case " << it << " (seed 8080), background " << bg << "\n" << what.substr(0, 3000);
-      }
-    }
-  }
-  EXPECT_EQ(failures, 0);
+  // Not test_topology_3's seed: new cases.
+  EXPECT_EQ(ldc_test::overlapping_balls_sweep(8081, 200), 0);
 }

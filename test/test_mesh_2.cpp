@@ -115,7 +115,7 @@ TEST(Mesh_2, SingleCellByHand)
   LDC::Triangle_mesh_2 m;
   LDC::Mesh_statistics_2 st;
   const auto r = mesh_and_check(img, P::default_values(), &m, &st);
-  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_TRUE(r.ok()) << r.summary();
   EXPECT_EQ(m.triangles.size(), 16u);
   EXPECT_EQ(m.points.size(), 13u);
   EXPECT_EQ(m.interface_segments.size(), 8u);
@@ -140,7 +140,7 @@ TEST(Mesh_2, CheckerCellIsSplitAlongLowerLabel)
   LDC::Triangle_mesh_2 m;
   LDC::Mesh_statistics_2 st;
   const auto r = mesh_and_check(img, P::default_values(), &m, &st);
-  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_TRUE(r.ok()) << r.summary();
   EXPECT_EQ(st.split_quads, 1u);
   EXPECT_EQ(st.cells_by_case[std::size_t(LDC::Quad_case_2::case_2_2_1)], 1u);
   long e1 = 0, e2 = 0;
@@ -158,14 +158,14 @@ TEST(Mesh_2, BackgroundIsLeftOut)
   const Image img = make_image(3, 3, {0, 0, 0, 0, 1, 0, 0, 0, 0});
   LDC::Triangle_mesh_2 m;
   auto r = mesh_and_check(img, P::mesh_background(false), &m);
-  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_TRUE(r.ok()) << r.summary();
   // The material region: the four triangles (p, m_R, m_L) around the centre pixel's 4 edges.
   EXPECT_EQ(m.triangles.size(), 4u);
   EXPECT_EQ(m.interface_segments.size(), 4u);
   for(auto mat : m.triangle_materials) EXPECT_EQ(mat, 1u);
   for(const auto& sm : m.segment_materials) EXPECT_EQ((std::array<std::uint32_t, 2>{sm[0], sm[1]}), (std::array<std::uint32_t, 2>{1u, 0u}));
   r = mesh_and_check(img, P::mesh_background(true), &m);
-  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_TRUE(r.ok()) << r.summary();
   EXPECT_NEAR(r.area, 9.0, 1e-12);
   long e0 = 0;
   EXPECT_EQ(topo(r.mesh_topology, 0, &e0), 1u);
@@ -181,7 +181,7 @@ TEST(Mesh_2, ThinImagesAndCellSize)
       for(std::size_t i = 0; i < dims[0]; ++i) img.set_label(i, j, std::uint8_t(1 + (i + j) / 3));
     LDC::Triangle_mesh_2 m;
     const auto r = mesh_and_check(img, P::default_values(), &m);
-    EXPECT_TRUE(r.valid()) << dims[0] << "x" << dims[1] << " " << r.summary();
+    EXPECT_TRUE(r.ok()) << dims[0] << "x" << dims[1] << " " << r.summary();
     EXPECT_NEAR(r.area, double(dims[0] * dims[1]), 1e-12);
   }
   // cell_size 3 on a 10x8 image: grid 4x3; the mesh still fills the pixel rectangle.
@@ -190,7 +190,7 @@ TEST(Mesh_2, ThinImagesAndCellSize)
     for(std::size_t i = 0; i < 10; ++i) img.set_label(i, j, std::uint8_t(i < 5 ? 1 : (j < 4 ? 2 : 3)));
   LDC::Triangle_mesh_2 m;
   const auto r = mesh_and_check(img, P::cell_size(3).mesh_background(true), &m);
-  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_TRUE(r.ok()) << r.summary();
   EXPECT_NEAR(r.area, box_area(img.dimensions(), img.spacing()), 1e-9);
 }
 
@@ -214,7 +214,7 @@ TEST(Mesh_2, Exhaustive2x2FourLabels)
       const Image img = make_image(2, 2, l);
       LDC::Triangle_mesh_2 m;
       const auto r = mesh_and_check(img, P::mesh_background(bg != 0), &m);
-      ASSERT_TRUE(r.valid()) << "labels " << l[0] << l[1] << l[2] << l[3] << " bg " << bg << ": " << r.summary();
+      ASSERT_TRUE(r.ok()) << "labels " << l[0] << l[1] << l[2] << l[3] << " bg " << bg << ": " << r.summary();
       double background = 0;
       if(!bg) {
         // The unmeshed background is exactly the complement: its area is what the mesh lacks,
@@ -240,7 +240,7 @@ TEST(Mesh_2, Exhaustive3x3ThreeLabels)
       const Image img = make_image(3, 3, l);
       LDC::Triangle_mesh_2 m;
       const auto r = mesh_and_check(img, P::mesh_background(bg != 0), &m);
-      ASSERT_TRUE(r.valid()) << "code " << code << " bg " << bg << ": " << r.summary();
+      ASSERT_TRUE(r.ok()) << "code " << code << " bg " << bg << ": " << r.summary();
       if(bg) ASSERT_NEAR(r.area, 9.0, 1e-12) << code;
       triangles += m.triangles.size();
     }
@@ -256,7 +256,7 @@ TEST(Mesh_2, Exhaustive3x3WithoutQef)
     for(int k = 0, c = code; k < 9; ++k, c /= 3) l[k] = c % 3;
     const Image img = make_image(3, 3, l);
     const auto r = mesh_and_check(img, P::use_qef(false).mesh_background(code % 2 == 0));
-    ASSERT_TRUE(r.valid()) << "code " << code << ": " << r.summary();
+    ASSERT_TRUE(r.ok()) << "code " << code << ": " << r.summary();
   }
 }
 
@@ -305,7 +305,7 @@ TEST(Mesh_2, Random16x16)
     const auto np = P::cell_size(cell).max_cell_size(maxc).mesh_background(bg);
     LDC::Triangle_mesh_2 m;
     const auto r = mesh_and_check(img, np, &m);
-    ASSERT_TRUE(r.valid()) << "seed " << seed << " cell " << cell << " max " << maxc << " bg " << bg << ": " << r.summary();
+    ASSERT_TRUE(r.ok()) << "seed " << seed << " cell " << cell << " max " << maxc << " bg " << bg << ": " << r.summary();
     if(bg) ASSERT_NEAR(r.area, 256.0, 1e-9) << "seed " << seed;
   }
 }
@@ -321,8 +321,8 @@ TEST(Mesh_2, AdaptiveAgreesWithUniformAndCoarsens)
       LDC::Triangle_mesh_2 mu, ma;
       const auto ru = mesh_and_check(img, P::mesh_background(bg != 0), &mu, &su);
       const auto ra = mesh_and_check(img, P::mesh_background(bg != 0).max_cell_size(8), &ma, &sa);
-      ASSERT_TRUE(ru.valid()) << "seed " << seed << ru.summary();
-      ASSERT_TRUE(ra.valid()) << "seed " << seed << ra.summary();
+      ASSERT_TRUE(ru.ok()) << "seed " << seed << ru.summary();
+      ASSERT_TRUE(ra.ok()) << "seed " << seed << ra.summary();
       EXPECT_EQ(ru.mesh_topology, ra.mesh_topology) << "seed " << seed;
       EXPECT_LE(sa.leaf_quads, su.leaf_quads);
       EXPECT_EQ(su.leaf_quads, (img.dimensions()[0] - 1) * (img.dimensions()[1] - 1));
@@ -419,7 +419,7 @@ TEST(Mesh_2, AnalyticShapes)
       const auto oracle = LDC::make_implicit_labeling_oracle_2(Shape{e.kind}, dims);
       LDC::Triangle_mesh_2 m;
       const auto r = mesh_and_check(oracle, P::mesh_background(e.bg).max_cell_size(maxc), &m);
-      EXPECT_TRUE(r.valid()) << "shape " << e.kind << ": " << r.summary();
+      EXPECT_TRUE(r.ok()) << "shape " << e.kind << ": " << r.summary();
       ASSERT_EQ(r.mesh_topology.size(), e.topo.size()) << "shape " << e.kind;
       for(std::size_t k = 0; k < e.topo.size(); ++k) {
         EXPECT_EQ(r.mesh_topology[k].material, std::uint32_t(e.topo[k][0])) << "shape " << e.kind;
@@ -438,7 +438,7 @@ TEST(Mesh_2, DiscInterfaceFollowsTheCircle)
   const auto oracle = LDC::make_implicit_labeling_oracle_2(Disc{}, {41, 21}, {0.5, 1.0});
   LDC::Triangle_mesh_2 m;
   const auto r = mesh_and_check(oracle, P::default_values(), &m);
-  EXPECT_TRUE(r.valid()) << r.summary();
+  EXPECT_TRUE(r.ok()) << r.summary();
   double worst = 0;
   std::size_t n = 0;
   for(std::size_t s = 0; s < m.interface_segments.size(); ++s) {
@@ -505,7 +505,7 @@ TEST(Output_2, MeditRoundTripVtuSvg)
   const auto oracle = LDC::make_implicit_labeling_oracle_2(Shape{1}, {27, 21}, {0.7, 1.3}, {2, 1});
   LDC::Triangle_mesh_2 m;
   const auto r = mesh_and_check(oracle, P::mesh_background(false), &m);
-  ASSERT_TRUE(r.valid()) << r.summary();
+  ASSERT_TRUE(r.ok()) << r.summary();
   std::stringstream s;
   LDC::IO::write_medit_2(s, m);
   const Medit_2 back = read_medit_2(s);
@@ -545,7 +545,7 @@ TEST(Statistics_2, CasesAndQuality)
   LDC::Mesh_statistics_2 st;
   LDC::Triangle_mesh_2 m;
   const auto r = mesh_and_check(oracle, P::default_values(), &m, &st);
-  ASSERT_TRUE(r.valid()) << r.summary();
+  ASSERT_TRUE(r.ok()) << r.summary();
   // 15x15 cells; block boundaries at pixel 3|4, 7|8, 11|12: 3 vertical and 3 horizontal lines of
   // cells cross at 9 block corners (case 2-2-1), the other 3*15*2 - 2*9 = 72 cells on a line are 2-1.
   EXPECT_EQ(st.leaf_quads, 225u);
@@ -614,7 +614,7 @@ TEST(Validator_2, RejectsBrokenMeshes)
                                       1, 1, 3, 2, 2});
   const auto np = P::mesh_background(false);
   const LDC::Triangle_mesh_2 good = LDC::labeled_dual_contouring_2(img, np);
-  ASSERT_TRUE(LDC::validate_triangle_mesh_2(good, img, np).valid());
+  ASSERT_TRUE(LDC::validate_triangle_mesh_2(good, img, np).ok());
   // A triangle whose three vertices are not grid points' neighbours of the border: pick one of
   // material 1 with an interior edge.
   std::size_t t1 = 0;
@@ -624,7 +624,7 @@ TEST(Validator_2, RejectsBrokenMeshes)
     auto m = good; // inverted
     std::swap(m.triangles[t1][0], m.triangles[t1][1]);
     const auto r = LDC::validate_triangle_mesh_2(m, img, np);
-    EXPECT_FALSE(r.valid());
+    EXPECT_FALSE(r.ok());
     EXPECT_TRUE(has_error(r, "inverted")) << r.summary();
   }
   {
@@ -640,13 +640,13 @@ TEST(Validator_2, RejectsBrokenMeshes)
     m.triangles.erase(m.triangles.begin() + long(t1));
     m.triangle_materials.erase(m.triangle_materials.begin() + long(t1));
     const auto r = LDC::validate_triangle_mesh_2(m, img, np);
-    EXPECT_FALSE(r.valid());
+    EXPECT_FALSE(r.ok());
     EXPECT_TRUE(has_error(r, "bounds one triangle")) << r.summary();
   }
   {
     auto m = good; // a triangle given to another material: interfaces no longer match
     m.triangle_materials[t1] = 2;
-    EXPECT_FALSE(LDC::validate_triangle_mesh_2(m, img, np).valid());
+    EXPECT_FALSE(LDC::validate_triangle_mesh_2(m, img, np).ok());
   }
   {
     auto m = good; // a missing interface segment
@@ -665,7 +665,7 @@ TEST(Validator_2, RejectsBrokenMeshes)
     auto m = good; // a duplicated triangle
     m.triangles.push_back(m.triangles[t1]);
     m.triangle_materials.push_back(1);
-    EXPECT_FALSE(LDC::validate_triangle_mesh_2(m, img, np).valid());
+    EXPECT_FALSE(LDC::validate_triangle_mesh_2(m, img, np).ok());
   }
   {
     // The right mesh for another image: only the topology comparison notices.
@@ -674,7 +674,7 @@ TEST(Validator_2, RejectsBrokenMeshes)
     other.set_label(3, 0, 1);
     other.set_label(2, 1, 1);
     const auto r = LDC::validate_triangle_mesh_2(good, other, np);
-    EXPECT_FALSE(r.valid());
+    EXPECT_FALSE(r.ok());
     EXPECT_TRUE(has_error(r, "topology differs")) << r.summary();
   }
   {

@@ -118,9 +118,9 @@ struct Validation_report_3
       if(failure_counts[c]) o << "  " << check_name(Check_3(c)) << ": " << failure_counts[c] << "\n";
     for(const std::string& f : failures) o << f << "\n";
     for(const std::string& n : notes) o << "note: " << n << "\n";
-    o << "material  tets  components(mesh/ref)  euler(mesh/ref)  grains  lost\n";
+    o << "material      tets  components(mesh/ref)  euler(mesh/ref)  grains  lost\n";
     for(const Material_report_3& m : materials) {
-      o << std::setw(8) << m.label << std::setw(6) << m.tetrahedra << "  " << std::setw(9) << m.components << "/";
+      o << std::setw(8) << m.label << " " << std::setw(9) << m.tetrahedra << "  " << std::setw(9) << m.components << "/";
       if(m.has_reference) o << std::left << std::setw(10) << m.reference_components << std::right;
       else o << std::left << std::setw(10) << "-" << std::right;
       o << "  " << std::setw(6) << m.euler << "/";

@@ -42,7 +42,7 @@ struct Triangle_mesh_2_report
   std::vector<Material_topology_2> reference_topology; ///< by material
   double area = 0;
 
-  bool valid() const { return number_of_errors == 0; }
+  bool ok() const { return number_of_errors == 0; }
   std::string summary() const
   {
     std::ostringstream s;

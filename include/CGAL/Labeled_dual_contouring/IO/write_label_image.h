@@ -4,6 +4,7 @@
 #define CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_LABEL_IMAGE_H
 
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_common.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/write_atomically.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 
 #include <zlib.h>
@@ -21,30 +22,6 @@ namespace CGAL {
 namespace Labeled_dual_contouring {
 namespace IO {
 namespace internal {
-
-/// Writes through a temporary file next to `path`, renamed over it only when everything was
-/// written, so that a failed write never leaves a partial image behind.
-inline void write_atomically(const std::string& path, const std::function<void(std::ostream&)>& writer)
-{
-  const std::string tmp = path + ".tmp." + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary);
-    if(!out) throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
-    try {
-      writer(out);
-      out.flush();
-      if(!out) throw std::runtime_error(path + ": write error");
-    } catch(...) {
-      out.close();
-      std::remove(tmp.c_str());
-      throw;
-    }
-  }
-  if(std::rename(tmp.c_str(), path.c_str()) != 0) {
-    std::remove(tmp.c_str());
-    throw std::runtime_error(path + ": cannot rename the temporary file into place");
-  }
-}
 
 /// Streams bytes through deflate with a gzip wrapper.
 class Gzip_writer

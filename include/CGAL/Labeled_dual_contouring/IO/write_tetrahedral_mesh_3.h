@@ -3,6 +3,7 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_TETRAHEDRAL_MESH_3_H
 #define CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_TETRAHEDRAL_MESH_3_H
 
+#include <CGAL/Labeled_dual_contouring/IO/internal/write_atomically.h>
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
@@ -181,13 +182,10 @@ inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_f
   else throw std::invalid_argument("unknown mesh format of '" + path_for_format + "' (use .mesh, .vtu, .off or .ply)");
 }
 
+/// Writes through a temporary file renamed into place, so a failed write leaves nothing behind.
 inline void write_tetrahedral_mesh_3(const std::string& path, const Tetrahedral_mesh_3& mesh)
 {
-  std::ofstream out(path, std::ios::binary);
-  if(!out) throw std::runtime_error("cannot write '" + path + "'");
-  write_tetrahedral_mesh_3(out, path, mesh);
-  out.flush();
-  if(!out) throw std::runtime_error("write error on '" + path + "'");
+  internal::write_atomically(path, [&](std::ostream& out) { write_tetrahedral_mesh_3(out, path, mesh); });
 }
 
 } // namespace IO
