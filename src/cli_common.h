@@ -9,8 +9,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <stdexcept>
 #include <string>
+#include <unistd.h>
 
 namespace ldcmesh {
 
@@ -58,6 +60,16 @@ inline std::string json_string(const std::string& s)
     }
   }
   return out + "\"";
+}
+
+/// Fails before the work starts when an output could not be written at the end (a mesh of a large
+/// image takes a while; losing it to a typo in a directory name is not acceptable).
+inline void check_writable(const std::string& path)
+{
+  const std::string::size_type slash = path.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+  if(::access(dir.c_str(), W_OK) != 0)
+    throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
 }
 
 inline bool ends_with(const std::string& s, const std::string& suffix)

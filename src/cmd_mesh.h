@@ -82,6 +82,8 @@ inline int cmd_mesh(int argc, char** argv)
   }
   if(image_path.empty()) throw Usage_error("no image given (try 'ldcmesh mesh --help')");
   if(outputs.empty() && surfaces.empty()) throw Usage_error("no output given (-o OUT.mesh or OUT.vtu, --surface OUT.off or OUT.ply)");
+  for(const std::string& out : outputs) check_writable(out);
+  for(const std::string& out : surfaces) check_writable(out);
 
   // Progress on stderr, one line rewritten in place, for stages that run longer than a second.
   std::string shown;

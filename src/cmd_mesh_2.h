@@ -95,6 +95,7 @@ inline int cmd_mesh_2(int argc, char** argv)
   if(image_path.empty()) throw Usage_error("no image given (try 'ldcmesh mesh2d --help')");
   if(outputs.empty()) throw Usage_error("no output given (-o OUT.mesh, OUT.vtu or OUT.svg)");
   if(max_cell_size != 0 && !adaptive) throw Usage_error("--max-cell-size needs --adaptive");
+  for(const std::string& out : outputs) check_writable(out);
   if(adaptive && max_cell_size == 0) max_cell_size = 16 * cell_size;
   if(adaptive && max_cell_size < cell_size)
     throw Usage_error("--max-cell-size " + std::to_string(max_cell_size) + " is below --cell-size " + std::to_string(cell_size));
