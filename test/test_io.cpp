@@ -7,6 +7,7 @@
 // line, with a non-zero exit and without allocating more than 64 MB.
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/IO/write_label_image.h>
+#include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/label_image_statistics.h>
 
 #ifdef LDC_HAS_NIFTI
@@ -1048,4 +1049,75 @@ TEST(Example_data, IsWhatItsReadmeSays)
   for(const auto& l : st.labels) EXPECT_EQ(l.components, 1u) << "grain " << l.label;
   EXPECT_EQ(read_bytes(ex + "n27_grains.nrrd"), read_bytes(shared + "n27-id1_grain_map.nrrd"));
   EXPECT_LT(read_bytes(ex + "n27_grains.nrrd").size(), 200u * 1024);
+}
+
+namespace {
+
+// Reads back the blocks of a VTU with raw appended data: the i-th DataArray's offset attribute,
+// then an 8-byte count and the bytes after the '_' marker.
+std::vector<std::string> vtu_blocks(const std::string& vtu, std::vector<std::string>& types)
+{
+  std::vector<std::string> blocks;
+  const std::size_t data = vtu.find("<AppendedData encoding=\"raw\">");
+  EXPECT_NE(data, std::string::npos);
+  const std::size_t base = vtu.find('_', data) + 1;
+  std::size_t pos = 0;
+  while((pos = vtu.find("<DataArray type=\"", pos)) != std::string::npos && pos < data) {
+    pos += 17;
+    types.push_back(vtu.substr(pos, vtu.find('"', pos) - pos));
+    const std::size_t o = vtu.find("offset=\"", pos) + 8;
+    const std::uint64_t offset = std::stoull(vtu.substr(o, vtu.find('"', o) - o));
+    std::uint64_t n = 0;
+    std::memcpy(&n, vtu.data() + base + offset, 8);
+    blocks.push_back(vtu.substr(base + offset + 8, n));
+  }
+  return blocks;
+}
+
+template <class T>
+std::vector<T> as(const std::string& bytes)
+{
+  std::vector<T> v(bytes.size() / sizeof(T));
+  std::memcpy(v.data(), bytes.data(), v.size() * sizeof(T));
+  return v;
+}
+
+} // namespace
+
+TEST(Write_vtu_3, BinaryAppendedDataRoundTrips)
+{
+  // Two tets sharing a face, materials 3 and 7, with non-dyadic coordinates.
+  LDC::Tetrahedral_mesh_3 m;
+  typedef LDC::Tetrahedral_mesh_3::Point_3 P;
+  m.points = {P(0, 0, 0), P(1.1, 0, 0), P(0, 1.3, 0), P(0, 0, 0.7), P(1, 1, 1.0 / 3.0)};
+  m.tetrahedra = {{0, 1, 2, 3}, {1, 2, 3, 4}};
+  m.tetrahedron_materials = {3, 7};
+  std::ostringstream out;
+  LDC::IO::write_vtu(out, m);
+  const std::string vtu = out.str();
+  EXPECT_NE(vtu.find("NumberOfPoints=\"5\" NumberOfCells=\"2\""), std::string::npos);
+  std::vector<std::string> types;
+  const auto blocks = vtu_blocks(vtu, types);
+  ASSERT_EQ(blocks.size(), 6u);
+  EXPECT_EQ(types, (std::vector<std::string>{"Float64", "Int32", "Int32", "UInt8", "UInt32", "Float64"}));
+  const auto xyz = as<double>(blocks[0]);
+  ASSERT_EQ(xyz.size(), 15u);
+  for(std::size_t i = 0; i < 5; ++i) {
+    EXPECT_EQ(xyz[3 * i], m.points[i].x());
+    EXPECT_EQ(xyz[3 * i + 1], m.points[i].y());
+    EXPECT_EQ(xyz[3 * i + 2], m.points[i].z());
+  }
+  EXPECT_EQ(as<std::int32_t>(blocks[1]), (std::vector<std::int32_t>{0, 1, 2, 3, 1, 2, 3, 4}));
+  EXPECT_EQ(as<std::int32_t>(blocks[2]), (std::vector<std::int32_t>{4, 8}));
+  EXPECT_EQ(as<std::uint8_t>(blocks[3]), (std::vector<std::uint8_t>{10, 10}));
+  EXPECT_EQ(as<std::uint32_t>(blocks[4]), (std::vector<std::uint32_t>{3, 7}));
+  const auto q = as<double>(blocks[5]);
+  ASSERT_EQ(q.size(), 2u);
+  for(double x : q) {
+    EXPECT_GT(x, 0.0);
+    EXPECT_LE(x, 1.0);
+  }
+  const std::string tail = "\n</AppendedData>\n</VTKFile>\n";
+  ASSERT_GE(vtu.size(), tail.size());
+  EXPECT_EQ(vtu.substr(vtu.size() - tail.size()), tail);
 }

@@ -13,6 +13,7 @@
 #include <charconv>
 #include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
 #include <map>
 #include <ostream>
@@ -97,26 +98,103 @@ inline void write_medit(std::ostream& os, const Tetrahedral_mesh_3& mesh)
   w.t("\nEnd\n");
 }
 
-/// VTK XML unstructured grid, ASCII: cell data "material" and "joe_liu" (the tet quality).
+namespace internal {
+
+// One block of VTK's appended raw data: a UInt64 byte count, then the bytes, in the host's order
+// (the header declares it).
+template <class T>
+void put_vtk_block(std::ostream& os, const std::vector<T>& v)
+{
+  const std::uint64_t n = std::uint64_t(v.size()) * sizeof(T);
+  os.write(reinterpret_cast<const char*>(&n), sizeof n);
+  if(n) os.write(reinterpret_cast<const char*>(v.data()), std::streamsize(n));
+}
+
+inline bool host_is_little_endian()
+{
+  const std::uint16_t one = 1;
+  unsigned char first;
+  std::memcpy(&first, &one, 1);
+  return first == 1;
+}
+
+template <class Index>
+void write_vtu_cells(std::ostream& os, const Tetrahedral_mesh_3& mesh, bool offsets)
+{
+  std::vector<Index> v;
+  v.reserve(offsets ? mesh.tetrahedra.size() : 4 * mesh.tetrahedra.size());
+  if(offsets)
+    for(std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) v.push_back(Index(4 * (i + 1)));
+  else
+    for(const auto& t : mesh.tetrahedra)
+      for(int k = 0; k < 4; ++k) v.push_back(Index(t[k]));
+  put_vtk_block(os, v);
+}
+
+} // namespace internal
+
+/// VTK XML unstructured grid with binary appended data (raw, not base64: 40% smaller than
+/// ASCII and no parsing on load). Cell data "material" and "joe_liu" (the tet quality).
+/// Connectivity and offsets are Int32 when they fit, else Int64.
 inline void write_vtu(std::ostream& os, const Tetrahedral_mesh_3& mesh)
 {
-  internal::Writer w(os);
-  w.t("<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-      "<UnstructuredGrid>\n<Piece NumberOfPoints=\"").u(mesh.points.size()).t("\" NumberOfCells=\"")
-   .u(mesh.tetrahedra.size()).t("\">\n<Points>\n<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n");
-  for(const auto& p : mesh.points) w.d(p.x()).c(' ').d(p.y()).c(' ').d(p.z()).c('\n');
-  w.t("</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
-  for(const auto& t : mesh.tetrahedra) w.u(t[0]).c(' ').u(t[1]).c(' ').u(t[2]).c(' ').u(t[3]).c('\n');
-  w.t("</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
-  for(std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) w.u(4 * (i + 1)).c('\n');
-  w.t("</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
-  for(std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) w.t("10\n");
-  w.t("</DataArray>\n</Cells>\n<CellData Scalars=\"material\">\n<DataArray type=\"UInt32\" Name=\"material\" format=\"ascii\">\n");
-  for(auto m : mesh.tetrahedron_materials) w.u(m).c('\n');
-  w.t("</DataArray>\n<DataArray type=\"Float64\" Name=\"joe_liu\" format=\"ascii\">\n");
+  const std::uint64_t np = mesh.points.size(), nt = mesh.tetrahedra.size();
+  const bool wide = np > 0x7fffffffull || 4 * nt > 0x7fffffffull;
+  const std::uint64_t isz = wide ? 8 : 4;
+  const char* itype = wide ? "Int64" : "Int32";
+  // Offsets of the blocks after '_': each block is an 8-byte count followed by its data.
+  const std::uint64_t o_pts = 0, o_con = o_pts + 8 + 24 * np, o_off = o_con + 8 + 4 * isz * nt,
+                      o_typ = o_off + 8 + isz * nt, o_mat = o_typ + 8 + nt, o_q = o_mat + 8 + 4 * nt;
+  std::string h;
+  h += "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"";
+  h += internal::host_is_little_endian() ? "LittleEndian" : "BigEndian";
+  h += "\" header_type=\"UInt64\">\n<UnstructuredGrid>\n<Piece NumberOfPoints=\"";
+  internal::put_uint(h, np);
+  h += "\" NumberOfCells=\"";
+  internal::put_uint(h, nt);
+  auto array = [&](const char* type, const char* name, int components, std::uint64_t offset) {
+    h += "<DataArray type=\"";
+    h += type;
+    h += "\"";
+    if(name) { h += " Name=\""; h += name; h += "\""; }
+    if(components > 1) { h += " NumberOfComponents=\""; internal::put_uint(h, std::uint64_t(components)); h += "\""; }
+    h += " format=\"appended\" offset=\"";
+    internal::put_uint(h, offset);
+    h += "\"/>\n";
+  };
+  h += "\">\n<Points>\n";
+  array("Float64", nullptr, 3, o_pts);
+  h += "</Points>\n<Cells>\n";
+  array(itype, "connectivity", 1, o_con);
+  array(itype, "offsets", 1, o_off);
+  array("UInt8", "types", 1, o_typ);
+  h += "</Cells>\n<CellData Scalars=\"material\">\n";
+  array("UInt32", "material", 1, o_mat);
+  array("Float64", "joe_liu", 1, o_q);
+  h += "</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
+  os.write(h.data(), std::streamsize(h.size()));
+
+  std::vector<double> xyz;
+  xyz.reserve(3 * mesh.points.size());
+  for(const auto& p : mesh.points) { xyz.push_back(p.x()); xyz.push_back(p.y()); xyz.push_back(p.z()); }
+  internal::put_vtk_block(os, xyz);
+  xyz = std::vector<double>();
+  if(wide) {
+    internal::write_vtu_cells<std::int64_t>(os, mesh, false);
+    internal::write_vtu_cells<std::int64_t>(os, mesh, true);
+  } else {
+    internal::write_vtu_cells<std::int32_t>(os, mesh, false);
+    internal::write_vtu_cells<std::int32_t>(os, mesh, true);
+  }
+  internal::put_vtk_block(os, std::vector<std::uint8_t>(mesh.tetrahedra.size(), 10)); // VTK_TETRA
+  internal::put_vtk_block(os, mesh.tetrahedron_materials);
+  std::vector<double> q;
+  q.reserve(mesh.tetrahedra.size());
   for(const auto& t : mesh.tetrahedra)
-    w.d(tetrahedron_quality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]).joe_liu).c('\n');
-  w.t("</DataArray>\n</CellData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n");
+    q.push_back(tetrahedron_quality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]).joe_liu);
+  internal::put_vtk_block(os, q);
+  const char tail[] = "\n</AppendedData>\n</VTKFile>\n";
+  os.write(tail, std::streamsize(sizeof tail - 1));
 }
 
 namespace internal {
