@@ -26,7 +26,8 @@ namespace ldcmesh {
 inline void mesh_3_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu} [-o more] [--surface OUT.{off,ply}]\n"
-         "                    [--cell-size N] [--mesh-background] [--no-qef] [--json] [--quiet]\n"
+         "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
+         "                    [--json] [--quiet]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
          "filling the voxel box with planar box faces. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -40,6 +41,9 @@ inline void mesh_3_usage(std::ostream& out)
          "                      above 1, grains thinner than a cell can be lost)\n"
          "  --mesh-background   mesh label 0 too\n"
          "  --no-qef            minimizers at cell centres instead of the QEF\n"
+         "  --smooth N          N sweeps of quality-improving smoothing (vertex moves only, kept\n"
+         "                      when all tets stay positive and the worst dihedral angle does not\n"
+         "                      drop; grid points, box and triple-line vertices stay; default off)\n"
          "  --json              print the statistics as one JSON object\n"
          "  --quiet             no progress display and no text report\n";
 }
@@ -51,6 +55,7 @@ inline int cmd_mesh(int argc, char** argv)
   std::string image_path;
   std::vector<std::string> outputs, surfaces;
   std::size_t cell_size = 1;
+  std::size_t smooth = 0;
   bool background = false, json = false, qef = true, quiet = false;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -72,6 +77,7 @@ inline int cmd_mesh(int argc, char** argv)
       surfaces.push_back(out);
     }
     else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
+    else if(arg == "--smooth") smooth = parse_positive_size(arg, value());
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(arg == "--json") json = true;
@@ -97,6 +103,7 @@ inline int cmd_mesh(int argc, char** argv)
   const IO::Any_label_image_3 image = IO::read_label_image(image_path);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
+  if(smooth > 0) np.smoothing_iterations(int(smooth));
   if(!quiet) np.progress(progress);
   LDC::Mesh_statistics_3 st;
   const bool report = json || !quiet;

@@ -4,6 +4,8 @@
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
 #if __has_include(<CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>)
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
@@ -17,10 +19,12 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <iostream>
 #include <map>
 #include <set>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace LDC = CGAL::Labeled_dual_contouring;
@@ -487,3 +491,77 @@ TEST(Mesh_3, RejectsReservedLabel)
   img.set_label(0, 0, 0, LDC::outside_label);
   EXPECT_THROW(LDC::labeled_dual_contouring_3(img), std::invalid_argument);
 }
+
+#if defined(LDC_TEST_HAS_VALIDATOR)
+namespace {
+
+// Meshes `oracle` with and without smoothing and compares: same connectivity, fixed vertices
+// unchanged, valid, worst min dihedral not worse, mean better.
+template <class Oracle>
+void check_smoothing(const Oracle& oracle, const char* what)
+{
+  SCOPED_TRACE(what);
+  LDC::Mesh_statistics_3 s0, s1;
+  const Mesh m0 = LDC::labeled_dual_contouring_3(oracle, params::statistics(&s0));
+  const Mesh m1 = LDC::labeled_dual_contouring_3(oracle, params::smoothing_iterations(3).statistics(&s1));
+  ASSERT_FALSE(m0.tetrahedra.empty());
+  const auto rep = LDC::validate_tetrahedral_mesh_3(m1, oracle, params::smoothing_iterations(3));
+  EXPECT_TRUE(rep.ok()) << rep.text();
+  ASSERT_EQ(m0.points.size(), m1.points.size());
+  EXPECT_EQ(m0.tetrahedra, m1.tetrahedra);
+  EXPECT_EQ(m0.tetrahedron_materials, m1.tetrahedron_materials);
+  EXPECT_EQ(m0.interface_triangles, m1.interface_triangles);
+  EXPECT_EQ(m0.triangle_materials, m1.triangle_materials);
+  double lo[3], hi[3];
+  box_planes(oracle, lo, hi);
+  std::size_t moved = 0;
+  for(std::size_t v = 0; v < m0.points.size(); ++v) {
+    const Point_3& p = m0.points[v];
+    bool grid = true, box = false;
+    for(int a = 0; a < 3; ++a) {
+      const double g = (coord(p, a) - oracle.origin()[a]) / oracle.spacing()[a];
+      grid &= (g == std::floor(g) && g >= 0 && g < double(oracle.dimensions()[a]));
+      box |= (coord(p, a) == lo[a] || coord(p, a) == hi[a]);
+    }
+    if(grid || box) EXPECT_EQ(p, m1.points[v]) << "vertex " << v;
+    if(p != m1.points[v]) ++moved;
+  }
+  EXPECT_GT(moved, 0u);
+  bool has_stage = false;
+  for(const auto& st : s1.stage_seconds) has_stage |= (st.first == "smoothing");
+  EXPECT_TRUE(has_stage);
+  EXPECT_GE(s1.min_dihedral.min, s0.min_dihedral.min);
+  EXPECT_GT(s1.min_dihedral.mean, s0.min_dihedral.mean);
+  EXPECT_GT(s1.joe_liu.mean, s0.joe_liu.mean);
+  std::cout << what << ": moved " << moved << "/" << m0.points.size() << ", min dihedral worst " << s0.min_dihedral.min
+            << " -> " << s1.min_dihedral.min << ", mean " << s0.min_dihedral.mean << " -> " << s1.min_dihedral.mean
+            << "; joe-liu worst " << s0.joe_liu.min << " -> " << s1.joe_liu.min << ", mean " << s0.joe_liu.mean << " -> "
+            << s1.joe_liu.mean << "\n";
+}
+
+} // namespace
+
+TEST(Mesh_3, SmoothingImprovesQualityKeepsConnectivity)
+{
+  {
+    const auto image = LDC::IO::read_label_image(LDC_SOURCE_DIR "/examples/data/n27_grains.nrrd");
+    std::visit([](const auto& im) { check_smoothing(im, "n27_grains"); }, image);
+  }
+  check_smoothing(LDC::voronoi_polycrystal_3({16, 14, 12}, 10, 7), "voronoi");
+  const double R = 3.3;
+  auto ball = [R](const CGAL::Epick::Point_3& p) -> std::uint32_t {
+    const double r2 = p.x() * p.x() + p.y() * p.y() + p.z() * p.z();
+    return r2 < 1.5 * 1.5 ? 2 : (r2 < R * R ? 1 : 0);
+  };
+  check_smoothing(LDC::make_implicit_labeling_oracle_3(ball, {11, 11, 11}, {1, 1, 1}, {-5, -5, -5}), "ball");
+}
+
+TEST(Mesh_3, SmoothingOffByDefault)
+{
+  const auto img = LDC::voronoi_polycrystal_3({8, 8, 8}, 5, 3);
+  const Mesh a = LDC::labeled_dual_contouring_3(img);
+  const Mesh b = LDC::labeled_dual_contouring_3(img, params::smoothing_iterations(0));
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(params::default_values().smoothing_iterations_, 0);
+}
+#endif

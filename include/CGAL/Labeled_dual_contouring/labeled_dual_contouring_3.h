@@ -11,6 +11,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -124,7 +125,8 @@ bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
 /// Every tetrahedron is positively oriented under exact `CGAL::orientation`.
 ///
 /// Named parameters: `cell_size` (leaf edge in voxels; above 1 small grains can be lost),
-/// `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`.
+/// `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
+/// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off).
 template <class Oracle>
 Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
                                              const parameters::Named_parameters& np = parameters::default_values())
@@ -527,6 +529,36 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   }
   auto t5 = now();
   times.emplace_back("repair", secs(t4, t5));
+
+  // --- Optional smoothing (Zhang & Qian section 6, geometric flow) ----------------------------
+  // Only pieces (minimizers) and centres move, each within its hybrid cell (so every element
+  // stays local); grid points and edge nodes are fixed, box and triple-line vertices are fixed by
+  // the smoother itself.
+  if(np.smoothing_iterations_ > 0) {
+    std::vector<char> fixed(nv, 1);
+    std::vector<std::array<double, 6>> bounds(nv);
+    for(std::size_t v = piece_base; v < node_base; ++v) {
+      fixed[v] = 0;
+      for(int a = 0; a < 3; ++a) {
+        const double x = mesh.points[v][a];
+        std::size_t lo = 0, hi = tree.ext_points(a) - 1; // largest coord <= x, smallest >= x
+        if(!(tree.coord(a, lo) <= x) || !(x <= tree.coord(a, hi))) { fixed[v] = 1; break; }
+        std::size_t b = lo, e = hi;
+        while(e - b > 1) {
+          const std::size_t m = (b + e) / 2;
+          if(tree.coord(a, m) <= x) b = m; else e = m;
+        }
+        lo = b; hi = e;
+        if(tree.coord(a, hi) <= x) lo = hi;
+        if(x <= tree.coord(a, lo)) hi = lo;
+        bounds[v][a] = tree.coord(a, lo);
+        bounds[v][a + 3] = tree.coord(a, hi);
+      }
+    }
+    smooth_tetrahedral_mesh_3(mesh, np.smoothing_iterations_, fixed, &bounds);
+    times.emplace_back("smoothing", secs(t5, now()));
+    t5 = now();
+  }
 
   if(stats) {
     Mesh_statistics_3& s = *stats;

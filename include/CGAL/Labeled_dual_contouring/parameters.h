@@ -35,6 +35,9 @@ struct Named_parameters
   /// rounded down to one); homogeneous regions coarsen up to it. At most `cell_size` (the default)
   /// gives the uniform grid.
   std::size_t max_cell_size_ = 1;
+  /// 3D only: sweeps of the optional quality improvement (Zhang & Qian section 6, geometric
+  /// flow): interior and interface vertices move, connectivity never changes. 0 (default): off.
+  int smoothing_iterations_ = 0;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
 
@@ -45,6 +48,7 @@ struct Named_parameters
   Named_parameters& parallel(bool v) { parallel_ = v; return *this; }
   Named_parameters& progress(std::function<void(const std::string&, double)> f) { progress_ = std::move(f); return *this; }
   Named_parameters& max_cell_size(std::size_t v) { max_cell_size_ = v; return *this; }
+  Named_parameters& smoothing_iterations(int v) { smoothing_iterations_ = v; return *this; }
   Named_parameters& statistics(Mesh_statistics_3* s) { statistics_3_ = s; return *this; }
   Named_parameters& statistics(Mesh_statistics_2* s) { statistics_2_ = s; return *this; }
 };
@@ -57,6 +61,7 @@ inline Named_parameters svd_threshold(double v) { return Named_parameters().svd_
 inline Named_parameters parallel(bool v) { return Named_parameters().parallel(v); }
 inline Named_parameters progress(std::function<void(const std::string&, double)> f) { return Named_parameters().progress(std::move(f)); }
 inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters().max_cell_size(v); }
+inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
 
