@@ -28,7 +28,6 @@
 #endif
 
 #include "child_process.h"
-#include "tbbmalloc_shim.h"
 
 #include <algorithm>
 #include <array>
@@ -695,8 +694,6 @@ int main(int argc, char** argv)
   std::printf("  this package: %s; Mesh_3: %s; Mesh_3 optimisers off (no_perturb, no_exude)\n",
               opt.sequential || !have_tbb ? "sequential" : "parallel (TBB)",
               opt.sequential || !have_tbb ? "Sequential_tag" : "Parallel_tag (TBB)");
-  if(have_tbb && !opt.sequential)
-    std::printf("  Mesh_3 scalable_allocator from %s\n", ldc_bench::scalable_allocator_origin());
 
   Report ours = ldc_bench::run_in_child([&](Report& r) {
     Any_image input = load_input(opt);

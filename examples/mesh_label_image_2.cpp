@@ -24,13 +24,7 @@ int main(int argc, char** argv)
   try {
     const LDC::IO::Any_label_image_3 image = LDC::IO::read_label_image(in);
     return std::visit([&](const auto& img3) {
-      const auto& d = img3.dimensions();
-      if(d[2] != 1) throw std::runtime_error(in + ": not a 2D image (" + std::to_string(d[2]) + " slices)");
-      // The 3D reader's single slice, as the 2D oracle the quadtree mesher takes.
-      LDC::Labeled_image_2<std::uint32_t> img(d[0], d[1], {img3.spacing()[0], img3.spacing()[1]},
-                                              {img3.origin()[0], img3.origin()[1]});
-      for(std::size_t j = 0; j < d[1]; ++j)
-        for(std::size_t i = 0; i < d[0]; ++i) img.set_label(i, j, img3.label(i, j, 0));
+      const auto img = LDC::to_labeled_image_2(img3);
       const auto np = LDC::parameters::max_cell_size(8);
       const LDC::Triangle_mesh_2 mesh = LDC::labeled_dual_contouring_2(img, np);
       const auto report = LDC::validate_triangle_mesh_2(mesh, img, np);

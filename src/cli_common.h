@@ -3,6 +3,7 @@
 #ifndef LDCMESH_CLI_COMMON_H
 #define LDCMESH_CLI_COMMON_H
 
+#include <CGAL/Labeled_dual_contouring/IO/internal/file_names.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/write_atomically.h>
 
 #include <cerrno>
@@ -72,10 +73,7 @@ inline void check_writable(const std::string& path)
     throw std::runtime_error(path + ": cannot write (" + std::strerror(errno) + ")");
 }
 
-inline bool ends_with(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
+using CGAL::Labeled_dual_contouring::IO::internal::ends_with_nocase;
 
 } // namespace ldcmesh
 

@@ -66,13 +66,13 @@ inline int cmd_mesh(int argc, char** argv)
     if(arg == "--help" || arg == "-h") { mesh_3_usage(std::cout); return 0; }
     else if(arg == "-o" || arg == "--output") {
       const std::string out = value();
-      if(!ends_with(out, ".mesh") && !ends_with(out, ".vtu"))
+      if(!ends_with_nocase(out, ".mesh") && !ends_with_nocase(out, ".vtu"))
         throw Usage_error("output '" + out + "' must end in .mesh or .vtu (surfaces: --surface)");
       outputs.push_back(out);
     }
     else if(arg == "--surface") {
       const std::string out = value();
-      if(!ends_with(out, ".off") && !ends_with(out, ".ply"))
+      if(!ends_with_nocase(out, ".off") && !ends_with_nocase(out, ".ply"))
         throw Usage_error("surface output '" + out + "' must end in .off or .ply");
       surfaces.push_back(out);
     }

@@ -77,7 +77,7 @@ inline int cmd_mesh_2(int argc, char** argv)
     if(arg == "--help" || arg == "-h") { mesh_2_usage(std::cout); return 0; }
     else if(arg == "-o" || arg == "--output") {
       const std::string out = value();
-      if(!ends_with(out, ".mesh") && !ends_with(out, ".vtu") && !ends_with(out, ".svg"))
+      if(!ends_with_nocase(out, ".mesh") && !ends_with_nocase(out, ".vtu") && !ends_with_nocase(out, ".svg"))
         throw Usage_error("output '" + out + "' must end in .mesh, .vtu or .svg");
       outputs.push_back(out);
     }
@@ -114,9 +114,7 @@ inline int cmd_mesh_2(int argc, char** argv)
     if(d[2] != 1)
       throw std::runtime_error(image_path + ": a 3D image (" + std::to_string(d[0]) + " x " + std::to_string(d[1]) +
                                " x " + std::to_string(d[2]) + "); mesh2d needs nz = 1 (use 'ldcmesh mesh')");
-    typedef typename std::decay_t<decltype(im)>::Label Label;
-    LDC::Labeled_image_2<Label> img(d[0], d[1], {im.spacing()[0], im.spacing()[1]}, {im.origin()[0], im.origin()[1]});
-    img.data() = im.data();
+    const auto img = LDC::to_labeled_image_2(im);
     dims = {d[0], d[1]};
     spacing = img.spacing();
     mesh = LDC::labeled_dual_contouring_2(img, np);
@@ -126,8 +124,8 @@ inline int cmd_mesh_2(int argc, char** argv)
 
   for(const std::string& out : outputs)
     write_atomically(out, [&](std::ostream& s) {
-      if(ends_with(out, ".mesh")) IO::write_medit_2(s, mesh);
-      else if(ends_with(out, ".vtu")) IO::write_vtu_2(s, mesh);
+      if(ends_with_nocase(out, ".mesh")) IO::write_medit_2(s, mesh);
+      else if(ends_with_nocase(out, ".vtu")) IO::write_vtu_2(s, mesh);
       else IO::write_svg_2(s, mesh);
     });
 

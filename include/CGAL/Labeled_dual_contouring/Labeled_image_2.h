@@ -4,12 +4,14 @@
 #define CGAL_LABELED_DUAL_CONTOURING_LABELED_IMAGE_2_H
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/indicator_normal.h>
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -70,6 +72,21 @@ private:
   std::array<double, 2> origin_{0, 0};
   std::vector<Label> data_;
 };
+
+/// The 2D image of a single-slice 3D image (what the readers return for a 2D file), sharing its
+/// layout, spacing and origin in x and y. Throws `std::invalid_argument` when `nz != 1`.
+template <class LabelType>
+Labeled_image_2<LabelType> to_labeled_image_2(const Labeled_image_3<LabelType>& image)
+{
+  const auto& d = image.dimensions();
+  if(d[2] != 1)
+    throw std::invalid_argument("a 3D image (" + std::to_string(d[0]) + " x " + std::to_string(d[1]) + " x " +
+                                std::to_string(d[2]) + "), not a single slice");
+  Labeled_image_2<LabelType> out(d[0], d[1], {image.spacing()[0], image.spacing()[1]},
+                                 {image.origin()[0], image.origin()[1]});
+  out.data() = image.data();
+  return out;
+}
 
 } // namespace Labeled_dual_contouring
 } // namespace CGAL

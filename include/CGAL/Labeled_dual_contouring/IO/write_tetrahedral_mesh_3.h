@@ -3,6 +3,7 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_TETRAHEDRAL_MESH_3_H
 #define CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_TETRAHEDRAL_MESH_3_H
 
+#include <CGAL/Labeled_dual_contouring/IO/internal/file_names.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/write_atomically.h>
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
@@ -244,19 +245,14 @@ inline void write_interface_ply(std::ostream& os, const Tetrahedral_mesh_3& mesh
   }
 }
 
-inline bool has_suffix(const std::string& s, const std::string& x)
-{
-  return s.size() >= x.size() && s.compare(s.size() - x.size(), x.size(), x) == 0;
-}
-
 /// Writes the tetrahedral mesh (.mesh or .vtu) or the interface surface (.off or .ply) by
 /// extension. Throws std::invalid_argument for another extension, std::runtime_error on I/O error.
 inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_for_format, const Tetrahedral_mesh_3& mesh)
 {
-  if(has_suffix(path_for_format, ".mesh")) write_medit(os, mesh);
-  else if(has_suffix(path_for_format, ".vtu")) write_vtu(os, mesh);
-  else if(has_suffix(path_for_format, ".off")) write_interface_off(os, mesh);
-  else if(has_suffix(path_for_format, ".ply")) write_interface_ply(os, mesh);
+  if(internal::ends_with_nocase(path_for_format, ".mesh")) write_medit(os, mesh);
+  else if(internal::ends_with_nocase(path_for_format, ".vtu")) write_vtu(os, mesh);
+  else if(internal::ends_with_nocase(path_for_format, ".off")) write_interface_off(os, mesh);
+  else if(internal::ends_with_nocase(path_for_format, ".ply")) write_interface_ply(os, mesh);
   else throw std::invalid_argument("unknown mesh format of '" + path_for_format + "' (use .mesh, .vtu, .off or .ply)");
 }
 

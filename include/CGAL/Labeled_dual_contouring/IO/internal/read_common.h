@@ -8,6 +8,7 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_IO_INTERNAL_READ_COMMON_H
 #define CGAL_LABELED_DUAL_CONTOURING_IO_INTERNAL_READ_COMMON_H
 
+#include <CGAL/Labeled_dual_contouring/IO/internal/file_names.h>
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 
@@ -170,12 +171,6 @@ inline std::string trim(const std::string& s)
   return s.substr(b, e - b + 1);
 }
 
-inline std::string lower(std::string s)
-{
-  for(char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
-  return s;
-}
-
 inline std::vector<std::string> split_words(const std::string& s)
 {
   std::vector<std::string> words;
@@ -274,11 +269,6 @@ inline std::string sibling_path(const std::string& header_path, const std::strin
 {
   if(!name.empty() && name[0] == '/') return name;
   return directory_of(header_path) + name;
-}
-
-inline bool ends_with_nocase(const std::string& s, const std::string& suffix)
-{
-  return s.size() >= suffix.size() && lower(s.substr(s.size() - suffix.size())) == lower(suffix);
 }
 
 // ---------------------------------------------------------------------------------------------
