@@ -13,7 +13,7 @@ foreach(src ${LDC_TEST_SOURCES})
   add_dependencies(${name} ldcmesh)
   target_compile_definitions(${name} PRIVATE
     LDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    LDC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data"
+    LDC_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     LDC_BINARY_DIR="${PROJECT_BINARY_DIR}"
     LDC_LDCMESH="$<TARGET_FILE:ldcmesh>")
   if(name MATCHES "^slow_")

@@ -86,7 +86,7 @@ TEST(Slow_mesh_2, RandomLargeAdaptive)
 
 TEST(Slow_mesh_2, EveryThirdSliceOfTheSharedVolumes)
 {
-  const std::string dir = LDC_SHARED_DATA_DIR;
+  const std::string dir = LDC_TEST_DATA_DIR;
   for(const char* file : {"/neper_polycrystals/n100_grains.nrrd", "/labdct_al1050/al1050_grainid.nrrd",
                           "/in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd"}) {
     const auto any = LDC::IO::read_label_image(dir + file);

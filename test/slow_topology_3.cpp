@@ -117,7 +117,7 @@ TEST(Slow_topology_3, VoronoiPolycrystals)
 namespace {
 void real_volume(const std::string& rel)
 {
-  const std::string path = std::string(LDC_SHARED_DATA_DIR) + "/" + rel;
+  const std::string path = std::string(LDC_TEST_DATA_DIR) + "/" + rel;
   auto any = LDC::IO::read_label_image(path);
   std::visit([&](const auto& img) {
     for(bool bg : {false, true}) {

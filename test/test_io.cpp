@@ -697,6 +697,8 @@ TEST(Conversion, FloatNeedsRoundingAndLabelsAreNonNegative)
 
 namespace {
 /// CGAL's liver image, from the data archive of Debian's libcgal-demo (0.4 s to extract).
+const char* const liver_archive = "/usr/share/doc/libcgal-dev/data.tar.gz";
+
 std::string extract_liver()
 {
   const std::string cmd = "tar -xzf /usr/share/doc/libcgal-dev/data.tar.gz -C '" + tmp_dir() + "' data/images/liver.inr.gz";
@@ -707,6 +709,7 @@ std::string extract_liver()
 
 TEST(Real_files, CgalLiverHistogram)
 {
+  if(!std::ifstream(liver_archive)) GTEST_SKIP() << "skipped: " << liver_archive << " absent (package libcgal-demo)";
   const std::string liver = extract_liver();
   IO::Image_file_info info;
   const auto any = IO::read_label_image(liver, {}, info);
@@ -734,7 +737,7 @@ TEST(Real_files, CgalLiverHistogram)
 
 TEST(Real_files, SharedNrrdVolumesMatchTheirReadme)
 {
-  const std::string d = LDC_SHARED_DATA_DIR;
+  const std::string d = LDC_TEST_DATA_DIR;
   struct Expect
   {
     const char* file;
@@ -776,7 +779,7 @@ TEST(Real_files, In100ComponentsAgreeWithDream3dConnectedFeatures)
   // DREAM3D split the crop's features into face-connected pieces (the *_connected406 file). Each
   // original id must have as many 6-connected components as there are connected-feature ids on its
   // voxels; and every connected feature is a single component.
-  const std::string d = std::string(LDC_SHARED_DATA_DIR) + "/in100_ebsd_crop/";
+  const std::string d = std::string(LDC_TEST_DATA_DIR) + "/in100_ebsd_crop/";
   const auto orig = std::get<LDC::Labeled_image_3<std::uint16_t>>(IO::read_label_image(d + "smallin100_crop60x80x100_origids.nrrd"));
   const auto conn = std::get<LDC::Labeled_image_3<std::uint16_t>>(IO::read_label_image(d + "smallin100_crop60x80x100_connected406.nrrd"));
   std::map<std::uint32_t, std::set<std::uint32_t>> pieces;
@@ -1032,11 +1035,11 @@ TEST(Ldcmesh_info, TextOutputAndHelp)
 
 TEST(Example_data, IsWhatItsReadmeSays)
 {
-  // grains_2d.nrrd is slice z = 37 of the shared 100-grain polycrystal; n27_grains.nrrd a copy.
+  // grains_2d.nrrd is slice z = 37 of the 100-grain polycrystal of test/data; n27_grains.nrrd a copy.
   const std::string ex = std::string(LDC_SOURCE_DIR) + "/examples/data/";
-  const std::string shared = std::string(LDC_SHARED_DATA_DIR) + "/neper_polycrystals/";
+  const std::string data = std::string(LDC_TEST_DATA_DIR) + "/neper_polycrystals/";
   const auto slice = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(ex + "grains_2d.nrrd"));
-  const auto volume = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(shared + "n100_grains.nrrd"));
+  const auto volume = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(data + "n100_grains.nrrd"));
   ASSERT_EQ(slice.dimensions(), (std::array<std::size_t, 3>{54, 65, 1}));
   std::size_t differ = 0;
   for(std::size_t j = 0; j < 65; ++j)
@@ -1047,7 +1050,7 @@ TEST(Example_data, IsWhatItsReadmeSays)
   const auto st = LDC::label_image_statistics(slice);
   EXPECT_EQ(st.labels.size(), 24u);
   for(const auto& l : st.labels) EXPECT_EQ(l.components, 1u) << "grain " << l.label;
-  EXPECT_EQ(read_bytes(ex + "n27_grains.nrrd"), read_bytes(shared + "n27-id1_grain_map.nrrd"));
+  EXPECT_EQ(read_bytes(ex + "n27_grains.nrrd"), read_bytes(data + "n27-id1_grain_map.nrrd"));
   EXPECT_LT(read_bytes(ex + "n27_grains.nrrd").size(), 200u * 1024);
 }
 
