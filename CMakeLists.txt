@@ -17,6 +17,15 @@ option(LDC_BUILD_TESTS "Build the test suite" ON)
 option(LDC_BUILD_EXAMPLES "Build the examples" ON)
 option(LDC_BUILD_BENCH "Build the benchmarks (they compile CGAL Mesh_3)" ON)
 
+# Sanitizer lane (scripts/test --sanitize, its own build dir): every target with address and
+# undefined-behaviour checks, and any report fatal, so a finding fails its test.
+option(LDC_SANITIZE "Build with -fsanitize=address,undefined -fno-sanitize-recover=all" OFF)
+if(LDC_SANITIZE)
+  # -O1 -g: readable reports at a bearable speed; use with CMAKE_BUILD_TYPE=None (asserts stay on).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 # CGAL::CGAL carries -frounding-math, which the exact predicates of EPICK rely on.
 find_package(CGAL REQUIRED COMPONENTS ImageIO)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)

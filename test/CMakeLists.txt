@@ -6,6 +6,10 @@ include(GoogleTest)
 # "slow", left out of ./scripts/test; run them with  ctest --test-dir build -L slow).
 # Each file is one translation unit: keep them few.
 file(GLOB LDC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp ${CMAKE_CURRENT_SOURCE_DIR}/slow_*.cpp)
+# The sanitizer lane (LDC_SANITIZE) runs the default set only: the sweeps would take hours there.
+if(LDC_SANITIZE)
+  list(FILTER LDC_TEST_SOURCES EXCLUDE REGEX "/slow_[^/]*[.]cpp$")
+endif()
 foreach(src ${LDC_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})

@@ -22,6 +22,7 @@
 
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <fcntl.h>
 #include <filesystem>
@@ -221,6 +222,21 @@ struct Child_run
 
 const rlim_t limit_64mb = rlim_t(64) << 20;
 
+// AddressSanitizer reserves terabytes of address space for its shadow memory, so RLIMIT_AS cannot
+// bound an instrumented child (scripts/test --sanitize); ASan's own limit on one allocation stands
+// in for it there (an allocation above it throws std::bad_alloc, reported as "out of memory").
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool under_asan = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool under_asan = true;
+#else
+constexpr bool under_asan = false;
+#endif
+#else
+constexpr bool under_asan = false;
+#endif
+
 Child_run run_ldcmesh(const std::vector<std::string>& args, rlim_t address_space = limit_64mb)
 {
   const std::string out_path = tmp("ldcmesh.stdout"), err_path = tmp("ldcmesh.stderr");
@@ -235,8 +251,17 @@ Child_run run_ldcmesh(const std::vector<std::string>& args, rlim_t address_space
     const int e = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     ::dup2(o, 1);
     ::dup2(e, 2);
-    struct rlimit rl = {address_space, address_space};
-    ::setrlimit(RLIMIT_AS, &rl);
+    if(under_asan) {
+      if(address_space != RLIM_INFINITY) {
+        const char* given = std::getenv("ASAN_OPTIONS");
+        const std::string options = std::string(given ? given : "") + ":allocator_may_return_null=1:max_allocation_size_mb="
+                                    + std::to_string(address_space >> 20);
+        ::setenv("ASAN_OPTIONS", options.c_str(), 1);
+      }
+    } else {
+      struct rlimit rl = {address_space, address_space};
+      ::setrlimit(RLIMIT_AS, &rl);
+    }
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -610,7 +635,7 @@ TEST(Round_trip, MetaImageEveryWidthWrittenByHand)
   metaimage_round_trip<std::uint32_t>("MET_UINT", true, false);
 }
 
-TEST(Round_trip, AnalyzeEveryWidthWrittenByHandReadByImageIO)
+TEST(Round_trip, AnalyzeEveryWidthWrittenByHand)
 {
   // Analyze has no unsigned 16/32-bit types: 16 and 32-bit labels travel as signed integers.
   const auto im8 = pattern_image<std::uint8_t>(6, 5, 4, 255, {0.5, 1.25, 2}, {0, 0, 0});
@@ -632,6 +657,16 @@ TEST(Round_trip, AnalyzeEveryWidthWrittenByHandReadByImageIO)
   write_bytes(tmp("rt32.hdr"), analyze_header({6, 5, 4}, 8, 32, {1, 1, 1}));
   write_bytes(tmp("rt32.img"), bytes_of(v32));
   expect_image(IO::read_label_image(tmp("rt32.hdr")), im32, false);
+
+  // Every text field full, no NUL anywhere (ImageIO ran strlen past the header on this; found by
+  // fuzzing, see test/fuzz/regressions/analyze/).
+  std::string full = analyze_header({6, 5, 4}, 2, 8, {0.5f, 1.25f, 2.f});
+  full.replace(4, 28, 28, 'x');      // data_type, db_name
+  full.replace(56, 12, 12, 'x');     // vox_units, cal_units
+  full.replace(148, 168, 168, 'y');  // descrip .. exp_time, hist_un0
+  write_bytes(tmp("full_text.hdr"), full);
+  write_bytes(tmp("full_text.img"), bytes_of(im8.data()));
+  expect_image(IO::read_label_image(tmp("full_text.hdr")), im8, false);
 }
 
 TEST(Round_trip, RawEveryWidth)
@@ -938,6 +973,18 @@ std::vector<Malformed> malformed_corpus()
   c.push_back({"missing.raw", std::string(8, '\0'), "a .raw file needs --dims X Y Z and --type", {}, 2});
   c.push_back({"size.raw", std::string(7, '\0'), "raw file has 7 bytes, but 2 x 2 x 2 uint8 voxels are 8 bytes",
                {"--dims", "2", "2", "2", "--type", "uint8"}});
+  // Found by fuzzing (test/fuzz): teem leaks memory on these, so the checked header refuses them first.
+  const std::string nrrd_tail = "type: uint8\ndimension: 2\nsizes: 1 1\nencoding: raw\n";
+  c.push_back({"kinds_first.nrrd", nrrd_header("kinds: domain domain\n" + nrrd_tail) + "\1",
+               "NRRD field 'kinds:' comes before 'dimension:'"});
+  c.push_back({"labels.nrrd", nrrd_header(nrrd_tail + "labels: \"x\" \"y\n") + "\1", "bad NRRD labels '\"x\" \"y'"});
+  c.push_back({"nul.nrrd", nrrd_header(nrrd_tail + std::string("content: a\0b\n", 13)) + "\1", "NUL byte in the NRRD header"});
+  c.push_back({"magic.nrrd", "NRRD0004nanseed\n" + nrrd_tail + "\n\1", "unsupported NRRD version 'NRRD0004nanseed'"});
+  c.push_back({"long_field.nrrd", nrrd_header(nrrd_tail + std::string(3000, 'f') + ": 1\n") + "\1",
+               "unknown NRRD field '" + std::string(64, 'f') + "'"});
+  c.push_back({"long_space.nrrd", nrrd_header(nrrd_tail + "space: " + std::string(3000, 's') + "\n") + "\1",
+               "unknown NRRD space '" + std::string(64, 's') + "'"});
+  c.push_back({"twice.nrrd", nrrd_header(nrrd_tail + "sizes: 1 1\n") + "\1", "NRRD field 'sizes:' appears twice"});
   return c;
 }
 
@@ -967,6 +1014,7 @@ TEST(Malformed_input, RefusedInOneLineWithinSixtyFourMegabytes)
 
 TEST(Malformed_input, TheMemoryLimitIsReal)
 {
+  if(under_asan) GTEST_SKIP() << "skipped: RLIMIT_AS does not apply under AddressSanitizer";
   // A valid image that needs more than 64 MB (8 M voxels of uint32: 32 MB stored, copied once)
   // must fail under the limit the corpus runs with, and pass without it.
   const std::size_t n = 200;

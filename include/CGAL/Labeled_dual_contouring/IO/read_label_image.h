@@ -18,7 +18,7 @@ namespace IO {
 
 /// \ingroup PkgLabeledDualContouringRef
 /// Reads a label image, choosing the reader by the file's extension:
-/// - `.inr`, `.inr.gz`: INR, and `.hdr`/`.img`: Analyze 7.5, through CGAL ImageIO;
+/// - `.inr`, `.inr.gz`: INR, through CGAL ImageIO, and `.hdr`/`.img`: Analyze 7.5, with ImageIO's rules;
 /// - `.nii`, `.nii.gz`: NIfTI-1/2 single files, through niftilib;
 /// - `.nrrd`, `.nhdr`: NRRD (raw, gzip, ascii or hex encoding; detached data), through teem;
 /// - `.tif`, `.tiff`: multi-page TIFF stacks (page k is slice k), through libtiff;

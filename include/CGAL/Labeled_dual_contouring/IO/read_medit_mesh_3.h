@@ -137,6 +137,11 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   };
   auto uint_ = [&](const char* what) { return internal::medit_parse_uint(need(what), tok.line()); };
   auto dbl = [&](const char* what) { return internal::medit_parse_double(need(what), tok.line()); };
+  // A count is only a claim: reserve no more entries than the text can hold (each takes at least
+  // `tokens` tokens of two bytes), so that "Vertices 4000000000" costs nothing before it fails.
+  auto plausible = [&](std::uint64_t count, std::uint64_t tokens) {
+    return std::size_t(std::min<std::uint64_t>(count, text.size() / (2 * tokens)));
+  };
 
   Tetrahedral_mesh_3 mesh;
   std::vector<std::uint32_t> tri_refs;
@@ -164,7 +169,7 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
     } else if(key == "vertices") {
       const std::uint64_t nv = uint_("the number of vertices");
       if(nv >= 0xFFFFFFFFull) throw std::runtime_error("medit: too many vertices");
-      mesh.points.reserve(std::size_t(nv));
+      mesh.points.reserve(plausible(nv, 4));
       for(std::uint64_t i = 0; i < nv; ++i) {
         const double x = dbl("x"), y = dbl("y"), z = dbl("z");
         internal::medit_parse_double(need("a vertex reference"), tok.line());
@@ -172,17 +177,19 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
       }
     } else if(key == "triangles") {
       const std::uint64_t nt = uint_("the number of triangles");
-      mesh.interface_triangles.reserve(std::size_t(nt));
+      mesh.interface_triangles.reserve(plausible(nt, 4));
+      tri_refs.reserve(plausible(nt, 4));
       for(std::uint64_t i = 0; i < nt; ++i) {
         const std::uint32_t a = index(mesh.points.size()), b = index(mesh.points.size()), c = index(mesh.points.size());
         const std::uint64_t ref = uint_("a triangle reference");
+        if(ref > 0xFFFFFFFFull) throw std::runtime_error("medit: triangle reference out of range");
         mesh.interface_triangles.push_back({a, b, c});
         tri_refs.push_back(std::uint32_t(ref));
       }
     } else if(key == "tetrahedra") {
       const std::uint64_t nt = uint_("the number of tetrahedra");
-      mesh.tetrahedra.reserve(std::size_t(nt));
-      mesh.tetrahedron_materials.reserve(std::size_t(nt));
+      mesh.tetrahedra.reserve(plausible(nt, 5));
+      mesh.tetrahedron_materials.reserve(plausible(nt, 5));
       for(std::uint64_t i = 0; i < nt; ++i) {
         std::array<std::uint32_t, 4> v;
         for(auto& x : v) x = index(mesh.points.size());

@@ -1,9 +1,10 @@
 // Copyright (c) 2026 The Labeled_dual_contouring authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
 //
-// INR (.inr, .inr.gz) and Analyze 7.5 (.hdr/.img) through CGAL ImageIO. ImageIO trusts its header
-// (it parses "XDIM=-5" into a size_t and allocates the product), so the header is parsed and
-// checked here first, with ImageIO's own rules, and ImageIO is called only on a file that passed.
+// INR (.inr, .inr.gz) through CGAL ImageIO, and Analyze 7.5 (.hdr/.img) by ImageIO's rules. ImageIO
+// trusts its header (it parses "XDIM=-5" into a size_t and allocates the product), so the header is
+// parsed and checked here first, with ImageIO's own rules, and ImageIO is called only on an INR file
+// that passed; Analyze voxels are read here (see read_analyze()).
 #ifndef CGAL_LABELED_DUAL_CONTOURING_IO_INTERNAL_READ_INR_H
 #define CGAL_LABELED_DUAL_CONTOURING_IO_INTERNAL_READ_INR_H
 
@@ -229,10 +230,15 @@ inline Any_label_image_3 read_analyze(const std::string& path, const Read_option
   refuse_float_unless_allowed(path, type, options);
   require_data_bytes(img, 0, has_gzip_magic(img) ? Byte_source::DEFLATE : Byte_source::PLAIN, n * type.bytes, path);
 
-  Checked_header expected;
-  expected.dims = {std::size_t(dims[0]), std::size_t(dims[1]), std::size_t(dims[2])};
-  expected.type = type;
-  return read_with_imageio(path, hdr, expected, options);
+  // The voxels are read here, not by ImageIO: CGAL 5.5's Analyze reader runs strlen over the
+  // header's fixed-width text fields (descrip, originator, ...) and so reads past the header when
+  // one has no NUL (found by fuzzing). What ImageIO would read: from byte 0 of the .img, in the
+  // header's byte order, spacing by the rule above, origin 0.
+  Image_geometry g;
+  g.dims = {std::size_t(dims[0]), std::size_t(dims[1]), std::size_t(dims[2])};
+  g.spacing = spacing;
+  Byte_source src(img, 0, has_gzip_magic(img) ? Byte_source::DEFLATE : Byte_source::PLAIN, path);
+  return read_voxels(path, src, type, host_is_big_endian() != swap, g, options);
 }
 
 } // namespace internal

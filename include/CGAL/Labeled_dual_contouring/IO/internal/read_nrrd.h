@@ -13,6 +13,7 @@
 #include <teem/nrrd.h>
 #endif
 
+#include <initializer_list>
 #include <map>
 #include <string>
 
@@ -81,6 +82,59 @@ inline std::vector<std::string> split_nrrd_vectors(const std::string& text)
   return out;
 }
 
+inline bool is_one_of(const std::string& s, std::initializer_list<const char*> names)
+{
+  for(const char* n : names)
+    if(s == n) return true;
+  return false;
+}
+
+// The field names of NRRD0005 (after the old spellings are mapped), as teem knows them.
+inline bool is_nrrd_field(const std::string& name)
+{
+  return is_one_of(name, {"content", "number", "type", "block size", "dimension", "space", "space dimension",
+                          "sizes", "spacings", "thicknesses", "axis mins", "axis maxs", "space directions",
+                          "centers", "kinds", "labels", "units", "min", "max", "old min", "old max", "endian",
+                          "encoding", "line skip", "byte skip", "sample units", "space units", "space origin",
+                          "measurement frame", "data file"});
+}
+
+// The named spaces of "space:" (teem's airEnum nrrdSpace, either spelling).
+inline bool is_nrrd_space(const std::string& value)
+{
+  return is_one_of(lower(value), {"right-anterior-superior", "ras", "left-anterior-superior", "las",
+                                  "left-posterior-superior", "lps", "right-anterior-superior-time", "rast",
+                                  "left-anterior-superior-time", "last", "left-posterior-superior-time", "lpst",
+                                  "scanner-xyz", "scanner-xyz-time", "3d-right-handed", "3d-left-handed",
+                                  "3d-right-handed-time", "3d-left-handed-time"});
+}
+
+// The fields that take one value per axis: the format wants them after "dimension:".
+inline bool is_nrrd_per_axis_field(const std::string& name)
+{
+  static const char* const names[] = {"sizes", "spacings", "thicknesses", "axis mins", "axis maxs", "centers",
+                                      "centerings", "labels", "units", "kinds", "space directions"};
+  for(const char* n : names)
+    if(name == n) return true;
+  return false;
+}
+
+// `"a" "b \" c"`: double-quoted strings (backslash escapes a quote) separated by blanks.
+inline bool is_nrrd_quoted_list(const std::string& text)
+{
+  std::size_t i = 0;
+  const std::size_t n = text.size();
+  while(true) {
+    while(i < n && (text[i] == ' ' || text[i] == '\t')) ++i;
+    if(i == n) return true;
+    if(text[i] != '"') return false;
+    for(++i; i < n && text[i] != '"'; ++i)
+      if(text[i] == '\\' && i + 1 < n) ++i;
+    if(i == n) return false;  // unterminated
+    ++i;
+  }
+}
+
 struct Nrrd_header
 {
   Voxel_type type;
@@ -131,13 +185,16 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
     }
   }
   text.resize(header_end);
+  // teem reads header lines as C strings: with a NUL in them it would see other fields than we check.
+  if(text.find('\0') != std::string::npos) fail(path, "NUL byte in the NRRD header");
 
   std::map<std::string, std::string> fields;
   {
     std::istringstream lines(text);
     std::string line;
     std::getline(lines, line);  // magic
-    const char version = line.size() >= 8 ? line[7] : '0';
+    if(!line.empty() && line.back() == '\r') line.pop_back();
+    const char version = line.size() == 8 ? line[7] : '0';  // anything after "NRRD000X" makes teem leak
     if(version < '1' || version > '5') fail(path, "unsupported NRRD version '" + trim(line) + "'");
     while(std::getline(lines, line)) {
       if(!line.empty() && line.back() == '\r') line.pop_back();
@@ -152,7 +209,28 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
       if(name == "lineskip") name = "line skip";
       if(name == "byteskip") name = "byte skip";
       if(name == "axismins") name = "axis mins";
-      fields[name] = trim(line.substr(colon + 2));
+      if(name == "axismaxs") name = "axis maxs";
+      if(name == "centerings") name = "centers";
+      if(name == "blocksize") name = "block size";
+      if(name == "oldmin") name = "old min";
+      if(name == "oldmax") name = "old max";
+      if(name == "sampleunits") name = "sample units";
+      if(name == "spaceunits") name = "space units";
+      // teem copies field names and the words of "centers:" and "space:" into fixed-size stack
+      // buffers (a long one smashes its stack; found by fuzzing): only known ones reach it.
+      if(!is_nrrd_field(name)) fail(path, "unknown NRRD field '" + name.substr(0, 64) + "'");
+      const std::string value = trim(line.substr(colon + 2));
+      // teem 1.12 leaks on these refusals (found by fuzzing): refuse them before it sees them.
+      if(is_nrrd_per_axis_field(name) && !fields.count("dimension"))
+        fail(path, "NRRD field '" + name + ":' comes before 'dimension:'");
+      if((name == "labels" || name == "units" || name == "space units") && !is_nrrd_quoted_list(value))
+        fail(path, "bad NRRD " + name + " '" + value.substr(0, 64) + "' (expected \"quoted\" strings)");
+      if(name == "centers")
+        for(const std::string& w : split_words(value))
+          if(!is_one_of(lower(w), {"cell", "node", "none", "???"})) fail(path, "bad NRRD center '" + w.substr(0, 64) + "'");
+      if(name == "space" && !is_nrrd_space(value)) fail(path, "unknown NRRD space '" + value.substr(0, 64) + "'");
+      if(fields.count(name)) fail(path, "NRRD field '" + name + ":' appears twice");
+      fields[name] = value;
     }
   }
   auto has = [&](const char* f) { return fields.count(f) != 0; };
