@@ -984,6 +984,7 @@ std::vector<Malformed> malformed_corpus()
                "unknown NRRD field '" + std::string(64, 'f') + "'"});
   c.push_back({"long_space.nrrd", nrrd_header(nrrd_tail + "space: " + std::string(3000, 's') + "\n") + "\1",
                "unknown NRRD space '" + std::string(64, 's') + "'"});
+  c.push_back({"block_size.nrrd", nrrd_header(nrrd_tail + "blocksize: 3s\n") + "\1", "bad NRRD block size '3s'"});
   c.push_back({"twice.nrrd", nrrd_header(nrrd_tail + "sizes: 1 1\n") + "\1", "NRRD field 'sizes:' appears twice"});
   return c;
 }

@@ -187,6 +187,9 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
   text.resize(header_end);
   // teem reads header lines as C strings: with a NUL in them it would see other fields than we check.
   if(text.find('\0') != std::string::npos) fail(path, "NUL byte in the NRRD header");
+  for(char ch : text)
+    if((unsigned char)ch < 0x20 && ch != '\t' && ch != '\r' && ch != '\n')
+      fail(path, "control character " + std::to_string(int(ch)) + " in the NRRD header");
 
   std::map<std::string, std::string> fields;
   {
@@ -229,6 +232,9 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
         for(const std::string& w : split_words(value))
           if(!is_one_of(lower(w), {"cell", "node", "none", "???"})) fail(path, "bad NRRD center '" + w.substr(0, 64) + "'");
       if(name == "space" && !is_nrrd_space(value)) fail(path, "unknown NRRD space '" + value.substr(0, 64) + "'");
+      std::int64_t block_size;
+      if(name == "block size" && !(parse_int64(value, block_size) && block_size > 0))  // teem leaks on a bad one
+        fail(path, "bad NRRD block size '" + value.substr(0, 64) + "'");
       if(fields.count(name)) fail(path, "NRRD field '" + name + ":' appears twice");
       fields[name] = value;
     }
