@@ -31,6 +31,13 @@ if(LDC_NIFTI_INCLUDE_DIR AND LDC_NIFTI2_LIBRARY AND LDC_ZNZ_LIBRARY)
   set(NIFTI_FOUND TRUE)
 endif()
 find_package(Teem QUIET CONFIG PATHS /usr/lib/Teem-1.12.0)
+# HDF5 (optional): the XDMF writer and the DREAM3D reader. Looked up directly: FindHDF5 needs the
+# C language enabled, and Debian installs the serial build under hdf5/serial.
+find_path(LDC_HDF5_INCLUDE_DIR hdf5.h PATH_SUFFIXES hdf5/serial)
+find_library(LDC_HDF5_LIBRARY NAMES hdf5_serial hdf5 PATH_SUFFIXES hdf5/serial)
+if(LDC_HDF5_INCLUDE_DIR AND LDC_HDF5_LIBRARY)
+  set(LDC_HDF5_FOUND TRUE)
+endif()
 
 include(GNUInstallDirs)
 
@@ -65,6 +72,11 @@ if(Teem_FOUND)
   find_library(LDC_TEEM_LIBRARY teem HINTS ${Teem_LIBRARY_DIRS} /usr/lib)
   target_link_libraries(Labeled_dual_contouring_IO INTERFACE ${LDC_TEEM_LIBRARY})
   target_compile_definitions(Labeled_dual_contouring_IO INTERFACE LDC_HAS_TEEM)
+endif()
+if(LDC_HDF5_FOUND)
+  target_include_directories(Labeled_dual_contouring_IO INTERFACE ${LDC_HDF5_INCLUDE_DIR})
+  target_link_libraries(Labeled_dual_contouring_IO INTERFACE ${LDC_HDF5_LIBRARY})
+  target_compile_definitions(Labeled_dual_contouring_IO INTERFACE LDC_HAS_HDF5)
 endif()
 
 add_subdirectory(src)

@@ -25,7 +25,7 @@ namespace ldcmesh {
 
 inline void mesh_3_usage(std::ostream& out)
 {
-  out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu} [-o more] [--surface OUT.{off,ply}]\n"
+  out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu,msh,inp,xdmf} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
          "                    [--json] [--quiet]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
@@ -35,6 +35,10 @@ inline void mesh_3_usage(std::ostream& out)
          "  -o OUT              .mesh (medit: tetrahedron reference = label, triangle reference = id\n"
          "                      of the label pair, listed as '# pair ID A B' comments) or .vtu (VTK,\n"
          "                      cell data 'material' and 'joe_liu'); repeatable\n"
+         "                      .msh (Gmsh 4.1, binary unless --msh-ascii), .inp (Abaqus), .xdmf\n"
+         "                      (XDMF 3 + OUT.h5): groups material_<id>, interface_<a>_<b>,\n"
+         "                      box_{x,y,z}{min,max} (see the user manual)\n"
+         "  --msh-ascii         write .msh outputs as ASCII (default: binary)\n"
          "  --surface OUT       the interface triangles as .off (label pairs in trailing comments)\n"
          "                      or .ply (face properties label_a, label_b); repeatable\n"
          "  --cell-size N       leaf cell edge in voxels (default 1: every voxel centre is a vertex;\n"
@@ -57,6 +61,7 @@ inline int cmd_mesh(int argc, char** argv)
   std::size_t cell_size = 1;
   std::size_t smooth = 0;
   bool background = false, json = false, qef = true, quiet = false;
+  IO::Mesh_write_options write_options;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -66,8 +71,11 @@ inline int cmd_mesh(int argc, char** argv)
     if(arg == "--help" || arg == "-h") { mesh_3_usage(std::cout); return 0; }
     else if(arg == "-o" || arg == "--output") {
       const std::string out = value();
-      if(!ends_with_nocase(out, ".mesh") && !ends_with_nocase(out, ".vtu"))
-        throw Usage_error("output '" + out + "' must end in .mesh or .vtu (surfaces: --surface)");
+      if(!IO::is_tetrahedral_mesh_output(out)) {
+        if(ends_with_nocase(out, ".xdmf"))
+          throw Usage_error("output '" + out + "': XDMF output was not compiled in (libhdf5 not found)");
+        throw Usage_error("output '" + out + "' must end in .mesh, .vtu, .msh, .inp or .xdmf (surfaces: --surface)");
+      }
       outputs.push_back(out);
     }
     else if(arg == "--surface") {
@@ -78,6 +86,7 @@ inline int cmd_mesh(int argc, char** argv)
     }
     else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
     else if(arg == "--smooth") smooth = parse_positive_size(arg, value());
+    else if(arg == "--msh-ascii") write_options.msh_binary = false;
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(arg == "--json") json = true;
@@ -118,8 +127,7 @@ inline int cmd_mesh(int argc, char** argv)
   if(mesh.tetrahedra.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
 
   const auto t1 = std::chrono::steady_clock::now();
-  for(const std::string& out : outputs)
-    write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
+  for(const std::string& out : outputs) IO::write_tetrahedral_mesh_3(out, mesh, write_options);
   for(const std::string& out : surfaces)
     write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
   if(report) {

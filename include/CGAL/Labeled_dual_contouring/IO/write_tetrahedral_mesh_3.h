@@ -4,7 +4,10 @@
 #define CGAL_LABELED_DUAL_CONTOURING_IO_WRITE_TETRAHEDRAL_MESH_3_H
 
 #include <CGAL/Labeled_dual_contouring/IO/internal/file_names.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/write_abaqus_3.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/write_atomically.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/write_gmsh_3.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/write_xdmf_3.h>
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
@@ -245,21 +248,55 @@ inline void write_interface_ply(std::ostream& os, const Tetrahedral_mesh_3& mesh
   }
 }
 
-/// Writes the tetrahedral mesh (.mesh or .vtu) or the interface surface (.off or .ply) by
-/// extension. Throws std::invalid_argument for another extension, std::runtime_error on I/O error.
-inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_for_format, const Tetrahedral_mesh_3& mesh)
+/// Options of `write_tetrahedral_mesh_3()`.
+struct Mesh_write_options
+{
+  /// Gmsh .msh files in binary (smaller, faster to load) rather than ASCII.
+  bool msh_binary = true;
+};
+
+/// Whether `write_tetrahedral_mesh_3()` writes a tetrahedral mesh (not just its surface) to a file
+/// of this name: .mesh, .vtu, .msh, .inp, and .xdmf when HDF5 support was compiled in.
+inline bool is_tetrahedral_mesh_output(const std::string& path)
+{
+  using internal::ends_with_nocase;
+  return ends_with_nocase(path, ".mesh") || ends_with_nocase(path, ".vtu") || ends_with_nocase(path, ".msh")
+         || ends_with_nocase(path, ".inp")
+#ifdef LDC_HAS_HDF5
+         || ends_with_nocase(path, ".xdmf")
+#endif
+    ;
+}
+
+/// Writes the tetrahedral mesh (.mesh medit, .vtu VTK, .msh Gmsh 4.1, .inp Abaqus) or the
+/// interface surface (.off or .ply) by extension. Throws std::invalid_argument for another
+/// extension (and for .xdmf, which is two files: use the overload taking a path),
+/// std::runtime_error on I/O error.
+inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_for_format, const Tetrahedral_mesh_3& mesh,
+                                     const Mesh_write_options& options = Mesh_write_options())
 {
   if(internal::ends_with_nocase(path_for_format, ".mesh")) write_medit(os, mesh);
   else if(internal::ends_with_nocase(path_for_format, ".vtu")) write_vtu(os, mesh);
+  else if(internal::ends_with_nocase(path_for_format, ".msh")) internal::write_gmsh_3(os, mesh, options.msh_binary);
+  else if(internal::ends_with_nocase(path_for_format, ".inp")) internal::write_abaqus_3(os, mesh);
   else if(internal::ends_with_nocase(path_for_format, ".off")) write_interface_off(os, mesh);
   else if(internal::ends_with_nocase(path_for_format, ".ply")) write_interface_ply(os, mesh);
-  else throw std::invalid_argument("unknown mesh format of '" + path_for_format + "' (use .mesh, .vtu, .off or .ply)");
+  else if(internal::ends_with_nocase(path_for_format, ".xdmf"))
+    throw std::invalid_argument("'" + path_for_format + "': XDMF is written with its HDF5 file, to a path, not to a stream");
+  else throw std::invalid_argument("unknown mesh format of '" + path_for_format
+                                   + "' (use .mesh, .vtu, .msh, .inp, .xdmf, .off or .ply)");
 }
 
 /// Writes through a temporary file renamed into place, so a failed write leaves nothing behind.
-inline void write_tetrahedral_mesh_3(const std::string& path, const Tetrahedral_mesh_3& mesh)
+/// `.xdmf` also writes the HDF5 file of the same stem (`out.xdmf` and `out.h5`), both atomically.
+inline void write_tetrahedral_mesh_3(const std::string& path, const Tetrahedral_mesh_3& mesh,
+                                     const Mesh_write_options& options = Mesh_write_options())
 {
-  internal::write_atomically(path, [&](std::ostream& out) { write_tetrahedral_mesh_3(out, path, mesh); });
+  if(internal::ends_with_nocase(path, ".xdmf")) {
+    internal::write_xdmf_3(path, mesh);
+    return;
+  }
+  internal::write_atomically(path, [&](std::ostream& out) { write_tetrahedral_mesh_3(out, path, mesh, options); });
 }
 
 } // namespace IO
