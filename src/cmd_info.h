@@ -25,16 +25,19 @@ namespace ldcmesh {
 inline void info_usage(std::ostream& out)
 {
   out << "usage: ldcmesh info IMAGE [--json] [--round-float] [--dims X Y Z --type T [--spacing SX SY SZ]]\n"
+         "                    [--array PATH]\n"
          "Prints the dimensions, spacing, origin and voxel type of a label image, its label\n"
          "histogram and the number of 6-connected components of every label.\n"
          "IMAGE: .inr .inr.gz .hdr/.img (Analyze) .nii .nii.gz .nrrd .nhdr .tif/.tiff (stack)\n"
-         "       .mha .mhd .raw\n"
+         "       .mha .mhd .raw .tesr (Neper) .mgh .mgz (FreeSurfer) .dream3d (DREAM.3D)\n"
          "options:\n"
          "  --json             print one JSON object instead of text\n"
          "  --round-float      accept a floating-point image by rounding its values\n"
          "  --dims X Y Z       dimensions of a .raw file (x fastest)\n"
          "  --type T           voxel type of a .raw file: uint8, uint16 or uint32 (little endian)\n"
          "  --spacing SX SY SZ voxel spacing of a .raw file (default 1 1 1)\n"
+         "  --array PATH       HDF5 path of the cell array of a .dream3d file (default: the first\n"
+         "                     FeatureIds array of an image data container)\n"
          "JSON keys:\n"
          "  file             the IMAGE argument\n"
          "  format           file format as read, e.g. \"NRRD (gzip)\"\n"
@@ -88,6 +91,9 @@ inline int cmd_info(int argc, char** argv)
       need(3);
       for(int d = 0; d < 3; ++d) options.raw_spacing[d] = parse_positive_double(arg, argv[++a]);
       raw_options = true;
+    } else if(arg == "--array") {
+      need(1);
+      options.array_path = argv[++a];
     } else if(!arg.empty() && arg[0] == '-') {
       throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh info --help')");
     } else if(image_path.empty()) {
@@ -99,6 +105,8 @@ inline int cmd_info(int argc, char** argv)
   if(image_path.empty()) throw Usage_error("no image given (try 'ldcmesh info --help')");
   const bool raw = IO::internal::ends_with_nocase(image_path, ".raw");
   if(raw_options && !raw) throw Usage_error("--dims, --type and --spacing apply to .raw files only");
+  if(!options.array_path.empty() && !IO::internal::ends_with_nocase(image_path, ".dream3d"))
+    throw Usage_error("--array applies to .dream3d files only");
   if(raw && (options.raw_dims[0] == 0 || options.raw_type.empty()))
     throw Usage_error("a .raw file needs --dims X Y Z and --type uint8|uint16|uint32");
 

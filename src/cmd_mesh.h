@@ -39,6 +39,8 @@ inline void mesh_3_usage(std::ostream& out)
          "                      (XDMF 3 + OUT.h5): groups material_<id>, interface_<a>_<b>,\n"
          "                      box_{x,y,z}{min,max} (see the user manual)\n"
          "  --msh-ascii         write .msh outputs as ASCII (default: binary)\n"
+         "  --array PATH        HDF5 path of the cell array of a .dream3d IMAGE (default: the\n"
+         "                      first FeatureIds array of an image data container)\n"
          "  --surface OUT       the interface triangles as .off (label pairs in trailing comments)\n"
          "                      or .ply (face properties label_a, label_b); repeatable\n"
          "  --cell-size N       leaf cell edge in voxels (default 1: every voxel centre is a vertex;\n"
@@ -62,6 +64,7 @@ inline int cmd_mesh(int argc, char** argv)
   std::size_t smooth = 0;
   bool background = false, json = false, qef = true, quiet = false;
   IO::Mesh_write_options write_options;
+  IO::Read_options read_options;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -87,6 +90,7 @@ inline int cmd_mesh(int argc, char** argv)
     else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
     else if(arg == "--smooth") smooth = parse_positive_size(arg, value());
     else if(arg == "--msh-ascii") write_options.msh_binary = false;
+    else if(arg == "--array") read_options.array_path = value();
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(arg == "--json") json = true;
@@ -109,7 +113,9 @@ inline int cmd_mesh(int argc, char** argv)
     shown = stage;
   };
   const auto t0 = std::chrono::steady_clock::now();
-  const IO::Any_label_image_3 image = IO::read_label_image(image_path);
+  if(!read_options.array_path.empty() && !ends_with_nocase(image_path, ".dream3d"))
+    throw Usage_error("--array applies to .dream3d images only");
+  const IO::Any_label_image_3 image = IO::read_label_image(image_path, read_options);
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
   if(smooth > 0) np.smoothing_iterations(int(smooth));

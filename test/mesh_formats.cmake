@@ -5,7 +5,8 @@
 # grain map (with background voxels, so that every kind of group occurs) into .mesh, binary and
 # ASCII .msh, .inp and .xdmf, then test/consumers/check_mesh_formats.py loads them with gmsh's
 # Python API, meshio and h5py. Skipped (CTest's "skipped:" rule) when those Python modules are
-# missing or ldcmesh has no HDF5.
+# missing or ldcmesh has no HDF5. The test "image_readers_python" runs test/consumers/check_readers.py:
+# DREAM3D files written by h5py, an MGZ by Python's gzip, Neper tesr files, read by `ldcmesh info`.
 if(NOT CMAKE_SCRIPT_MODE_FILE)
   add_test(NAME mesh_formats_consumers
     COMMAND ${CMAKE_COMMAND}
@@ -16,6 +17,13 @@ if(NOT CMAKE_SCRIPT_MODE_FILE)
       -P ${CMAKE_CURRENT_LIST_FILE})
   set_tests_properties(mesh_formats_consumers PROPERTIES LABELS default TIMEOUT 300
                        SKIP_REGULAR_EXPRESSION "skipped: ")
+  add_test(NAME image_readers_python
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_LIST_DIR}/consumers/check_readers.py $<TARGET_FILE:ldcmesh>
+            ${PROJECT_BINARY_DIR}/image_readers_python)
+  set_tests_properties(image_readers_python PROPERTIES LABELS default TIMEOUT 120 SKIP_RETURN_CODE 77)
+  if(NOT LDC_HDF5_FOUND)
+    set_tests_properties(image_readers_python PROPERTIES DISABLED TRUE)
+  endif()
 else()
   if(NOT LDC_HAS_HDF5)
     message(FATAL_ERROR "skipped: ldcmesh was built without HDF5 (no .xdmf output)")

@@ -302,6 +302,140 @@ std::string mha_header(const std::string& fields, const std::string& data_file =
   return "ObjectType = Image\n" + fields + "ElementDataFile = " + data_file + "\n";
 }
 
+// ------------------------------------------------------------------------------------------------
+// Neper tesr, FreeSurfer MGH and DREAM3D files, written here as their own programs write them.
+
+/// A Neper raster tessellation of `im`: format 2.0 puts the encoding on the format line, 2.1 and
+/// 2.2 under **data. Neper's origin is the domain corner, half a voxel before voxel (0,0,0)'s centre.
+template <class L>
+std::string tesr_bytes(const LDC::Labeled_image_3<L>& im, const std::string& version, const std::string& encoding,
+                       bool with_cells = true)
+{
+  const auto d = im.dimensions();
+  const auto s = im.spacing(), o = im.origin();
+  const bool two_d = d[2] == 1;
+  auto num = [](double x) { return IO::internal::shortest_decimal(x); };
+  std::string t = "***tesr\n **format\n   " + version + (version == "2.0" ? " " + encoding : std::string()) + "\n **general\n";
+  if(two_d) {
+    t += "   2\n   " + std::to_string(d[0]) + " " + std::to_string(d[1]) + "\n   " + num(s[0]) + " " + num(s[1]) + "\n";
+    t += "  *origin\n   " + num(o[0] - s[0] / 2) + " " + num(o[1] - s[1] / 2) + "\n";
+  } else {
+    t += "   3\n   " + std::to_string(d[0]) + " " + std::to_string(d[1]) + " " + std::to_string(d[2]) + "\n   " + num(s[0])
+         + " " + num(s[1]) + " " + num(s[2]) + "\n";
+    t += "  *origin\n   " + num(o[0] - s[0] / 2) + " " + num(o[1] - s[1] / 2) + " " + num(o[2] - s[2] / 2) + "\n";
+  }
+  t += "  *hasvoid 1\n";
+  if(with_cells)  // orientation lines full of numbers, which the reader must skip
+    t += " **cell\n   3\n  *id\n   1 2 3\n  *ori\n   rodrigues:active\n   0.1 0.2 0.3\n   -0.5 1e-3 2\n   0 0 0\n"
+         "  *crysym\n   cubic\n";
+  t += " **data\n";
+  if(version != "2.0") t += "   " + encoding + "\n";
+  const auto& v = im.data();
+  if(encoding == "ascii") {
+    for(std::size_t i = 0; i < v.size(); ++i) t += std::to_string(std::uint64_t(v[i])) + (i % 11 == 10 ? "\n" : " ");
+    t += "\n";
+  } else {
+    const bool big = encoding.size() > 3 && encoding.substr(encoding.size() - 3) == "big";
+    const unsigned bytes = encoding.find("32") != std::string::npos ? 4 : encoding.find("16") != std::string::npos ? 2 : 1;
+    for(const L x : v)
+      for(unsigned b = 0; b < bytes; ++b) {
+        const unsigned k = big ? bytes - 1 - b : b;
+        t.push_back(char((std::uint64_t(x) >> (8 * k)) & 0xFF));
+      }
+    t += "\n";
+  }
+  return t + "***end\n";
+}
+
+template <class T>
+std::string be_bytes(T x)
+{
+  std::string s = pod(x);
+  if(!IO::internal::host_is_big_endian()) std::reverse(s.begin(), s.end());
+  return s;
+}
+
+/// A FreeSurfer MGH file: 284-byte big-endian header (version, dims, frames, type, dof,
+/// ras_good, voxel sizes, direction cosines by column, centre), then the voxels.
+std::string mgh_header(std::array<std::int32_t, 3> dims, std::int32_t type, std::array<float, 3> size,
+                       std::array<float, 9> mdc, std::array<float, 3> c_ras, std::int32_t frames = 1,
+                       std::int32_t version = 1)
+{
+  std::string h = be_bytes(version);
+  for(auto x : dims) h += be_bytes(x);
+  h += be_bytes(frames) + be_bytes(type) + be_bytes(std::int32_t(0)) + be_bytes(std::int16_t(1));
+  for(auto x : size) h += be_bytes(x);
+  for(auto x : mdc) h += be_bytes(x);
+  for(auto x : c_ras) h += be_bytes(x);
+  h.resize(284, '\0');
+  return h;
+}
+
+template <class T, class L>
+std::string mgh_voxels(const LDC::Labeled_image_3<L>& im)
+{
+  std::string s;
+  for(const L x : im.data()) s += be_bytes(T(x));
+  return s;
+}
+
+#ifdef LDC_HAS_HDF5
+/// A DREAM3D 6 file as its DataContainerWriter lays it out: an ImageDataContainer with its
+/// _SIMPL_GEOMETRY and a CellData attribute matrix holding int32 FeatureIds (z, y, x, 1) and a
+/// second array, Phases (uint8). `chunked` stores FeatureIds gzip-compressed in chunks.
+void write_dream3d(const std::string& path, const LDC::Labeled_image_3<std::uint32_t>& im, bool chunked = false,
+                   std::array<std::uint64_t, 3> declared = {0, 0, 0}, int components = 1)
+{
+  using IO::internal::H5_handle;
+  const auto d = im.dimensions();
+  if(declared[0] == 0) declared = {d[0], d[1], d[2]};
+  H5_handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  ASSERT_TRUE(f.valid());
+  H5_handle dcs(H5Gcreate2(f.get(), "/DataContainers", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  H5_handle dc(H5Gcreate2(f.get(), "/DataContainers/ImageDataContainer", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  H5_handle geom(H5Gcreate2(dc.get(), "_SIMPL_GEOMETRY", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  {
+    H5_handle st(H5Tcopy(H5T_C_S1), H5Tclose);
+    H5Tset_size(st.get(), 14);
+    H5_handle sp(H5Screate(H5S_SCALAR), H5Sclose);
+    H5_handle a(H5Acreate2(geom.get(), "GeometryTypeName", st.get(), sp.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
+    H5Awrite(a.get(), st.get(), "ImageGeometry");
+  }
+  auto triple = [&](const char* name, hid_t file_type, hid_t mem_type, const void* v) {
+    const hsize_t three = 3;
+    H5_handle sp(H5Screate_simple(1, &three, nullptr), H5Sclose);
+    H5_handle ds(H5Dcreate2(geom.get(), name, file_type, sp.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+    H5Dwrite(ds.get(), mem_type, H5S_ALL, H5S_ALL, H5P_DEFAULT, v);
+  };
+  const auto s = im.spacing(), o = im.origin();
+  const float spacing[3] = {float(s[0]), float(s[1]), float(s[2])};
+  const float corner[3] = {float(o[0] - s[0] / 2), float(o[1] - s[1] / 2), float(o[2] - s[2] / 2)};
+  triple("DIMENSIONS", H5T_STD_U64LE, H5T_NATIVE_UINT64, declared.data());
+  triple("SPACING", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, spacing);
+  triple("ORIGIN", H5T_IEEE_F32LE, H5T_NATIVE_FLOAT, corner);
+  H5_handle cell(H5Gcreate2(dc.get(), "CellData", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose);
+  const hsize_t shape[4] = {d[2], d[1], d[0], hsize_t(components)};
+  H5_handle sp(H5Screate_simple(4, shape, nullptr), H5Sclose);
+  H5_handle dcpl(H5Pcreate(H5P_DATASET_CREATE), H5Pclose);
+  if(chunked) {
+    const hsize_t chunk[4] = {1, d[1], d[0], hsize_t(components)};
+    H5Pset_chunk(dcpl.get(), 4, chunk);
+    H5Pset_deflate(dcpl.get(), 6);
+  }
+  std::vector<std::int32_t> ids;
+  for(auto x : im.data())
+    for(int c = 0; c < components; ++c) ids.push_back(std::int32_t(x));
+  H5_handle ds(H5Dcreate2(cell.get(), "FeatureIds", H5T_STD_I32LE, sp.get(), H5P_DEFAULT, dcpl.get(), H5P_DEFAULT), H5Dclose);
+  H5Dwrite(ds.get(), H5T_NATIVE_INT32, H5S_ALL, H5S_ALL, H5P_DEFAULT, ids.data());
+  const hsize_t shape1[4] = {d[2], d[1], d[0], 1};
+  H5_handle sp1(H5Screate_simple(4, shape1, nullptr), H5Sclose);
+  std::vector<std::uint8_t> phases;
+  for(auto x : im.data()) phases.push_back(std::uint8_t(x % 3 + 1));
+  H5_handle ph(H5Dcreate2(cell.get(), "Phases", H5T_STD_U8LE, sp1.get(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Dclose);
+  H5Dwrite(ph.get(), H5T_NATIVE_UINT8, H5S_ALL, H5S_ALL, H5P_DEFAULT, phases.data());
+}
+#endif
+
 } // namespace
 
 // ================================================================================================
@@ -654,6 +788,169 @@ TEST(Round_trip, RawEveryWidth)
   check(std::uint32_t(), "uint32");
 }
 
+// ------------------------------------------------------------------------------------------------
+// Neper tesr, FreeSurfer MGH/MGZ and DREAM3D.
+
+TEST(Round_trip, NeperTesrAsciiAndBinaryEncodings)
+{
+  auto check = [](const auto& im, const std::string& version, const std::string& encoding, bool cells = true) {
+    SCOPED_TRACE(version + " " + encoding);
+    const std::string path = tmp("rt_" + version + "_" + encoding + ".tesr");
+    write_bytes(path, tesr_bytes(im, version, encoding, cells));
+    IO::Image_file_info info;
+    expect_image(IO::read_label_image(path, {}, info), im);
+    EXPECT_EQ(info.format, "Neper tesr " + version + " (" + encoding + ")");
+  };
+  const auto im8 = pattern_image<std::uint8_t>(7, 5, 4, 255);
+  const auto im16 = pattern_image<std::uint16_t>(7, 5, 4, 65535);
+  const auto im32 = pattern_image<std::uint32_t>(7, 5, 4, top_label<std::uint32_t>());
+  check(im8, "2.0", "ascii");
+  check(im16, "2.1", "ascii", false);
+  check(im32, "2.2", "ascii");
+  check(im8, "2.2", "binary8");
+  check(im16, "2.2", "binary16");
+  check(im16, "2.1", "binary16big");
+  check(im32, "2.2", "binary32");
+  check(im32, "2.0", "binary32big");
+  check(pattern_image<std::uint16_t>(9, 4, 1, 65535, {0.5, 1.25, 1}, {-3, 4.5, 0}), "2.2", "binary16");  // 2D
+}
+
+TEST(Round_trip, NeperTesrOfTheN100Polycrystal)
+{
+  // The 100-grain polycrystal of test/data came from a Neper tesr: written back as Neper writes it,
+  // it reads as the same grains with the same histogram and components.
+  const auto im = std::get<LDC::Labeled_image_3<std::uint8_t>>(
+    IO::read_label_image(std::string(LDC_TEST_DATA_DIR) + "/neper_polycrystals/n100_grains.nrrd"));
+  write_bytes(tmp("n100.tesr"), tesr_bytes(im, "2.0", "ascii"));
+  const auto back = IO::read_label_image(tmp("n100.tesr"));
+  expect_image(back, im);
+  EXPECT_EQ(as_map(LDC::label_image_statistics(std::get<LDC::Labeled_image_3<std::uint8_t>>(back))),
+            reference_statistics(im));
+  const Child_run r = run_ldcmesh({"info", tmp("n100.tesr"), "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for(const char* s : {"\"format\": \"Neper tesr 2.0 (ascii)\"", "\"dimensions\": [54, 65, 75]", "\"number_of_labels\": 100"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(Round_trip, FreeSurferMghAndMgzTypes)
+{
+  // aparc+aseg-like labels (cortical parcels 1000+/2000+), 1 mm voxels.
+  const std::uint32_t table[] = {0, 2, 41, 17, 1035, 2035, 77};
+  LDC::Labeled_image_3<std::uint16_t> im(6, 5, 4, {1, 1, 1.5}, {0, 0, 0});
+  for(std::size_t v = 0; v < im.data().size(); ++v) im.data()[v] = std::uint16_t(table[(v * 7 + v / 5) % 7]);
+  // Identity directions: P0 = c - size * dims / 2.
+  const std::array<float, 9> identity{1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const std::string h_int = mgh_header({6, 5, 4}, 1, {1, 1, 1.5f}, identity, {10, -20, 33});
+  write_bytes(tmp("aparc.mgh"), h_int + mgh_voxels<std::int32_t>(im));
+  LDC::Labeled_image_3<std::uint16_t> want(6, 5, 4, {1, 1, 1.5}, {10 - 3, -20 - 2.5, 33 - 3});
+  want.data() = im.data();
+  IO::Image_file_info info;
+  expect_image(IO::read_label_image(tmp("aparc.mgh"), {}, info), want);
+  EXPECT_EQ(info.format, "FreeSurfer MGH");
+  EXPECT_EQ(info.file_voxel_type, "int32");
+  write_bytes(tmp("aparc.mgz"), gzip_bytes(h_int + mgh_voxels<std::int32_t>(im)));
+  expect_image(IO::read_label_image(tmp("aparc.mgz"), {}, info), want);
+  EXPECT_EQ(info.format, "FreeSurfer MGZ (gzip)");
+  write_bytes(tmp("short.mgz"), gzip_bytes(mgh_header({6, 5, 4}, 4, {1, 1, 1.5f}, identity, {10, -20, 33})
+                                           + mgh_voxels<std::int16_t>(im)));
+  expect_image(IO::read_label_image(tmp("short.mgz")), want);
+
+  // Conformed (LIA) directions, as FreeSurfer's recon-all writes: x -> -R, y -> -S, z -> +A.
+  LDC::Labeled_image_3<std::uint8_t> small(4, 3, 2, {1, 1, 1}, {0, 0, 0});
+  for(std::size_t v = 0; v < small.data().size(); ++v) small.data()[v] = std::uint8_t(v % 5 * 10);
+  const std::array<float, 9> lia{-1, 0, 0, 0, 0, -1, 0, 1, 0};
+  write_bytes(tmp("aseg.mgh"), mgh_header({4, 3, 2}, 0, {1, 1, 1}, lia, {1.5f, 2, -4}) + mgh_voxels<std::uint8_t>(small));
+  // P0 = c - (x_dir * 4/2 + y_dir * 3/2 + z_dir * 2/2) = (1.5 + 2, 2 - 1, -4 + 1.5).
+  LDC::Labeled_image_3<std::uint8_t> want8(4, 3, 2, {1, 1, 1}, {3.5, 1, -2.5});
+  want8.data() = small.data();
+  expect_image(IO::read_label_image(tmp("aseg.mgh"), {}, info), want8);
+  EXPECT_EQ(info.file_voxel_type, "uint8");
+
+  // Float volumes need rounding, as everywhere.
+  write_bytes(tmp("float.mgh"), mgh_header({4, 3, 2}, 3, {1, 1, 1}, identity, {0, 0, 0}) + mgh_voxels<float>(small));
+  EXPECT_THROW(IO::read_label_image(tmp("float.mgh")), IO::Read_error);
+  IO::Read_options round;
+  round.round_float = true;
+  expect_image(IO::read_label_image(tmp("float.mgh"), round), small, false);
+
+  const Child_run r = run_ldcmesh({"info", tmp("aparc.mgz"), "--json"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for(const char* s : {"\"dimensions\": [6, 5, 4]", "\"spacing\": [1, 1, 1.5]", "\"origin\": [7, -22.5, 30]",
+                       "\"voxel_type\": \"uint16\"", "\"number_of_labels\": 7", "{\"label\": 2035, "})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(Real_files, FormatSeedsAreOneGrainMap)
+{
+  // test/data/format_seeds: one grain map written by h5py, Python's gzip and as text; every reader
+  // must find the same voxels.
+  const std::string d = std::string(LDC_TEST_DATA_DIR) + "/format_seeds/";
+  const auto ref = IO::read_label_image(d + "grains_binary16.tesr");
+  ASSERT_TRUE(std::holds_alternative<LDC::Labeled_image_3<std::uint16_t>>(ref));
+  const auto& im = std::get<LDC::Labeled_image_3<std::uint16_t>>(ref);
+  EXPECT_EQ(im.dimensions(), (std::array<std::size_t, 3>{9, 7, 5}));
+  EXPECT_EQ(im.label(4, 3, 2), 1035u);
+  std::vector<std::string> seeds{"grains_ascii.tesr", "grains.mgz"};
+#ifdef LDC_HAS_HDF5
+  seeds.push_back("grains.dream3d");
+#endif
+  for(const std::string& s : seeds) {
+    SCOPED_TRACE(s);
+    expect_image(IO::read_label_image(d + s), im, false);
+  }
+}
+
+#ifdef LDC_HAS_HDF5
+TEST(Round_trip, Dream3dFeatureIdsAndNamedArrays)
+{
+  const auto im = pattern_image<std::uint32_t>(7, 5, 4, 2147483647u, {0.5, 1.25, 2}, {-3, 4.5, 10.25});
+  for(bool chunked : {false, true}) {
+    SCOPED_TRACE(chunked ? "chunked, gzip" : "contiguous");
+    const std::string path = tmp(chunked ? "chunked.dream3d" : "plain.dream3d");
+    write_dream3d(path, im, chunked);
+    IO::Image_file_info info;
+    expect_image(IO::read_label_image(path, {}, info), im);
+    EXPECT_EQ(info.format, "DREAM3D (/DataContainers/ImageDataContainer/CellData/FeatureIds)");
+    EXPECT_EQ(info.file_voxel_type, "int32");
+  }
+  IO::Read_options o;
+  o.array_path = "DataContainers/ImageDataContainer/CellData/Phases";
+  const auto phases = std::get<LDC::Labeled_image_3<std::uint8_t>>(IO::read_label_image(tmp("plain.dream3d"), o));
+  for(std::size_t v = 0; v < phases.data().size(); ++v) ASSERT_EQ(phases.data()[v], im.data()[v] % 3 + 1) << v;
+
+  const Child_run r = run_ldcmesh({"info", tmp("plain.dream3d"), "--json", "--array",
+                                   "/DataContainers/ImageDataContainer/CellData/Phases"});
+  EXPECT_EQ(r.exit_code, 0) << r.err;
+  for(const char* s : {"\"dimensions\": [7, 5, 4]", "\"spacing\": [0.5, 1.25, 2]", "\"origin\": [-3, 4.5, 10.25]",
+                       "\"number_of_labels\": 3", "\"file_voxel_type\": \"uint8\""})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+  // A DREAM3D grain map meshes like any other image.
+  const auto grains = std::get<LDC::Labeled_image_3<std::uint16_t>>(
+    IO::read_label_image(std::string(LDC_TEST_DATA_DIR) + "/in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd"));
+  LDC::Labeled_image_3<std::uint32_t> g32(60, 80, 100, grains.spacing(), grains.origin());
+  std::copy(grains.data().begin(), grains.data().end(), g32.data().begin());
+  write_dream3d(tmp("in100.dream3d"), g32, true);
+  const auto back = IO::read_label_image(tmp("in100.dream3d"));
+  expect_image(back, grains, false);
+  const Child_run bad = run_ldcmesh({"info", tmp("in100.dream3d"), "--array", "/nowhere"});
+  EXPECT_EQ(bad.exit_code, 1);
+  EXPECT_NE(bad.err.find("no dataset '/nowhere'"), std::string::npos) << bad.err;
+}
+
+TEST(Real_files, Dream3dSampleWhenPresent)
+{
+  // DREAM3D's own example output (Small IN100), when the shared data beside the clone has it.
+  const std::string sample = std::string(LDC_SOURCE_DIR) + "/../shared/data/dream3d/SmallIN100.dream3d";
+  if(!std::ifstream(sample)) GTEST_SKIP() << "skipped: " << sample << " absent";
+  IO::Image_file_info info;
+  const auto any = IO::read_label_image(sample, {}, info);
+  std::visit([](const auto& im) {
+    EXPECT_GT(im.number_of_voxels(), 0u);
+    EXPECT_GT(LDC::label_image_statistics(im).labels.size(), 100u);
+  }, any);
+}
+#endif
+
 TEST(Conversion, FloatNeedsRoundingAndLabelsAreNonNegative)
 {
   std::vector<float> f = {0.f, 1.f, 2.4f, 2.6f, 299.5f, 7.f, 0.2f, 1.f};
@@ -938,6 +1235,77 @@ std::vector<Malformed> malformed_corpus()
   c.push_back({"missing.raw", std::string(8, '\0'), "a .raw file needs --dims X Y Z and --type", {}, 2});
   c.push_back({"size.raw", std::string(7, '\0'), "raw file has 7 bytes, but 2 x 2 x 2 uint8 voxels are 8 bytes",
                {"--dims", "2", "2", "2", "--type", "uint8"}});
+  // Neper tesr.
+  {
+    const std::string head = "***tesr\n **format\n   2.2\n **general\n   3\n";
+    c.push_back({"huge.tesr", head + "   10000 10000 10000\n   1 1 1\n **data\n   binary8\nx", "claim 1000000000000 voxels, more than the limit"});
+    c.push_back({"negative.tesr", head + "   4 -5 4\n   1 1 1\n **data\n   ascii\n1", "dimension y is -5"});
+    c.push_back({"truncated.tesr", head + "   1000 1000 1000\n   1 1 1\n **data\n   binary16\n" + std::string(100, '\1'),
+                 "truncated data: 100 of 2000000000 bytes present"});
+    c.push_back({"truncated_ascii.tesr", head + "   1000 1000 100\n   1 1 1\n **data\n   ascii\n1 2 3 4\n",
+                 "truncated data: 8 bytes of text cannot hold 100000000 voxel ids"});
+    c.push_back({"short_ascii.tesr", head + "   2 2 2\n   1 1 1\n **data\n   ascii\n1 2 3 4 5 6 7\n\n\n\n\n\n\n\n",
+                 "truncated data: 7 of 8 voxel ids present"});
+    c.push_back({"badid.tesr", head + "   2 2 1\n   1 1 1\n **data\n   ascii\n1 2 x 4\n", "bad voxel id at voxel (0, 1, 0)"});
+    c.push_back({"encoding.tesr", head + "   2 2 1\n   1 1 1\n **data\n   binary64\n" + std::string(32, '\0'),
+                 "unknown Neper tesr data encoding 'binary64'"});
+    c.push_back({"spacing.tesr", head + "   2 2 1\n   1 0 1\n **data\n   binary8\n" + std::string(4, '\0'),
+                 "invalid voxel spacing 0 along y"});
+    c.push_back({"nodata.tesr", head + "   2 2 1\n   1 1 1\n***end\n", "Neper tesr file without '**data'"});
+    c.push_back({"nottesr.tesr", "***tess\n **format\n   3.4\n", "not a Neper tesr file"});
+    c.push_back({"version.tesr", "***tesr\n **format\n   1.9\n", "unsupported Neper tesr format version '1.9'"});
+  }
+  // FreeSurfer MGH / MGZ.
+  {
+    const std::array<float, 9> id{1, 0, 0, 0, 1, 0, 0, 0, 1};
+    c.push_back({"huge.mgh", mgh_header({10000, 10000, 10000}, 0, {1, 1, 1}, id, {0, 0, 0}) + "x",
+                 "claim 1000000000000 voxels, more than the limit"});
+    c.push_back({"negative.mgh", mgh_header({4, -3, 4}, 0, {1, 1, 1}, id, {0, 0, 0}), "dimension y is -3"});
+    c.push_back({"truncated.mgh", mgh_header({1000, 1000, 1000}, 1, {1, 1, 1}, id, {0, 0, 0}) + std::string(100, '\0'),
+                 "truncated data: 384 of 4000000284 bytes present"});
+    c.push_back({"truncated.mgz", gzip_bytes(mgh_header({1000, 1000, 100}, 4, {1, 1, 1}, id, {0, 0, 0}) + std::string(100000, '\0')),
+                 "truncated data: 100284 of 200000284 decompressed bytes present"});
+    c.push_back({"type.mgh", mgh_header({2, 2, 2}, 7, {1, 1, 1}, id, {0, 0, 0}) + std::string(64, '\0'),
+                 "unknown or unsupported MGH voxel type 7"});
+    c.push_back({"frames.mgh", mgh_header({2, 2, 2}, 0, {1, 1, 1}, id, {0, 0, 0}, 5) + std::string(40, '\0'),
+                 "MGH image has 5 frames: a 4D image is not a label image"});
+    c.push_back({"version.mgh", mgh_header({2, 2, 2}, 0, {1, 1, 1}, id, {0, 0, 0}, 1, 2) + std::string(8, '\0'),
+                 "not an MGH file (version 2, expected 1)"});
+    c.push_back({"float.mgh", mgh_header({2, 2, 2}, 3, {1, 1, 1}, id, {0, 0, 0}) + std::string(32, '\0'),
+                 "voxel type float32 is not a label image"});
+    c.push_back({"negative_label.mgh", mgh_header({2, 1, 1}, 4, {1, 1, 1}, id, {0, 0, 0}) + be_bytes(std::int16_t(3))
+                                         + be_bytes(std::int16_t(-7)), "negative label -7 at voxel (1, 0, 0)"});
+    c.push_back({"spacing.mgh", mgh_header({2, 2, 2}, 0, {1, -1, 1}, id, {0, 0, 0}) + std::string(8, '\0'),
+                 "invalid voxel spacing -1 along y"});
+    c.push_back({"short.mgh", std::string(40, '\0'), "truncated MGH header"});
+    c.push_back({"notgzip.mgz", mgh_header({2, 2, 2}, 0, {1, 1, 1}, id, {0, 0, 0}) + std::string(8, '\0'), "not a gzip file"});
+    c.push_back({"garbage.mgz", gzip_garbage, "corrupt compressed data"});
+  }
+#ifdef LDC_HAS_HDF5
+  // DREAM3D: HDF5 files made by libhdf5, then damaged.
+  {
+    const auto im = pattern_image<std::uint32_t>(6, 5, 4, 1000, {1, 1, 1}, {0, 0, 0});
+    write_dream3d(tmp("m_huge.dream3d"), im, false, {10000, 10000, 10000});
+    c.push_back({"huge.dream3d", read_bytes(tmp("m_huge.dream3d")), "claim 1000000000000 voxels, more than the limit"});
+    write_dream3d(tmp("m_shape.dream3d"), im, false, {6, 5, 5});
+    c.push_back({"shape.dream3d", read_bytes(tmp("m_shape.dream3d")), "array '/DataContainers/ImageDataContainer/CellData/FeatureIds' is 6 x 5 x 4, the geometry 6 x 5 x 5"});
+    write_dream3d(tmp("m_zero.dream3d"), im, false, {6, 0, 4});
+    c.push_back({"zero.dream3d", read_bytes(tmp("m_zero.dream3d")), "dimension y is 0"});
+    write_dream3d(tmp("m_vector.dream3d"), im, false, {0, 0, 0}, 3);
+    c.push_back({"vector.dream3d", read_bytes(tmp("m_vector.dream3d")), "has 3 components per voxel: not a label array"});
+    write_dream3d(tmp("m_whole.dream3d"), im, false);
+    const std::string whole = read_bytes(tmp("m_whole.dream3d"));
+    c.push_back({"truncated.dream3d", whole.substr(0, whole.size() / 2), "HDF5 cannot open the file"});
+    c.push_back({"garbage.dream3d", std::string(4096, 'x'), "not an HDF5 file"});
+    // An HDF5 file that is not DREAM3D's.
+    {
+      IO::internal::H5_handle f(H5Fcreate(tmp("m_plain.h5").c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+    }
+    c.push_back({"plain.dream3d", read_bytes(tmp("m_plain.h5")), "no /DataContainers group: not a DREAM3D file"});
+  }
+#endif
+  c.push_back({"array.nrrd", nrrd_header("type: uint8\ndimension: 2\nsizes: 1 1\nencoding: raw\n") + "\1",
+               "--array applies to .dream3d files only", {"--array", "/x"}, 2});
   return c;
 }
 

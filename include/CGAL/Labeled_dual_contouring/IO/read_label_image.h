@@ -4,10 +4,13 @@
 #define CGAL_LABELED_DUAL_CONTOURING_IO_READ_LABEL_IMAGE_H
 
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_common.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/read_dream3d.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_inr.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_metaimage.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/read_mgh.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_nifti.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_nrrd.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/read_tesr.h>
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_tiff.h>
 
 #include <string>
@@ -22,7 +25,11 @@ namespace IO {
 /// - `.nii`, `.nii.gz`: NIfTI-1/2 single files, through niftilib;
 /// - `.nrrd`, `.nhdr`: NRRD (raw, gzip, ascii or hex encoding; detached data), through teem;
 /// - `.tif`, `.tiff`: multi-page TIFF stacks (page k is slice k), through libtiff;
-/// - `.mha`, `.mhd`: MetaImage, and `.raw` (dimensions and type from `options`), by this package.
+/// - `.mha`, `.mhd`: MetaImage, and `.raw` (dimensions and type from `options`), by this package;
+/// - `.tesr`: Neper raster tessellation (ascii or binary data), by this package;
+/// - `.mgh`, `.mgz`: FreeSurfer volumes (e.g. `aparc+aseg.mgz`), by this package;
+/// - `.dream3d`: DREAM.3D (SIMPL) files, the `FeatureIds` cell array or `options.array_path`,
+///   through libhdf5.
 ///
 /// A 2D image has nz == 1. Unsigned 8/16/32-bit voxels keep their width; other integer voxels go
 /// into the smallest unsigned type that holds the largest label; floating-point voxels are refused
@@ -48,8 +55,11 @@ inline Any_label_image_3 read_label_image(const std::string& path, const Read_op
   if(ends_with_nocase(path, ".tif") || ends_with_nocase(path, ".tiff")) return read_tiff(path, options, info);
   if(ends_with_nocase(path, ".mha") || ends_with_nocase(path, ".mhd")) return read_metaimage(path, options, info);
   if(ends_with_nocase(path, ".raw")) return read_raw(path, options, info);
+  if(ends_with_nocase(path, ".tesr")) return read_tesr(path, options, info);
+  if(ends_with_nocase(path, ".mgh") || ends_with_nocase(path, ".mgz")) return read_mgh(path, options, info);
+  if(ends_with_nocase(path, ".dream3d")) return read_dream3d(path, options, info);
   fail(path, "unknown image format (extensions: .inr .inr.gz .hdr .img .nii .nii.gz .nrrd .nhdr "
-             ".tif .tiff .mha .mhd .raw)");
+             ".tif .tiff .mha .mhd .raw .tesr .mgh .mgz .dream3d)");
 }
 
 /// \ingroup PkgLabeledDualContouringRef

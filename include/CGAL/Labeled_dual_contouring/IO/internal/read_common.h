@@ -54,6 +54,9 @@ struct Read_options
   std::array<double, 3> raw_spacing{1, 1, 1};
   /// Images with more voxels are refused before anything is allocated.
   std::uint64_t max_voxels = std::uint64_t(1) << 32;
+  /// HDF5 path of the cell array of a `.dream3d` file (empty: the first `FeatureIds` array of an
+  /// image geometry).
+  std::string array_path;
 };
 
 /// A label image of any of the three label widths.
