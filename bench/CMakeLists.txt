@@ -5,6 +5,7 @@ foreach(src ${LDC_BENCH_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE LDC::Labeled_dual_contouring_IO CGAL::CGAL)
   target_compile_definitions(${name} PRIVATE LDC_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
+  target_compile_definitions(${name} PRIVATE LDC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   # Mesh_3's Parallel_tag allocates through TBB's scalable allocator (libtbbmalloc).
   if(TBB_FOUND)
     target_link_libraries(${name} PRIVATE TBB::tbbmalloc)

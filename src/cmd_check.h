@@ -36,7 +36,8 @@ inline void check_usage(std::ostream& out)
          "  --json                   print the report as JSON\n"
          "  --mesh-background        label 0 is a material (default: when the mesh has tets of label 0)\n"
          "  --no-mesh-background     label 0 is background\n"
-         "  --cell-size N            the cell size the mesh was made with (default 1)\n";
+         "  --cell-size N            the cell size the mesh was made with (default 1)\n"
+         "  --adaptive               the mesh was made with --adaptive (locality grows with element size)\n";
 }
 
 inline int cmd_check(int argc, char** argv)
@@ -46,6 +47,7 @@ inline int cmd_check(int argc, char** argv)
   bool json = false;
   int background = -1; // -1: from the mesh
   std::size_t cell_size = 1;
+  bool adaptive = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--help" || a == "-h") {
@@ -54,6 +56,7 @@ inline int cmd_check(int argc, char** argv)
     } else if(a == "--json") json = true;
     else if(a == "--mesh-background") background = 1;
     else if(a == "--no-mesh-background") background = 0;
+    else if(a == "--adaptive") adaptive = true;
     else if(a == "--cell-size") {
       if(i + 1 >= argc) throw Usage_error("--cell-size needs a value");
       char* end = nullptr;
@@ -71,7 +74,7 @@ inline int cmd_check(int argc, char** argv)
   if(background < 0)
     for(std::uint32_t m : mesh.tetrahedron_materials)
       if(m == 0) { mesh_background = true; break; }
-  const auto np = LDC::parameters::mesh_background(mesh_background).cell_size(cell_size);
+  const auto np = LDC::parameters::mesh_background(mesh_background).cell_size(cell_size).adaptive(adaptive);
 
   auto run = [&](const auto& oracle) {
     std::vector<std::string> notes;

@@ -23,10 +23,43 @@
 
 namespace ldcmesh {
 
+// --adaptive, --tolerance E, --max-cell-size N of 'ldcmesh mesh'.
+struct Adaptive_options_3
+{
+  bool on = false, tolerance_given = false;
+  double tolerance = 0.5;
+  std::size_t max_cell_size = 0;
+};
+
+template <class Value>
+bool parse_adaptive_option_3(const std::string& arg, const Value& value, Adaptive_options_3& o)
+{
+  if(arg == "--adaptive") o.on = true;
+  else if(arg == "--tolerance") {
+    const std::string v = value();
+    char* end = nullptr;
+    o.tolerance = std::strtod(v.c_str(), &end);
+    if(v.empty() || *end != '\0' || !(o.tolerance > 0)) throw Usage_error("bad --tolerance '" + v + "' (a positive number of voxels)");
+    o.tolerance_given = true;
+  }
+  else if(arg == "--max-cell-size") o.max_cell_size = parse_positive_size(arg, value());
+  else return false;
+  return true;
+}
+
+inline void apply_adaptive_options_3(const Adaptive_options_3& o,
+                                     CGAL::Labeled_dual_contouring::parameters::Named_parameters& np)
+{
+  if(!o.on && (o.tolerance_given || o.max_cell_size)) throw Usage_error("--tolerance and --max-cell-size need --adaptive");
+  if(!o.on) return;
+  np.adaptive(true).approximation_error(o.tolerance).max_cell_size(o.max_cell_size);
+}
+
 inline void mesh_3_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
+         "                    [--adaptive [--tolerance E] [--max-cell-size N]]\n"
          "                    [--json] [--quiet]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
          "filling the voxel box with planar box faces. Label 0 is background and left out unless\n"
@@ -44,6 +77,11 @@ inline void mesh_3_usage(std::ostream& out)
          "  --smooth N          N sweeps of quality-improving smoothing (vertex moves only, kept\n"
          "                      when all tets stay positive and the worst dihedral angle does not\n"
          "                      drop; grid points, box and triple-line vertices stay; default off)\n"
+         "  --adaptive          adaptive octree: cells merge where no material's topology changes\n"
+         "                      and the interfaces stay within the tolerance (far fewer tets)\n"
+         "  --tolerance E       adaptive: largest RMS distance, in voxels, from a merged cell's\n"
+         "                      vertex to the interface inside it (default 0.5)\n"
+         "  --max-cell-size N   adaptive: largest cell edge in voxels (default: no limit)\n"
          "  --json              print the statistics as one JSON object\n"
          "  --quiet             no progress display and no text report\n";
 }
@@ -57,6 +95,7 @@ inline int cmd_mesh(int argc, char** argv)
   std::size_t cell_size = 1;
   std::size_t smooth = 0;
   bool background = false, json = false, qef = true, quiet = false;
+  Adaptive_options_3 adaptive;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -80,6 +119,7 @@ inline int cmd_mesh(int argc, char** argv)
     else if(arg == "--smooth") smooth = parse_positive_size(arg, value());
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
+    else if(parse_adaptive_option_3(arg, value, adaptive)) {}
     else if(arg == "--json") json = true;
     else if(arg == "--quiet" || arg == "-q") quiet = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh mesh --help')");
@@ -104,6 +144,10 @@ inline int cmd_mesh(int argc, char** argv)
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
   if(smooth > 0) np.smoothing_iterations(int(smooth));
+  apply_adaptive_options_3(adaptive, np);
+  if(cell_size > 1)
+    std::cerr << "ldcmesh mesh: warning: --cell-size " << cell_size << " subsamples the image; grains thinner than "
+              << cell_size << " voxels can be lost (--adaptive coarsens without losing any)\n";
   if(!quiet) np.progress(progress);
   LDC::Mesh_statistics_3 st;
   const bool report = json || !quiet;

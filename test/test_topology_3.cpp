@@ -243,3 +243,71 @@ TEST(Topology_3, CellSizeTwoSkipsTheReferenceButChecksGeometry)
   EXPECT_FALSE(r.reference_computed);
   EXPECT_FALSE(r.notes.empty());
 }
+
+// ---- Adaptive octree (algorithm.md section 8): the same judge, against the finest reference.
+
+TEST(Topology_3, AdaptiveSweepAtSeveralTolerances)
+{
+  EXPECT_EQ(ldc_test::adaptive_sweep(8801, 24, {0.5, 0.05, 1e9}), 0);
+  EXPECT_EQ(ldc_test::adaptive_sweep(8802, 8, {1e9}, 4), 0);
+}
+
+TEST(Topology_3, AdaptiveRandomSmallGridsAndPhantoms)
+{
+  ldc_test::Sweep_mesher m;
+  m.adaptive = true;
+  m.tolerance = 1e9;
+  ldc_test::Scoped_sweep_mesher scope(m);
+  EXPECT_EQ(ldc_test::anisotropic_sweep(124, 20), 0);
+  EXPECT_EQ(ldc_test::overlapping_balls_sweep(8081, 8), 0);
+}
+
+namespace {
+int max_leaf_level(const Image& img, bool bg)
+{
+  LDC::Mesh_statistics_3 st;
+  auto np = params(bg).adaptive(true).approximation_error(1e9).statistics(&st);
+  const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(img, np);
+  const LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, img, params(bg).adaptive(true));
+  EXPECT_TRUE(r.ok()) << r.text();
+  return st.max_leaf_level;
+}
+} // namespace
+
+TEST(Topology_3, AdaptiveMergeRefusedByASmallGrainInsideTheParent)
+{
+  // 9^3 voxels: 8 image cells per axis, one level-3 parent. A one-voxel grain at the parent's
+  // centre (4,4,4) is seen by no corner of it: the merge is refused (Ju et al. centre test), the
+  // grain survives. At a corner of the level-1 and level-2 parents, (2,2,2) is no obstacle there.
+  Image img(9, 9, 9, {1, 1, 1}, {0, 0, 0}, 1);
+  EXPECT_EQ(max_leaf_level(img, false), 3);
+  img.set_label(4, 4, 4, 2);
+  EXPECT_EQ(max_leaf_level(img, false), 2);
+  for(bool bg : {false, true}) {
+    const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(img, params(bg).adaptive(true).approximation_error(1e9));
+    std::size_t grain = 0;
+    for(std::uint32_t m : mesh.tetrahedron_materials) grain += (m == 2);
+    EXPECT_GT(grain, 0u);
+    const LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, img, params(bg).adaptive(true));
+    EXPECT_TRUE(r.ok()) << r.text();
+    // Far fewer tets than the uniform mesh of the same image.
+    const LDC::Tetrahedral_mesh_3 uni = LDC::labeled_dual_contouring_3(img, params(bg));
+    EXPECT_LT(2 * mesh.tetrahedra.size(), uni.tetrahedra.size());
+  }
+}
+
+TEST(Topology_3, AdaptiveVoronoiWithSmallGrains)
+{
+  Image img = LDC::voronoi_polycrystal_3({32, 32, 32}, 12, 77);
+  img.set_label(10, 11, 12, 40);
+  img.set_label(20, 20, 20, 41);
+  img.set_label(21, 20, 20, 41);
+  for(double tol : {0.5, 1e9}) {
+    LDC::Mesh_statistics_3 st;
+    const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(img, params(false).adaptive(true).approximation_error(tol).statistics(&st));
+    const LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, img, params(false).adaptive(true));
+    EXPECT_TRUE(r.ok()) << "tolerance " << tol << "\n" << r.text();
+    EXPECT_EQ(r.materials.size(), 14u);
+    EXPECT_GT(st.coarse_leaves, 0u);
+  }
+}

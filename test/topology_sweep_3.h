@@ -11,12 +11,15 @@
 
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/validate_sweep_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <exception>
@@ -30,9 +33,39 @@ namespace ldc_test {
 namespace LDC = CGAL::Labeled_dual_contouring;
 typedef LDC::Labeled_image_3<std::uint16_t> Image;
 
+// How the sweeps mesh: uniform (the default) or with the adaptive octree at a tolerance and
+// largest leaf. The validator gets the same parameters (it judges against the finest reference
+// in both cases).
+struct Sweep_mesher
+{
+  bool adaptive = false;
+  double tolerance = 0.5;
+  std::size_t max_cell_size = 0;
+};
+
+inline Sweep_mesher& sweep_mesher()
+{
+  static Sweep_mesher m;
+  return m;
+}
+
+// Sets the sweeps' mesher for the lifetime of the object.
+class Scoped_sweep_mesher
+{
+public:
+  explicit Scoped_sweep_mesher(const Sweep_mesher& m) : saved_(sweep_mesher()) { sweep_mesher() = m; }
+  ~Scoped_sweep_mesher() { sweep_mesher() = saved_; }
+
+private:
+  Sweep_mesher saved_;
+};
+
 inline LDC::parameters::Named_parameters params(bool bg, bool parallel = false)
 {
-  return LDC::parameters::mesh_background(bg).parallel(parallel);
+  auto np = LDC::parameters::mesh_background(bg).parallel(parallel);
+  const Sweep_mesher& m = sweep_mesher();
+  if(m.adaptive) np.adaptive(true).approximation_error(m.tolerance).max_cell_size(m.max_cell_size);
+  return np;
 }
 
 // The mesher and the validator; an exception of the mesher is a failure too. `parallel` applies
@@ -157,6 +190,98 @@ inline int overlapping_balls_sweep(std::uint64_t seed, int count, int max_report
           ADD_FAILURE() << "balls case " << it << " (seed " << seed << "), background " << bg << "\n"
                         << what.substr(0, 3000);
       }
+    }
+  }
+  return failures;
+}
+
+// Labelings where the adaptive octree coarsens often, on an n^3 grid: kind 0 large boxes with
+// thin features (planes, lines, single voxels), 1 nested shells (balls or cubes), 2 a Voronoi
+// polycrystal with single-voxel grains, 3 checkerboards of 2 or 3 materials at scale 2 to 5.
+inline Image coarsening_image(int kind, std::size_t n, std::mt19937_64& rng)
+{
+  Image img(n, n, n);
+  auto rnd = [&](std::size_t m) { return std::size_t(rng() % std::uint64_t(m)); };
+  auto set = [&](std::size_t i, std::size_t j, std::size_t k, std::uint16_t l) {
+    if(i < n && j < n && k < n) img.set_label(i, j, k, l);
+  };
+  if(kind == 0) {
+    const std::uint16_t base = std::uint16_t(rnd(2));
+    for(auto& x : img.data()) x = base;
+    for(int b = 0, nb = 1 + int(rnd(3)); b < nb; ++b) {
+      std::size_t lo[3], hi[3];
+      for(int a = 0; a < 3; ++a) { lo[a] = rnd(n); hi[a] = std::min(n, lo[a] + 2 + rnd(n)); }
+      const std::uint16_t l = std::uint16_t(1 + rnd(4));
+      for(std::size_t k = lo[2]; k < hi[2]; ++k)
+        for(std::size_t j = lo[1]; j < hi[1]; ++j)
+          for(std::size_t i = lo[0]; i < hi[0]; ++i) set(i, j, k, l);
+    }
+    for(int f = 0, nf = 1 + int(rnd(3)); f < nf; ++f) {
+      const std::uint16_t l = std::uint16_t(rnd(6));
+      const int what = int(rnd(3)), a = int(rnd(3));
+      const std::size_t c0 = rnd(n), c1 = rnd(n), c2 = rnd(n);
+      for(std::size_t u = 0; u < n; ++u)
+        for(std::size_t v = 0; v < n; ++v) {
+          if(what == 2 && (u != c1 || v != c2)) continue; // single voxel
+          if(what == 1 && v != c2) continue;              // line
+          std::size_t p[3];
+          p[a] = c0;
+          p[(a + 1) % 3] = what == 2 ? c1 : u;
+          p[(a + 2) % 3] = v;
+          set(p[0], p[1], p[2], l);
+        }
+    }
+  } else if(kind == 1) {
+    const double c[3] = {double(n) / 2 + double(rnd(5)) - 2.0, double(n) / 2 + double(rnd(5)) - 2.0,
+                         double(n) / 2 + double(rnd(5)) - 2.0};
+    const double step = 1.5 + double(rnd(20)) / 10.0;
+    const bool cube = rnd(2) == 1;
+    const int materials = 2 + int(rnd(3));
+    for(std::size_t k = 0; k < n; ++k)
+      for(std::size_t j = 0; j < n; ++j)
+        for(std::size_t i = 0; i < n; ++i) {
+          const double d[3] = {double(i) - c[0], double(j) - c[1], double(k) - c[2]};
+          const double r = cube ? std::max(std::fabs(d[0]), std::max(std::fabs(d[1]), std::fabs(d[2])))
+                                : std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+          set(i, j, k, std::uint16_t(int(r / step) % materials));
+        }
+  } else if(kind == 2) {
+    img = LDC::voronoi_polycrystal_3({n, n, n}, 2 + rnd(6), rng());
+    for(auto& x : img.data()) x = std::uint16_t(x % 7);
+    for(int g = 0, ng = 1 + int(rnd(4)); g < ng; ++g) set(rnd(n), rnd(n), rnd(n), std::uint16_t(10 + g));
+  } else {
+    const std::size_t sc = 2 + rnd(4), off = rnd(sc);
+    const std::size_t materials = 2 + rnd(2);
+    for(std::size_t k = 0; k < n; ++k)
+      for(std::size_t j = 0; j < n; ++j)
+        for(std::size_t i = 0; i < n; ++i)
+          set(i, j, k, std::uint16_t(((i + off) / sc + (j + off) / sc + (k + off) / sc) % materials));
+  }
+  return img;
+}
+
+// `count` coarsening images of 9^3 to 17^3 voxels meshed with the adaptive octree at each of
+// `tolerances` (huge ones leave topology as the only limit), alternately without and with the
+// background meshed. Returns the number of failing runs.
+inline int adaptive_sweep(std::uint64_t seed, int count, const std::vector<double>& tolerances,
+                          std::size_t max_cell_size = 0, int max_reports = 3)
+{
+  std::mt19937_64 rng(seed);
+  int reported = 0, failures = 0;
+  for(int it = 0; it < count; ++it) {
+    const std::size_t n = 9 + rng() % 9;
+    const int kind = it % 4;
+    const Image img = coarsening_image(kind, n, rng);
+    for(double tol : tolerances) {
+      Sweep_mesher m;
+      m.adaptive = true;
+      m.tolerance = tol;
+      m.max_cell_size = max_cell_size;
+      Scoped_sweep_mesher scope(m);
+      failures += !sweep_case(img, (it / 4) % 2 == 1,
+                              "adaptive case " + std::to_string(it) + " kind " + std::to_string(kind) + " tolerance " +
+                                std::to_string(tol) + " (seed " + std::to_string(seed) + ")",
+                              reported, max_reports);
     }
   }
   return failures;

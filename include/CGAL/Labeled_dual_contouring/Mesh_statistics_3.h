@@ -62,6 +62,8 @@ struct Mesh_statistics_3
   std::size_t split_cells = 0;          ///< image cells split into 12 tetrahedra
   std::size_t split_pad_cells = 0;      ///< pad cells represented by two collapsed pieces
   std::size_t pieces = 0;
+  std::size_t coarse_leaves = 0;        ///< adaptive octree: leaves larger than one cell
+  int max_leaf_level = 0;               ///< adaptive octree: largest leaf is 2^level cells wide
   std::size_t minimizers_reset = 0;     ///< reset to their safe position by the orientation repair
   std::size_t repair_rounds = 0;
 
@@ -322,6 +324,9 @@ inline void write_statistics_text(std::ostream& out, const Mesh_statistics_3& s)
   out << "cells: " << s.image_cells << " image, " << s.pad_cells << " pad; ambiguous: " << s.ambiguous_face_cells
       << " face, " << s.ambiguous_body_cells << " body; split: " << s.split_cells << " cells, " << s.split_pad_cells
       << " pad cells; pieces " << s.pieces << "\n";
+  if(s.coarse_leaves)
+    out << "adaptive octree: " << s.coarse_leaves << " leaves above one cell, largest " << (std::size_t(1) << s.max_leaf_level)
+        << " cells wide\n";
   out << "minimizers reset by the orientation repair: " << s.minimizers_reset << " (" << s.repair_rounds << " rounds)\n";
   out << "mesh: " << s.vertices << " vertices, " << s.tetrahedra << " tetrahedra, " << s.interface_triangles
       << " interface triangles (" << s.boundary_triangles << " on the box)\n";
@@ -349,7 +354,8 @@ inline void write_statistics_json(std::ostream& out, const Mesh_statistics_3& s)
       << ",\n  \"image_cells\": " << s.image_cells << ",\n  \"pad_cells\": " << s.pad_cells
       << ",\n  \"ambiguous_face_cells\": " << s.ambiguous_face_cells << ",\n  \"ambiguous_body_cells\": "
       << s.ambiguous_body_cells << ",\n  \"split_cells\": " << s.split_cells << ",\n  \"split_pad_cells\": "
-      << s.split_pad_cells << ",\n  \"pieces\": " << s.pieces << ",\n  \"minimizers_reset\": " << s.minimizers_reset
+      << s.split_pad_cells << ",\n  \"pieces\": " << s.pieces << ",\n  \"coarse_leaves\": " << s.coarse_leaves
+      << ",\n  \"max_leaf_level\": " << s.max_leaf_level << ",\n  \"minimizers_reset\": " << s.minimizers_reset
       << ",\n  \"repair_rounds\": " << s.repair_rounds << ",\n  \"vertices\": " << s.vertices
       << ",\n  \"tetrahedra\": " << s.tetrahedra << ",\n  \"interface_triangles\": " << s.interface_triangles
       << ",\n  \"boundary_triangles\": " << s.boundary_triangles << ",\n  \"stage_seconds\": {";

@@ -6,6 +6,7 @@
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/adaptive_octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/extraction_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
@@ -194,6 +195,16 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
         }
       }
   });
+  // --- Adaptive octree (algorithm.md section 8): leaves above one cell, one piece each -----------
+  const Minimizers_3<Oracle> tree_mins(oracle, tree, np.svd_threshold_);
+  Adaptive_octree_3<Oracle> adapt(oracle, tree, tree_mins);
+  if(np.adaptive_) {
+    const auto& sp = oracle.spacing();
+    const double vox = std::min(std::min(double(sp[0]), double(sp[1])), double(sp[2]));
+    const std::size_t max_cells = np.max_cell_size_ / tree.cell_size();
+    adapt.build(np.approximation_error_ * vox, max_cells, np.svd_threshold_, true, loop);
+  }
+  const bool adaptive = adapt.active();
   tree.first_piece.resize(ncell + 1);
   tree.split_ordinal.assign(ncell, no_vertex_3);
   std::size_t npieces = 0, nsplit = 0;
@@ -201,6 +212,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     if(npieces > std::size_t(no_vertex_3) - 16) throw std::length_error("labeled_dual_contouring_3: too many cells");
     tree.first_piece[c] = std::uint32_t(npieces);
     const std::uint8_t k = tree.kind[c];
+    if(adaptive && adapt.level(c) > 0) { npieces += adapt.is_origin(c) ? 1 : 0; continue; }
     npieces += (k == Octree_3::single_piece) ? 1 : (k == Octree_3::split_image ? 12 : 2);
     if(k == Octree_3::split_image) tree.split_ordinal[c] = std::uint32_t(nsplit++);
   }
@@ -214,7 +226,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   std::vector<std::uint32_t> gp_vid(tree.number_of_ext_points(), no_vertex_3);
   std::size_t nv = 0;
   for(std::size_t p = 0; p < gp_vid.size(); ++p)
-    if(meshed(lab[p])) gp_vid[p] = std::uint32_t(nv++);
+    if(meshed(lab[p]) && adapt.is_corner(p)) gp_vid[p] = std::uint32_t(nv++);
   const std::size_t n_gp = nv;
   // Pieces: used iff one of their lattice vertices is meshed (then every edge of the piece with
   // that vertex as an end puts it in a tet).
@@ -228,6 +240,17 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
         const std::uint32_t f = tree.first_piece[cid];
         hyb.cell_labels(I, J, K, c);
         const std::uint8_t kind = tree.kind[cid];
+        if(adaptive && adapt.level(cid) > 0) {
+          if(f == tree.first_piece[cid + 1]) continue;
+          const std::size_t C[3] = {I, J, K};
+          std::size_t lo[3], hi[3];
+          adapt.extent(C, lo, hi);
+          bool any = false;
+          for(int i = 0; i < 8; ++i)
+            any |= meshed(lab[tree.point_index((i & 1) ? hi[0] : lo[0], (i & 2) ? hi[1] : lo[1], (i & 4) ? hi[2] : lo[2])]);
+          piece_vid[f] = any;
+          continue;
+        }
         if(kind == Octree_3::single_piece) {
           bool any = false;
           for(int i = 0; i < 8; ++i) any |= meshed(c[i]);
@@ -305,6 +328,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   }
   Tetrahedral_mesh_3 mesh;
   const Minimizers_3<Oracle> mins(oracle, tree, np.svd_threshold_);
+  const Mixed_level_edges_3<Oracle> mixed(tree, adapt, mins, bg);
   auto walk_layer = [&](std::size_t K, Edge_sink_3& out) {
     const bool write = (out.mesh != nullptr);
     std::uint32_t ring[8], vring[8];
@@ -339,6 +363,11 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
           if(P[a] + 1 >= tree.ext_points(a)) continue;
           const std::size_t q = p + tree.point_stride(a);
           const std::uint32_t lq = lab[q];
+          // Mixed levels around the edge: the minimal edge starting here, if any (section 8).
+          if(adaptive && mixed.is_mixed(P, a)) {
+            mixed.walk(P, a, out, gp_vid, piece_vid, mesh);
+            continue;
+          }
           if(!meshed(lp) && !meshed(lq)) continue;
           const int k = rings.grid_edge_ring(P, a, ring);
           to_vids(k);
@@ -428,7 +457,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
           const std::uint32_t v = piece_vid[pc];
           if(v == no_vertex_3) continue;
           if(only && (*only)[v - piece_base] != 1) continue;
-          const Vec_3 x = mins.piece(I, J, K, int(pc - f), qef);
+          const std::size_t C[3] = {I, J, K};
+          const Vec_3 x = (adaptive && adapt.level(cid) > 0) ? adapt.coarse_piece(C, qef) : mins.piece(I, J, K, int(pc - f), qef);
           mesh.points[v] = Point_3(x[0], x[1], x[2]);
         }
       }
@@ -577,6 +607,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     }
     s.split_cells = nsplit;
     s.pieces = npieces;
+    s.coarse_leaves = adapt.coarse_leaves();
+    s.max_leaf_level = adapt.max_level();
     s.minimizers_reset = n_reset;
     s.repair_rounds = rounds;
     s.stage_seconds = times;

@@ -31,13 +31,20 @@ struct Named_parameters
   bool parallel_ = true;
   /// Called with a stage name and the fraction done; only stages longer than a second report.
   std::function<void(const std::string&, double)> progress_;
-  /// 2D only: largest leaf of the adaptive quadtree, in voxels (`cell_size` times a power of two,
+  /// 2D: largest leaf of the adaptive quadtree, in voxels (`cell_size` times a power of two,
   /// rounded down to one); homogeneous regions coarsen up to it. At most `cell_size` (the default)
   /// gives the uniform grid.
-  std::size_t max_cell_size_ = 1;
+  /// 3D (with `adaptive`): largest leaf edge in voxels; 0 (the default): no limit but the image.
+  std::size_t max_cell_size_ = 0;
   /// 3D only: sweeps of the optional quality improvement (Zhang & Qian section 6, geometric
   /// flow): interior and interface vertices move, connectivity never changes. 0 (default): off.
   int smoothing_iterations_ = 0;
+  /// 3D: adaptive octree (algorithm.md section 8): leaves merge where every material's topology
+  /// and the interfaces within `approximation_error` allow it.
+  bool adaptive_ = false;
+  /// 3D adaptive: largest RMS distance, in voxels, from a merged leaf's minimizer to the
+  /// interface planes (Hermite data) inside it.
+  double approximation_error_ = 0.5;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
 
@@ -49,6 +56,8 @@ struct Named_parameters
   Named_parameters& progress(std::function<void(const std::string&, double)> f) { progress_ = std::move(f); return *this; }
   Named_parameters& max_cell_size(std::size_t v) { max_cell_size_ = v; return *this; }
   Named_parameters& smoothing_iterations(int v) { smoothing_iterations_ = v; return *this; }
+  Named_parameters& adaptive(bool v) { adaptive_ = v; return *this; }
+  Named_parameters& approximation_error(double v) { approximation_error_ = v; return *this; }
   Named_parameters& statistics(Mesh_statistics_3* s) { statistics_3_ = s; return *this; }
   Named_parameters& statistics(Mesh_statistics_2* s) { statistics_2_ = s; return *this; }
 };
@@ -62,6 +71,8 @@ inline Named_parameters parallel(bool v) { return Named_parameters().parallel(v)
 inline Named_parameters progress(std::function<void(const std::string&, double)> f) { return Named_parameters().progress(std::move(f)); }
 inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters().max_cell_size(v); }
 inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
+inline Named_parameters adaptive(bool v) { return Named_parameters().adaptive(v); }
+inline Named_parameters approximation_error(double v) { return Named_parameters().approximation_error(v); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
 

@@ -354,7 +354,9 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
         mn = std::min(mn, g);
         mx = std::max(mx, g);
       }
-      const double r = double(cell) + 1e-7;
+      // Adaptive meshes: an element of a coarse leaf spans several cells, so the radius grows by
+      // the element's own extent along each axis (a weaker, size-relative locality).
+      const double r = double(cell) + (np.adaptive_ ? (mx - mn) : 0.0) + 1e-7;
       lo[d] = std::max<long>(0, long(std::ceil(mx - r)));
       hi[d] = std::min<long>(long(n[d]) - 1, long(std::floor(mn + r)));
       if(lo[d] > hi[d]) return false;
@@ -556,6 +558,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   if(reference) {
     ref = internal::reference_topology_3(n, labels, dense);
     R.reference_computed = true;
+    if(np.adaptive_) R.notes.push_back("adaptive mesh: locality radius is one cell plus each element's extent");
   } else {
     R.notes.push_back("cell_size " + std::to_string(cell) + " != 1: reference topology, lost grains and exact grid points not checked");
   }

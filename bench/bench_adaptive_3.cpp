@@ -1,0 +1,161 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Uniform against adaptive meshing (algorithm.md section 8) on the same images, side by side:
+// tets, tets per voxel, interface triangles, time, peak memory, worst/mean quality and the
+// validator's verdict against the finest reference. Each run is a forked child (its own peak).
+// usage: bench_adaptive_3 [--tolerances a,b,...] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE...]
+// Without images: the bundled 64^3 example, a 128^3 Voronoi of 92 grains, the IN100 crop and
+// mickey (repository copies), each present one. See bench/README.md.
+
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
+
+#include "child_process.h"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+using ldc_bench::Report;
+
+namespace {
+
+double now()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+struct Input
+{
+  std::string name, path; // path empty: the Voronoi polycrystal
+};
+
+struct Setting
+{
+  std::string name;
+  bool adaptive = false;
+  double tolerance = 0.5;
+};
+
+template <class Image>
+void mesh_one(const Image& image, const Setting& s, bool validate, Report& r)
+{
+  const auto& d = image.dimensions();
+  const double voxels = double(d[0]) * double(d[1]) * double(d[2]);
+  LDC::Mesh_statistics_3 st;
+  auto np = LDC::parameters::statistics(&st);
+  if(s.adaptive) np.adaptive(true).approximation_error(s.tolerance);
+  const double t0 = now();
+  const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(image, np);
+  double stats = 0;
+  for(const auto& x : st.stage_seconds)
+    if(x.first == "statistics") stats = x.second;
+  r.put("time", now() - t0 - stats);
+  r.put("peak_kb", ldc_bench::proc_status_kb("VmHWM"));
+  r.put("tets", mesh.tetrahedra.size());
+  r.put("tets_per_voxel", double(mesh.tetrahedra.size()) / voxels);
+  r.put("triangles", mesh.interface_triangles.size());
+  r.put("min_dihedral", st.min_dihedral.min);
+  r.put("mean_min_dihedral", st.min_dihedral.mean);
+  r.put("joe_liu_min", st.joe_liu.min);
+  r.put("joe_liu_mean", st.joe_liu.mean);
+  double worst_volume_error = 0;
+  for(const auto& m : st.materials)
+    if(m.voxel_volume >= 1000 * image.spacing()[0] * image.spacing()[1] * image.spacing()[2])
+      worst_volume_error = std::max(worst_volume_error, std::fabs(m.mesh_volume - m.voxel_volume) / m.voxel_volume);
+  r.put("volume_error", worst_volume_error);
+  if(validate) {
+    auto vp = LDC::parameters::adaptive(s.adaptive);
+    const LDC::Validation_report_3 v = LDC::validate_tetrahedral_mesh_3(mesh, image, vp);
+    std::size_t bad_topology = 0;
+    for(const auto& m : v.materials) bad_topology += (m.components != m.reference_components || m.euler != m.reference_euler);
+    r.put("valid", v.ok() ? "valid" : "INVALID");
+    r.put("bad_topology", bad_topology);
+    r.put("lost_grains", v.lost_grains);
+  }
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<double> tolerances = {0.5, 0.25, 1.0};
+  std::size_t voronoi_n = 128, grains = 92;
+  bool validate = true;
+  std::vector<Input> inputs;
+  for(int a = 1; a < argc; ++a) {
+    const std::string arg = argv[a];
+    if(arg == "--tolerances" && a + 1 < argc) {
+      tolerances.clear();
+      std::string v = argv[++a];
+      for(std::size_t p = 0; p <= v.size();) {
+        const std::size_t q = std::min(v.find(',', p), v.size());
+        tolerances.push_back(std::strtod(v.substr(p, q - p).c_str(), nullptr));
+        p = q + 1;
+      }
+    } else if(arg == "--voronoi-n" && a + 1 < argc) voronoi_n = std::size_t(std::atol(argv[++a]));
+    else if(arg == "--grains" && a + 1 < argc) grains = std::size_t(std::atol(argv[++a]));
+    else if(arg == "--no-validate") validate = false;
+    else if(arg == "--help") {
+      std::printf("usage: bench_adaptive_3 [--tolerances a,b] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE...]\n");
+      return 0;
+    } else inputs.push_back({arg, arg});
+  }
+  if(inputs.empty()) {
+    const std::string src = LDC_SOURCE_DIR;
+    inputs = {{"n27 64^3 (examples)", src + "/examples/data/n27_grains.nrrd"},
+              {"Voronoi " + std::to_string(voronoi_n) + "^3 " + std::to_string(grains) + " grains", ""},
+              {"IN100 crop 60x80x100", src + "/test/data/in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd"},
+              {"mickey 63^3", src + "/test/data/cleaver_mickey/mickey.nrrd"},
+              {"quadDomainCube 32^3", src + "/test/data/cgal_quad_domain_cube/quadDomainCube.inr"}};
+  }
+  std::vector<Setting> settings = {{"uniform", false, 0}};
+  for(double t : tolerances) {
+    char b[64];
+    std::snprintf(b, sizeof b, "adaptive %g", t);
+    settings.push_back({b, true, t});
+  }
+  std::printf("%-28s %-13s %10s %8s %9s %8s %9s %8s %8s %8s %7s %s\n", "input", "mesher", "tets", "tets/vox",
+              "triangles", "time[s]", "peak[MB]", "minDih", "meanDih", "volErr%", "badTop", "verdict");
+  for(const Input& in : inputs) {
+    if(!in.path.empty() && !std::ifstream(in.path)) {
+      std::printf("%-28s skipped: %s absent\n", in.name.c_str(), in.path.c_str());
+      continue;
+    }
+    for(const Setting& s : settings) {
+      const Report r = ldc_bench::run_in_child([&](Report& rep) {
+        if(in.path.empty()) {
+          const auto image = LDC::voronoi_polycrystal_3({voronoi_n, voronoi_n, voronoi_n}, grains, 2026);
+          mesh_one(image, s, validate, rep);
+        } else {
+          const auto image = LDC::IO::read_label_image(in.path);
+          std::visit([&](const auto& im) { mesh_one(im, s, validate, rep); }, image);
+        }
+      });
+      if(r.has("error")) {
+        std::printf("%-28s %-13s error: %s\n", in.name.c_str(), s.name.c_str(), r.str("error").c_str());
+        continue;
+      }
+      std::printf("%-28s %-13s %10.0f %8.3f %9.0f %8.2f %9.1f %8.2f %8.2f %8.3f %7s %s\n", in.name.c_str(),
+                  s.name.c_str(), r.num("tets"), r.num("tets_per_voxel"), r.num("triangles"), r.num("time"),
+                  r.num("peak_kb") / 1024, r.num("min_dihedral"), r.num("mean_min_dihedral"),
+                  100 * r.num("volume_error"), r.str("bad_topology").c_str(), r.str("valid", "not run").c_str());
+      std::fflush(stdout);
+    }
+  }
+  std::printf("time: meshing without the statistics pass; peak: VmHWM of the child after meshing (before\n"
+              "the validator runs); minDih/meanDih: worst and mean minimum dihedral angle [deg]; volErr: worst\n"
+              "|mesh - voxel| / voxel volume over materials of at least 1000 voxels; badTop: materials whose\n"
+              "components or Euler characteristic differ from the finest reference.\n");
+  return 0;
+}

@@ -1,0 +1,589 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_ADAPTIVE_OCTREE_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_ADAPTIVE_OCTREE_3_H
+
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/ambiguity_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/extraction_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/qef_3.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+// Sum of Hermite planes in a block (algorithm.md section 8): what the error test and the
+// minimizer of a coarse leaf need. Positions relative to the first grid point, so sums of
+// squares keep their precision.
+struct Qef_sum_3
+{
+  double ata[6] = {0, 0, 0, 0, 0, 0}; // xx xy xz yy yz zz
+  double atb[3] = {0, 0, 0};
+  double btb = 0;
+  double mass[3] = {0, 0, 0};
+  std::uint32_t n = 0;
+
+  void add_plane(const Vec_3& p, const Vec_3& nr)
+  {
+    const double d = nr[0] * p[0] + nr[1] * p[1] + nr[2] * p[2];
+    ata[0] += nr[0] * nr[0]; ata[1] += nr[0] * nr[1]; ata[2] += nr[0] * nr[2];
+    ata[3] += nr[1] * nr[1]; ata[4] += nr[1] * nr[2]; ata[5] += nr[2] * nr[2];
+    for(int a = 0; a < 3; ++a) { atb[a] += nr[a] * d; mass[a] += p[a]; }
+    btb += d * d;
+    ++n;
+  }
+  void add(const Qef_sum_3& o)
+  {
+    for(int i = 0; i < 6; ++i) ata[i] += o.ata[i];
+    for(int a = 0; a < 3; ++a) { atb[a] += o.atb[a]; mass[a] += o.mass[a]; }
+    btb += o.btb;
+    n += o.n;
+  }
+  // Minimizer clamped into [lo, hi] shrunk by the box margin (as for a uniform cube), and the
+  // root mean square distance from it to the planes.
+  Vec_3 solve(double threshold, const Vec_3& lo, const Vec_3& hi, double& rms) const
+  {
+    Vec_3 x;
+    for(int a = 0; a < 3; ++a) x[a] = 0.5 * (lo[a] + hi[a]);
+    rms = 0;
+    if(n == 0) return x;
+    Eigen::Matrix3d A;
+    A << ata[0], ata[1], ata[2], ata[1], ata[3], ata[4], ata[2], ata[4], ata[5];
+    const Eigen::Vector3d b(atb[0], atb[1], atb[2]);
+    const Eigen::Vector3d m = Eigen::Vector3d(mass[0], mass[1], mass[2]) / double(n);
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig;
+    eig.computeDirect(A);
+    const double lmax = eig.eigenvalues().cwiseAbs().maxCoeff();
+    Eigen::Vector3d s = m;
+    const Eigen::Vector3d r = b - A * m;
+    if(lmax > 0)
+      for(int i = 0; i < 3; ++i)
+        if(eig.eigenvalues()[i] > threshold * threshold * lmax)
+          s += eig.eigenvectors().col(i) * (eig.eigenvectors().col(i).dot(r) / eig.eigenvalues()[i]);
+    if(!s.allFinite()) s = m;
+    for(int a = 0; a < 3; ++a) {
+      const double mg = box_margin_3 * (hi[a] - lo[a]);
+      x[a] = std::min(std::max(s[a], lo[a] + mg), hi[a] - mg);
+    }
+    const Eigen::Vector3d xv(x[0], x[1], x[2]);
+    const double e = xv.dot(A * xv) - 2 * b.dot(xv) + btb;
+    rms = std::sqrt(std::max(0.0, e) / double(n));
+    return x;
+  }
+};
+
+// Leaves of the adaptive octree over the cells of an Octree_3 (algorithm.md section 8).
+// A dense level per extended cell: the leaf holding cell C at level L has its origin at C rounded
+// down to a multiple of 2^L (counted from the first image cell) along the unpadded axes; along a
+// padded axis a pad leaf is one cell thick. Pad leaves are the projections of the image leaves
+// behind them. A leaf is named by its origin cell. Level 0 everywhere is the uniform mesher.
+template <class Oracle>
+class Adaptive_octree_3
+{
+public:
+  Adaptive_octree_3(const Oracle& oracle, const Octree_3& tree, const Minimizers_3<Oracle>& mins)
+    : o_(oracle), t_(tree), m_(mins) {}
+
+  bool active() const { return !level_.empty(); }
+  int level(std::size_t cid) const { return level_.empty() ? 0 : level_[cid]; }
+  std::size_t coarse_leaves() const { return coarse_leaves_; }
+  int max_level() const { return max_level_; }
+  std::size_t merges_refused_by_topology() const { return refused_topology_; }
+
+  // Builds the leaves. t_.kind must hold the uniform split decisions. `tolerance` is in world
+  // units, `max_cells` the largest leaf edge in cells (0: no limit).
+  template <class Loop>
+  void build(double tolerance, std::size_t max_cells, double svd_threshold, bool balance, const Loop& loop)
+  {
+    const std::size_t ncx = t_.ext_cells(0), ncy = t_.ext_cells(1), ncz = t_.ext_cells(2);
+    const std::size_t ncell = t_.number_of_cells();
+    thr_ = svd_threshold;
+    level_.assign(ncell, 0);
+    std::array<std::size_t, 3> M; // image cells per axis
+    for(int a = 0; a < 3; ++a) M[a] = t_.grid_points(a) >= 2 ? t_.grid_points(a) - 1 : 0;
+    // Cells near a split cell (image or pad) stay at the finest level, so that every ring
+    // holding a split piece is a uniform ring.
+    std::vector<std::uint8_t> prot(ncell, 0);
+    for(std::size_t K = 0; K < ncz; ++K)
+      for(std::size_t J = 0; J < ncy; ++J)
+        for(std::size_t I = 0; I < ncx; ++I) {
+          if(t_.kind[t_.cell_index(I, J, K)] == Octree_3::single_piece) continue;
+          for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
+            for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
+              for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i) prot[t_.cell_index(i, j, k)] = 1;
+        }
+    const Vec_3 ref = {t_.coord(0, 1), t_.coord(1, 1), t_.coord(2, 1)};
+    std::vector<Qef_sum_3> prev, cur;
+    std::array<std::size_t, 3> pnb{{0, 0, 0}};
+    mins_.assign(1, {});
+    nb_.assign(1, {{0, 0, 0}});
+    const std::uint32_t* lab = t_.labels();
+    for(int L = 1; L < 30; ++L) {
+      const std::size_t h = std::size_t(1) << (L - 1), H = 2 * h;
+      if(max_cells != 0 && H > max_cells) break;
+      std::array<std::size_t, 3> nb;
+      for(int a = 0; a < 3; ++a) nb[a] = M[a] / H;
+      if(nb[0] == 0 || nb[1] == 0 || nb[2] == 0) break;
+      const std::size_t nblocks = nb[0] * nb[1] * nb[2];
+      cur.assign(nblocks, Qef_sum_3());
+      std::vector<Vec_3> mn(nblocks);
+      std::vector<std::uint8_t> ok(nblocks, 0);
+      std::vector<std::size_t> refused(nb[2], 0);
+      loop(0, nb[2], [&](std::size_t bk) {
+        for(std::size_t bj = 0; bj < nb[1]; ++bj)
+          for(std::size_t bi = 0; bi < nb[0]; ++bi) {
+            const std::size_t B = bi + nb[0] * (bj + nb[1] * bk);
+            const std::size_t O[3] = {1 + bi * H, 1 + bj * H, 1 + bk * H}; // origin cell = lowest point
+            // The eight children are leaves of level L - 1 (not split, not near a split cell).
+            bool children = true;
+            for(int c = 0; c < 8 && children; ++c) {
+              const std::size_t cid = t_.cell_index(O[0] + (c & 1) * h, O[1] + ((c >> 1) & 1) * h, O[2] + ((c >> 2) & 1) * h);
+              if(level_[cid] != L - 1 || (L == 1 && prot[cid])) children = false;
+            }
+            if(!children) continue;
+            std::uint32_t l27[27];
+            for(int k = 0; k < 3; ++k)
+              for(int j = 0; j < 3; ++j)
+                for(int i = 0; i < 3; ++i) l27[i + 3 * j + 9 * k] = lab[t_.point_index(O[0] + i * h, O[1] + j * h, O[2] + k * h)];
+            if(!topology_safe(l27)) { ++refused[bk]; continue; }
+            Qef_sum_3& q = cur[B];
+            if(L == 1)
+              add_block_planes(O, ref, q);
+            else
+              for(int c = 0; c < 8; ++c) {
+                const std::size_t ci = 2 * bi + (c & 1), cj = 2 * bj + ((c >> 1) & 1), ck = 2 * bk + ((c >> 2) & 1);
+                q.add(prev[ci + pnb[0] * (cj + pnb[1] * ck)]);
+              }
+            Vec_3 lo, hi;
+            for(int a = 0; a < 3; ++a) {
+              lo[a] = t_.coord(a, O[a]) - ref[a];
+              hi[a] = t_.coord(a, O[a] + H) - ref[a];
+            }
+            double rms = 0;
+            Vec_3 x = q.solve(svd_threshold, lo, hi, rms);
+            if(!(rms <= tolerance)) continue;
+            for(int a = 0; a < 3; ++a) x[a] += ref[a];
+            mn[B] = x;
+            ok[B] = 1;
+          }
+      });
+      for(std::size_t r : refused) refused_topology_ += r;
+      bool any = false;
+      for(std::size_t bk = 0; bk < nb[2]; ++bk)
+        for(std::size_t bj = 0; bj < nb[1]; ++bj)
+          for(std::size_t bi = 0; bi < nb[0]; ++bi) {
+            if(!ok[bi + nb[0] * (bj + nb[1] * bk)]) continue;
+            any = true;
+            set_block_level(1 + bi * H, 1 + bj * H, 1 + bk * H, H, L);
+          }
+      mins_.push_back(std::move(mn));
+      nb_.push_back(nb);
+      if(!any) break;
+      prev.swap(cur);
+      pnb = nb;
+    }
+    if(balance) balance_levels(M);
+    project_pads();
+    for(std::size_t c = 0; c < ncell; ++c)
+      if(level_[c] > 0 && is_origin(c)) {
+        ++coarse_leaves_;
+        max_level_ = std::max(max_level_, int(level_[c]));
+      }
+    mark_corners();
+  }
+
+  // Origin cell of the leaf holding cell (I,J,K).
+  std::size_t leaf(std::size_t I, std::size_t J, std::size_t K) const
+  {
+    const std::size_t C[3] = {I, J, K};
+    std::size_t O[3];
+    origin(C, O);
+    return t_.cell_index(O[0], O[1], O[2]);
+  }
+  bool is_origin(std::size_t cid) const
+  {
+    const std::size_t C[3] = {cid % t_.ext_cells(0), (cid / t_.ext_cells(0)) % t_.ext_cells(1),
+                              cid / (t_.ext_cells(0) * t_.ext_cells(1))};
+    std::size_t O[3];
+    origin(C, O);
+    return O[0] == C[0] && O[1] == C[1] && O[2] == C[2];
+  }
+  // Extended points [lo, hi] spanned by the leaf with origin cell C.
+  void extent(const std::size_t C[3], std::size_t lo[3], std::size_t hi[3]) const
+  {
+    const int L = level(t_.cell_index(C[0], C[1], C[2]));
+    for(int a = 0; a < 3; ++a) {
+      lo[a] = C[a];
+      hi[a] = C[a] + (t_.cell_padded(a, C[a]) ? 1 : (std::size_t(1) << L));
+    }
+  }
+  bool is_corner(std::size_t pid) const { return corner_.empty() || corner_[pid]; }
+
+  // Position of the single piece of the coarse leaf with origin C (level > 0). With qef false:
+  // the safe position (centre of the cube, of the pad face, of the pad segment).
+  Vec_3 coarse_piece(const std::size_t C[3], bool qef) const
+  {
+    const int L = level(t_.cell_index(C[0], C[1], C[2]));
+    std::size_t lo[3], hi[3];
+    extent(C, lo, hi);
+    int free_axes[3], nfree = 0;
+    Vec_3 x;
+    for(int a = 0; a < 3; ++a) {
+      if(t_.cell_padded(a, C[a])) x[a] = t_.coord(a, C[a] == 0 ? 0 : C[a] + 1);
+      else { free_axes[nfree++] = a; x[a] = 0.5 * (t_.coord(a, lo[a]) + t_.coord(a, hi[a])); }
+    }
+    if(!qef) return x;
+    if(nfree == 3) {
+      const std::size_t H = std::size_t(1) << L;
+      const auto& nb = nb_[L];
+      const std::size_t bi = (C[0] - 1) / H, bj = (C[1] - 1) / H, bk = (C[2] - 1) / H;
+      return mins_[L][bi + nb[0] * (bj + nb[1] * bk)];
+    }
+    // The image part of the pad leaf: a face (2 free axes) or a segment (1).
+    std::array<std::size_t, 3> img;
+    for(int a = 0; a < 3; ++a) img[a] = t_.cell_padded(a, C[a]) ? (C[a] == 0 ? 1 : C[a]) : lo[a];
+    if(nfree == 2) {
+      const int u = free_axes[0], v = free_axes[1];
+      const Eigen::Vector2d c(x[u], x[v]);
+      Qef_face_3 q(c);
+      const std::size_t H = std::size_t(1) << L;
+      for(std::size_t j = 0; j <= H; ++j)
+        for(std::size_t i = 0; i <= H; ++i) {
+          std::array<std::size_t, 3> e = img;
+          e[u] += i;
+          e[v] += j;
+          if(i < H) add_plane_2(q, e, u, u, v);
+          if(j < H) add_plane_2(q, e, v, u, v);
+        }
+      if(q.number_of_points() == 0) return x;
+      const Eigen::Vector2d y = q.solve(m_thr());
+      const double ulo = t_.coord(u, lo[u]), uhi = t_.coord(u, hi[u]), vlo = t_.coord(v, lo[v]), vhi = t_.coord(v, hi[v]);
+      x[u] = clamp(y[0], ulo, uhi);
+      x[v] = clamp(y[1], vlo, vhi);
+      return x;
+    }
+    if(nfree == 1) {
+      const int a = free_axes[0];
+      const std::size_t H = std::size_t(1) << L;
+      for(std::size_t s = 0; s < H; ++s) {
+        std::array<std::size_t, 3> e = img, f = img;
+        e[a] += s;
+        f[a] += s + 1;
+        if(t_.label(e[0], e[1], e[2]) == t_.label(f[0], f[1], f[2])) continue;
+        const double tc = m_.edge_crossing(e, a, nullptr);
+        const double p = t_.coord(a, e[a]) + tc * (t_.coord(a, f[a]) - t_.coord(a, e[a]));
+        x[a] = clamp(p, t_.coord(a, lo[a]), t_.coord(a, hi[a]));
+        break;
+      }
+    }
+    return x;
+  }
+
+private:
+  double m_thr() const { return thr_; }
+  static double clamp(double x, double lo, double hi)
+  {
+    const double m = box_margin_3 * (hi - lo);
+    return std::min(std::max(x, lo + m), hi - m);
+  }
+
+  void origin(const std::size_t C[3], std::size_t O[3]) const
+  {
+    const int L = level(t_.cell_index(C[0], C[1], C[2]));
+    for(int a = 0; a < 3; ++a)
+      O[a] = t_.cell_padded(a, C[a]) ? C[a] : 1 + (((C[a] - 1) >> L) << L);
+  }
+
+  // Ju, Losasso, Schaefer & Warren 2002, section 4.1, per label, on the 27 points (x + 3y + 9z)
+  // of the parent: unambiguous corners, every edge midpoint, face centre and the centre labelled
+  // like one of the corners of its edge, face, cube.
+  static bool topology_safe(const std::uint32_t l[27])
+  {
+    auto P = [&](int i, int j, int k) { return l[i + 3 * j + 9 * k]; };
+    std::uint32_t c[8];
+    for(int i = 0; i < 8; ++i) c[i] = P(2 * (i & 1), 2 * ((i >> 1) & 1), 2 * ((i >> 2) & 1));
+    if(classify_cell_3(c) != Cell_ambiguity::none) return false;
+    auto in = [](std::uint32_t x, const std::uint32_t* s, int n) {
+      for(int i = 0; i < n; ++i)
+        if(s[i] == x) return true;
+      return false;
+    };
+    // Edges: along a, at the other two coordinates in {0, 2}.
+    for(int a = 0; a < 3; ++a)
+      for(int s = 0; s < 4; ++s) {
+        int q0[3], q1[3], qm[3];
+        const int b = (a + 1) % 3, d = (a + 2) % 3;
+        q0[a] = 0; q1[a] = 2; qm[a] = 1;
+        q0[b] = q1[b] = qm[b] = 2 * (s & 1);
+        q0[d] = q1[d] = qm[d] = 2 * (s >> 1);
+        const std::uint32_t e[2] = {P(q0[0], q0[1], q0[2]), P(q1[0], q1[1], q1[2])};
+        if(!in(P(qm[0], qm[1], qm[2]), e, 2)) return false;
+      }
+    // Faces: normal a at side s.
+    for(int a = 0; a < 3; ++a)
+      for(int s = 0; s < 2; ++s) {
+        std::uint32_t f[4];
+        for(int k = 0; k < 4; ++k) f[k] = c[face_corner_3(a, s, k)];
+        int q[3] = {1, 1, 1};
+        q[a] = 2 * s;
+        if(!in(P(q[0], q[1], q[2]), f, 4)) return false;
+      }
+    return in(P(1, 1, 1), c, 8);
+  }
+
+  // Hermite planes of the material-change grid edges of the 3x3x3 points of a level-1 block.
+  void add_block_planes(const std::size_t O[3], const Vec_3& ref, Qef_sum_3& q) const
+  {
+    for(int k = 0; k < 3; ++k)
+      for(int j = 0; j < 3; ++j)
+        for(int i = 0; i < 3; ++i) {
+          const std::array<std::size_t, 3> e = {O[0] + i, O[1] + j, O[2] + k};
+          const int loc[3] = {i, j, k};
+          for(int a = 0; a < 3; ++a) {
+            if(loc[a] == 2) continue;
+            std::array<std::size_t, 3> f = e;
+            ++f[a];
+            if(t_.label(e[0], e[1], e[2]) == t_.label(f[0], f[1], f[2])) continue;
+            Vec_3 n;
+            const double tc = m_.edge_crossing(e, a, &n);
+            Vec_3 p = {t_.coord(0, e[0]) - ref[0], t_.coord(1, e[1]) - ref[1], t_.coord(2, e[2]) - ref[2]};
+            p[a] += tc * (t_.coord(a, f[a]) - t_.coord(a, e[a]));
+            q.add_plane(p, n);
+          }
+        }
+  }
+
+  // A face-pad leaf's 2D QEF: the plane of the grid edge from e along `axis`, in (u, v).
+  void add_plane_2(Qef_face_3& q, const std::array<std::size_t, 3>& e, int axis, int u, int v) const
+  {
+    std::array<std::size_t, 3> f = e;
+    ++f[axis];
+    if(t_.label(e[0], e[1], e[2]) == t_.label(f[0], f[1], f[2])) return;
+    Vec_3 n;
+    const double tc = m_.edge_crossing(e, axis, &n);
+    Vec_3 p = {t_.coord(0, e[0]), t_.coord(1, e[1]), t_.coord(2, e[2])};
+    p[axis] += tc * (t_.coord(axis, f[axis]) - t_.coord(axis, e[axis]));
+    q.add_plane(Eigen::Vector2d(p[u], p[v]), Eigen::Vector2d(n[u], n[v]));
+  }
+
+  void set_block_level(std::size_t i0, std::size_t j0, std::size_t k0, std::size_t H, int L)
+  {
+    for(std::size_t k = k0; k < k0 + H; ++k)
+      for(std::size_t j = j0; j < j0 + H; ++j)
+        for(std::size_t i = i0; i < i0 + H; ++i) level_[t_.cell_index(i, j, k)] = std::uint8_t(L);
+  }
+
+  // Splits any image leaf with a neighbour (face, edge or corner) more than one level finer,
+  // until none is left. The children of a split leaf are the leaves it was merged from.
+  void balance_levels(const std::array<std::size_t, 3>& M)
+  {
+    const std::size_t lim[3] = {M[0], M[1], M[2]}; // image cells are 1..M
+    for(bool changed = true; changed;) {
+      changed = false;
+      for(std::size_t K = 1; K <= lim[2]; ++K)
+        for(std::size_t J = 1; J <= lim[1]; ++J)
+          for(std::size_t I = 1; I <= lim[0]; ++I) {
+            const std::size_t cid = t_.cell_index(I, J, K);
+            const int L = level_[cid];
+            if(L < 2 || !is_origin(cid)) continue;
+            const std::size_t H = std::size_t(1) << L;
+            const std::size_t C[3] = {I, J, K};
+            std::size_t lo[3], hi[3];
+            for(int a = 0; a < 3; ++a) {
+              lo[a] = std::max<std::size_t>(1, C[a] - 1);
+              hi[a] = std::min(lim[a], C[a] + H);
+            }
+            bool split = false;
+            for(std::size_t k = lo[2]; k <= hi[2] && !split; ++k)
+              for(std::size_t j = lo[1]; j <= hi[1] && !split; ++j)
+                for(std::size_t i = lo[0]; i <= hi[0] && !split; ++i) {
+                  const bool inside = i >= I && i < I + H && j >= J && j < J + H && k >= K && k < K + H;
+                  if(inside) { i = I + H - 1; continue; }
+                  if(level_[t_.cell_index(i, j, k)] + 1 < L) split = true;
+                }
+            if(split) {
+              set_block_level(I, J, K, H, L - 1);
+              changed = true;
+            }
+          }
+    }
+  }
+
+  // A pad cell takes the level of the image cell behind it (clamping each padded axis into the
+  // image), so its image face or segment is exactly the face or edge of that image leaf.
+  void project_pads()
+  {
+    const std::size_t nc[3] = {t_.ext_cells(0), t_.ext_cells(1), t_.ext_cells(2)};
+    for(std::size_t K = 0; K < nc[2]; ++K)
+      for(std::size_t J = 0; J < nc[1]; ++J)
+        for(std::size_t I = 0; I < nc[0]; ++I) {
+          std::size_t C[3] = {I, J, K};
+          bool pad = false;
+          for(int a = 0; a < 3; ++a)
+            if(t_.cell_padded(a, C[a])) {
+              pad = true;
+              C[a] = (C[a] == 0) ? 1 : C[a] - 1;
+            }
+          if(!pad) continue;
+          bool image = true;
+          for(int a = 0; a < 3; ++a) image &= !t_.cell_padded(a, C[a]);
+          level_[t_.cell_index(I, J, K)] = image ? level_[t_.cell_index(C[0], C[1], C[2])] : 0;
+        }
+  }
+
+  void mark_corners()
+  {
+    corner_.assign(t_.number_of_ext_points(), 0);
+    const std::size_t nc[3] = {t_.ext_cells(0), t_.ext_cells(1), t_.ext_cells(2)};
+    for(std::size_t K = 0; K < nc[2]; ++K)
+      for(std::size_t J = 0; J < nc[1]; ++J)
+        for(std::size_t I = 0; I < nc[0]; ++I) {
+          const std::size_t cid = t_.cell_index(I, J, K);
+          if(level_[cid] == 0) {
+            for(int c = 0; c < 8; ++c) corner_[t_.point_index(I + (c & 1), J + ((c >> 1) & 1), K + ((c >> 2) & 1))] = 1;
+            continue;
+          }
+          if(!is_origin(cid)) continue;
+          const std::size_t C[3] = {I, J, K};
+          std::size_t lo[3], hi[3];
+          extent(C, lo, hi);
+          for(int c = 0; c < 8; ++c)
+            corner_[t_.point_index((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2])] = 1;
+        }
+  }
+
+  const Oracle& o_;
+  const Octree_3& t_;
+  const Minimizers_3<Oracle>& m_;
+  double thr_ = 0.1;
+  std::vector<std::uint8_t> level_, corner_;
+  std::vector<std::vector<Vec_3>> mins_;               // per level, per block: QEF minimizer
+  std::vector<std::array<std::size_t, 3>> nb_;         // per level: blocks per axis
+  std::size_t coarse_leaves_ = 0, refused_topology_ = 0;
+  int max_level_ = 0;
+};
+
+// Minimal edges of the grid-edge kind where leaves of several levels meet (algorithm.md
+// section 8). A unit segment of the finest lattice is looked at through the four cells around it;
+// when one of them is in a coarse leaf, the segment belongs to a minimal edge iff at least three
+// distinct leaves are around it, and that edge is the maximal run of segments with the same four
+// leaves. It is emitted once, from its first segment. No split piece is ever in such a ring
+// (cells near split cells stay at the finest level), so each leaf gives one piece.
+template <class Oracle>
+class Mixed_level_edges_3
+{
+public:
+  Mixed_level_edges_3(const Octree_3& t, const Adaptive_octree_3<Oracle>& a, const Minimizers_3<Oracle>& m, bool bg)
+    : t_(t), a_(a), m_(m), bg_(bg) {}
+
+  // True when some cell around the segment from P along a is in a coarse leaf.
+  bool is_mixed(const std::size_t P[3], int a) const
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    if(P[b] == 0 || P[c] == 0 || P[b] + 1 >= t_.ext_points(b) || P[c] + 1 >= t_.ext_points(c)) return false;
+    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
+    for(int q = 0; q < 4; ++q) {
+      std::size_t C[3] = {P[0], P[1], P[2]};
+      C[b] -= db[q];
+      C[c] -= dc[q];
+      if(a_.level(t_.cell_index(C[0], C[1], C[2])) > 0) return true;
+    }
+    return false;
+  }
+
+  void walk(const std::size_t P[3], int a, Edge_sink_3& out, const std::vector<std::uint32_t>& gp_vid,
+            const std::vector<std::uint32_t>& piece_vid, Tetrahedral_mesh_3& mesh) const
+  {
+    std::size_t lv[4];
+    leaves(P, a, lv);
+    if(distinct(lv) < 3) return; // inside a leaf or inside a leaf's face
+    if(P[a] > 0) {
+      std::size_t Q[3] = {P[0], P[1], P[2]}, pv[4];
+      --Q[a];
+      leaves(Q, a, pv);
+      if(std::equal(lv, lv + 4, pv)) return; // not the first segment of its minimal edge
+    }
+    std::size_t len = 1;
+    for(;;) {
+      std::size_t Q[3] = {P[0], P[1], P[2]}, nv[4];
+      Q[a] += len;
+      if(Q[a] + 1 >= t_.ext_points(a)) break;
+      leaves(Q, a, nv);
+      if(!std::equal(lv, lv + 4, nv)) break;
+      ++len;
+    }
+    const std::size_t p = t_.point_index(P[0], P[1], P[2]), q = p + len * t_.point_stride(a);
+    const std::uint32_t* lab = t_.labels();
+    const std::uint32_t lp = lab[p], lq = lab[q];
+    const bool mp = is_meshed_label_3(lp, bg_), mq = is_meshed_label_3(lq, bg_);
+    if(!mp && !mq) return;
+    if((mp && gp_vid[p] == no_vertex_3) || (mq && gp_vid[q] == no_vertex_3))
+      throw std::logic_error("labeled_dual_contouring_3: a minimal edge ends at a point that is no leaf corner");
+    std::uint32_t ring[4];
+    int k = 0;
+    for(int i = 0; i < 4; ++i)
+      if(k == 0 || lv[i] != lv[i - 1]) ring[k++] = piece_vid[t_.first_piece[lv[i]]];
+    if(k > 1 && lv[3] == lv[0]) --k;
+    for(int i = 0; i < k; ++i)
+      if(ring[i] == no_vertex_3) throw std::logic_error("labeled_dual_contouring_3: an unused leaf in a mixed ring");
+    std::uint32_t node = no_vertex_3;
+    if(lp != lq) {
+      node = out.node++;
+      if(out.mesh) {
+        // The labels along a minimal edge change once (section 8): the node is on that segment.
+        std::size_t s = 0;
+        while(s + 1 < len && lab[p + s * t_.point_stride(a)] == lab[p + (s + 1) * t_.point_stride(a)]) ++s;
+        std::array<std::size_t, 3> e = {P[0], P[1], P[2]};
+        e[a] += s;
+        const Vec_3 x = m_.edge_node(e, a);
+        mesh.points[node] = Tetrahedral_mesh_3::Point_3(x[0], x[1], x[2]);
+      }
+    }
+    emit_edge_3(out, lp, gp_vid[p], lq, gp_vid[q], ring, k, node, bg_);
+  }
+
+private:
+  // Leaves of the four cells around the segment, in the ring order of Rings_3.
+  void leaves(const std::size_t P[3], int a, std::size_t lv[4]) const
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
+    for(int q = 0; q < 4; ++q) {
+      std::size_t C[3] = {P[0], P[1], P[2]};
+      C[b] -= db[q];
+      C[c] -= dc[q];
+      lv[q] = a_.leaf(C[0], C[1], C[2]);
+    }
+  }
+  static int distinct(const std::size_t lv[4])
+  {
+    int n = 0;
+    for(int i = 0; i < 4; ++i)
+      if(lv[i] != lv[(i + 3) % 4]) ++n;
+    return n == 0 ? 1 : n;
+  }
+
+  const Octree_3& t_;
+  const Adaptive_octree_3<Oracle>& a_;
+  const Minimizers_3<Oracle>& m_;
+  bool bg_;
+};
+
+} // namespace internal
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif
