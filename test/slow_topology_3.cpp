@@ -153,3 +153,59 @@ TEST(Slow_topology_3, RandomOverlappingBalls)
   // Not test_topology_3's seed: new cases.
   EXPECT_EQ(ldc_test::overlapping_balls_sweep(8081, 200), 0);
 }
+
+// ---- The same sweeps and volumes with the adaptive octree (algorithm.md section 8), judged
+// against the finest reference.
+
+namespace {
+ldc_test::Sweep_mesher adaptive_mesher(double tolerance, std::size_t max_cell_size = 0)
+{
+  ldc_test::Sweep_mesher m;
+  m.adaptive = true;
+  m.tolerance = tolerance;
+  m.max_cell_size = max_cell_size;
+  return m;
+}
+} // namespace
+
+TEST(Slow_topology_3, AdaptiveCoarseningSweep)
+{
+  EXPECT_EQ(ldc_test::adaptive_sweep(9901, 400, {0.5, 0.1, 2.0, 1e9}), 0);
+  EXPECT_EQ(ldc_test::adaptive_sweep(9902, 100, {0.5, 1e9}, 2), 0);
+  EXPECT_EQ(ldc_test::adaptive_sweep(9903, 100, {1e9}, 4), 0);
+}
+
+TEST(Slow_topology_3, AdaptiveRandomGridsAndBalls)
+{
+  ldc_test::Scoped_sweep_mesher scope(adaptive_mesher(1e9));
+  EXPECT_EQ(ldc_test::anisotropic_sweep(125, 300, 5), 0);
+  EXPECT_EQ(ldc_test::overlapping_balls_sweep(8082, 100), 0);
+}
+
+TEST(Slow_topology_3, AdaptiveVoronoiPolycrystals)
+{
+  for(double tol : {0.5, 1e9}) {
+    ldc_test::Scoped_sweep_mesher scope(adaptive_mesher(tol));
+    struct Case { std::size_t n; std::size_t grains; std::uint64_t seed; };
+    for(const Case c : {Case{24, 20, 1}, Case{40, 100, 3}, Case{56, 300, 5}}) {
+      Image img = LDC::voronoi_polycrystal_3({c.n, c.n, c.n}, c.grains, c.seed);
+      for(bool bg : {false, true}) {
+        if(bg)
+          for(auto& x : img.data()) x = x == 1 ? 0 : x;
+        std::string what;
+        EXPECT_TRUE(run_case(img, bg, &what, nullptr, true))
+            << "adaptive tolerance " << tol << ", voronoi " << c.n << "^3, " << c.grains << " grains, background " << bg
+            << "\n" << what;
+      }
+    }
+  }
+}
+
+TEST(Slow_topology_3, AdaptiveRealVolumes)
+{
+  ldc_test::Scoped_sweep_mesher scope(adaptive_mesher(0.5));
+  for(const char* rel : {"labdct_al1050/al1050_grainid.nrrd", "in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd",
+                         "in100_ebsd_crop/smallin100_crop60x80x100_connected406.nrrd", "neper_polycrystals/n100_grains.nrrd",
+                         "cleaver_mickey/mickey.nrrd", "cgal_quad_domain_cube/quadDomainCube.inr"})
+    real_volume(rel);
+}
