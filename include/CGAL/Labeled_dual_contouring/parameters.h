@@ -12,6 +12,7 @@ namespace Labeled_dual_contouring {
 
 struct Mesh_statistics_3;
 struct Mesh_statistics_2;
+struct Improvement_statistics_3;
 
 namespace parameters {
 
@@ -40,6 +41,19 @@ struct Named_parameters
   int smoothing_iterations_ = 0;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
+  // --- Quality improvement (improve_tetrahedral_mesh_3.h) ---
+  /// 3D: run improve_tetrahedral_mesh_3() as the last stage of labeled_dual_contouring_3().
+  bool improve_quality_ = false;
+  /// Worst-first rounds of the improvement.
+  int improvement_rounds_ = 6;
+  /// Tetrahedra of a lower quality min(min dihedral, 0.6 (180 - max dihedral)), in degrees, are worked on.
+  double improvement_threshold_ = 20;
+  Improvement_statistics_3* improvement_statistics_ = nullptr;
+  Named_parameters& improve_quality(bool v) { improve_quality_ = v; return *this; }
+  Named_parameters& improvement_rounds(int v) { improvement_rounds_ = v; return *this; }
+  Named_parameters& improvement_threshold(double v) { improvement_threshold_ = v; return *this; }
+  Named_parameters& improvement_statistics(Improvement_statistics_3* s) { improvement_statistics_ = s; return *this; }
+  // ---
 
   Named_parameters& cell_size(std::size_t v) { cell_size_ = v; return *this; }
   Named_parameters& mesh_background(bool v) { mesh_background_ = v; return *this; }
@@ -64,6 +78,10 @@ inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters()
 inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
+inline Named_parameters improve_quality(bool v) { return Named_parameters().improve_quality(v); }
+inline Named_parameters improvement_rounds(int v) { return Named_parameters().improvement_rounds(v); }
+inline Named_parameters improvement_threshold(double v) { return Named_parameters().improvement_threshold(v); }
+inline Named_parameters improvement_statistics(Improvement_statistics_3* s) { return Named_parameters().improvement_statistics(s); }
 
 } // namespace parameters
 } // namespace Labeled_dual_contouring

@@ -1,0 +1,183 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// bench_improve [IMAGE ...]: meshes each image, improves the mesh with improve_tetrahedral_mesh_3,
+// and prints before/after quality, time, validator verdict, per-material volume change, interface
+// displacement and box planarity. Without arguments: the bundled example, the IN100 crop and mickey
+// (test/data), and a 128^3 92-grain Voronoi polycrystal. "voronoi:N:G" makes an N^3 G-grain one.
+
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
+#include <CGAL/Labeled_dual_contouring/improve_tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <map>
+#include <string>
+#include <variant>
+#include <vector>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+typedef LDC::Tetrahedral_mesh_3 Mesh;
+typedef Mesh::Kernel K;
+
+namespace {
+
+struct Figures
+{
+  double min_min = 0, mean_min = 0, max_max = 0, mean_max = 0, joe_liu = 0, edge_ratio = 0;
+  double under10 = 0, under15 = 0;
+  std::size_t tets = 0;
+};
+
+Figures figures(const Mesh& m)
+{
+  Figures f;
+  f.min_min = 180;
+  f.joe_liu = 1;
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    const auto& T = m.tetrahedra[t];
+    const auto q = LDC::tetrahedron_quality(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]);
+    f.min_min = std::min(f.min_min, q.min_dihedral);
+    f.max_max = std::max(f.max_max, q.max_dihedral);
+    f.mean_min += q.min_dihedral;
+    f.mean_max += q.max_dihedral;
+    f.joe_liu = std::min(f.joe_liu, q.joe_liu);
+    f.edge_ratio = std::max(f.edge_ratio, q.edge_ratio);
+    f.under10 += q.min_dihedral < 10;
+    f.under15 += q.min_dihedral < 15;
+  }
+  f.tets = m.tetrahedra.size();
+  const double n = double(std::max<std::size_t>(1, f.tets));
+  f.mean_min /= n;
+  f.mean_max /= n;
+  f.under10 *= 100 / n;
+  f.under15 *= 100 / n;
+  return f;
+}
+
+std::map<std::uint32_t, double> volumes(const Mesh& m)
+{
+  std::map<std::uint32_t, double> v;
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    const auto& T = m.tetrahedra[t];
+    v[m.tetrahedron_materials[t]] += CGAL::to_double(CGAL::volume(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]));
+  }
+  return v;
+}
+
+// Largest distance of an improved interface vertex to the unimproved interfaces (one-sided
+// Hausdorff distance sampled at vertices and triangle centroids).
+double interface_displacement(const Mesh& before, const Mesh& after)
+{
+  typedef std::vector<K::Triangle_3>::const_iterator It;
+  typedef CGAL::AABB_triangle_primitive<K, It> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
+  std::vector<K::Triangle_3> tris;
+  for(const auto& t : before.interface_triangles) tris.emplace_back(before.points[t[0]], before.points[t[1]], before.points[t[2]]);
+  Tree tree(tris.begin(), tris.end());
+  tree.accelerate_distance_queries();
+  double d = 0;
+  for(const auto& t : after.interface_triangles) {
+    const auto &a = after.points[t[0]], &b = after.points[t[1]], &c = after.points[t[2]];
+    for(const auto& p : {a, b, c, CGAL::centroid(a, b, c)}) d = std::max(d, std::sqrt(tree.squared_distance(p)));
+  }
+  return d;
+}
+
+// Are all box-interface triangles exactly on the box planes?
+bool box_planar(const Mesh& m)
+{
+  double lo[3] = {1e300, 1e300, 1e300}, hi[3] = {-1e300, -1e300, -1e300};
+  for(const auto& p : m.points)
+    for(int d = 0; d < 3; ++d) { lo[d] = std::min(lo[d], p[d]); hi[d] = std::max(hi[d], p[d]); }
+  for(std::size_t f = 0; f < m.interface_triangles.size(); ++f) {
+    if(m.triangle_materials[f][1] != LDC::outside_label) continue;
+    const auto& t = m.interface_triangles[f];
+    bool on = false;
+    for(int d = 0; d < 3 && !on; ++d)
+      for(const double v : {lo[d], hi[d]})
+        on |= m.points[t[0]][d] == v && m.points[t[1]][d] == v && m.points[t[2]][d] == v;
+    if(!on) return false;
+  }
+  return true;
+}
+
+void print(const char* what, const Figures& f, double secs, const std::string& verdict)
+{
+  std::printf("  %-9s tets %8zu  min dihedral worst %6.2f mean %5.2f  max dihedral worst %6.2f mean %6.2f  Joe-Liu %.3f"
+              "  edge ratio %6.2f  <10deg %.3f%%  <15deg %.3f%%  time %.2fs  %s\n",
+              what, f.tets, f.min_min, f.mean_min, f.max_max, f.mean_max, f.joe_liu, f.edge_ratio, f.under10, f.under15, secs,
+              verdict.c_str());
+}
+
+template <class Oracle>
+void run(const std::string& name, const Oracle& oracle)
+{
+  std::printf("%s\n", name.c_str());
+  auto t0 = std::chrono::steady_clock::now();
+  const Mesh m = LDC::labeled_dual_contouring_3(oracle);
+  auto t1 = std::chrono::steady_clock::now();
+  LDC::Improvement_statistics_3 st;
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(m, LDC::parameters::improvement_statistics(&st));
+  auto t2 = std::chrono::steady_clock::now();
+  const double mesh_s = std::chrono::duration<double>(t1 - t0).count(), imp_s = std::chrono::duration<double>(t2 - t1).count();
+  // Until the mesher-neutral validator lands, the lattice checks (locality, grid-point grains)
+  // do not apply to moved vertices: report them apart.
+  auto verdict = [&](const Mesh& x) {
+    const auto r = LDC::validate_tetrahedral_mesh_3(x, oracle);
+    std::size_t neutral = 0;
+    for(int c = 0; c < int(LDC::Check_3::number_of_checks); ++c)
+      if(LDC::Check_3(c) != LDC::Check_3::locality && LDC::Check_3(c) != LDC::Check_3::lost_grain) neutral += r.count(LDC::Check_3(c));
+    return std::string(neutral == 0 ? "neutral checks VALID" : "neutral checks INVALID") + " (lattice: locality " +
+           std::to_string(r.count(LDC::Check_3::locality)) + ", lost_grain " + std::to_string(r.count(LDC::Check_3::lost_grain)) + ")";
+  };
+  print("before", figures(m), mesh_s, verdict(m));
+  print("improved", figures(im), imp_s, verdict(im));
+  const auto v0 = volumes(m), v1 = volumes(im);
+  double worst = 0;
+  for(const auto& e : v0) {
+    const auto it = v1.find(e.first);
+    const double a = it == v1.end() ? 0 : it->second;
+    worst = std::max(worst, std::abs(a - e.second) / e.second);
+  }
+  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals; time %.2fx meshing\n", st.rounds,
+              st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, imp_s / mesh_s);
+  std::printf("  groups (vertices/movable):");
+  for(int g = 1; g <= 7; ++g) std::printf(" %d: %zu/%zu", g, st.group_vertices[g], st.group_movable[g]);
+  std::printf("\n  worst material volume change %.4f%%, interface displacement %.4f voxel, box faces planar: %s\n",
+              100 * worst, interface_displacement(m, im), box_planar(im) ? "yes" : "NO");
+  std::fflush(stdout);
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::vector<std::string> inputs(argv + 1, argv + argc);
+  if(inputs.empty()) {
+    std::cerr << "usage: bench_improve IMAGE|voronoi:N:GRAINS ...\n";
+    return 2;
+  }
+  for(const std::string& in : inputs) {
+    if(in.rfind("voronoi:", 0) == 0) {
+      std::size_t n = 0, g = 0;
+      std::sscanf(in.c_str(), "voronoi:%zu:%zu", &n, &g);
+      run(in, LDC::voronoi_polycrystal_3({n, n, n}, g, 1));
+      continue;
+    }
+    const auto image = LDC::IO::read_label_image(in);
+    std::visit([&](const auto& im) { run(in, im); }, image);
+  }
+  return 0;
+}

@@ -1,0 +1,122 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_IMPROVE_TETRAHEDRAL_MESH_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_IMPROVE_TETRAHEDRAL_MESH_3_H
+
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/flips_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
+
+#include <algorithm>
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+
+/// \ingroup PkgLabeledDualContouringRef
+/// What `improve_tetrahedral_mesh_3()` did.
+struct Improvement_statistics_3
+{
+  std::size_t rounds = 0;
+  std::size_t vertex_moves = 0;
+  std::size_t flips_2_3 = 0, flips_3_2 = 0, edge_removals = 0;
+  /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
+  std::array<std::size_t, 8> group_vertices{}, group_movable{};
+  double worst_quality_before = 0, worst_quality_after = 0; ///< min(min dihedral, 0.6 (180 - max dihedral))
+  double seconds = 0;
+};
+
+/// \ingroup PkgLabeledDualContouringRef
+/// Improves the worst elements of a labelled tetrahedral mesh (ours, or one read from a medit file)
+/// after Zhang & Qian 2012, section 6: vertices are classified into the paper's seven groups, then
+/// the worst tetrahedra are treated first, round after round: the best 2-3 flip, 3-2 flip or edge
+/// removal (Shewchuk's optimal ring triangulation) inside one material, else optimization-based
+/// smoothing of their vertices within their group. Every accepted operation keeps all touched
+/// tetrahedra positive under the exact `CGAL::orientation` and strictly raises the worst quality
+/// it touches; no tetrahedron changes material, no interface face changes, interface vertices
+/// stay on the unimproved interfaces and box vertices exactly on their planes. So the returned mesh
+/// has the materials, interfaces and topology of the input.
+///
+/// Named parameters: `improvement_rounds` (default 6), `improvement_threshold` (tetrahedra of a
+/// lower quality are worked on; default 20 degrees), `improvement_statistics`.
+/// The result does not depend on `parallel` (the schedule is sequential, hence deterministic).
+inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
+                                                    const parameters::Named_parameters& np = parameters::default_values())
+{
+  using namespace internal;
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  typedef Improvement_complex_3::Vertex_handle Vertex_handle;
+  const auto t0 = std::chrono::steady_clock::now();
+  Improvement_statistics_3 stats;
+
+  Improvement_complex_3 C;
+  build_improvement_complex_3(mesh, C);
+  Improvement_reference_3 reference;
+  reference.build(improvement_complex_to_mesh_3(C));
+  const std::vector<Vertex_stratum_3> strata = compute_vertex_strata_3(C, improvement_box_3(C));
+  for(std::size_t v = 0; v < strata.size(); ++v) {
+    ++stats.group_vertices[strata[v].group];
+    stats.group_movable[strata[v].group] += strata[v].kind != Move_kind_3::fixed;
+  }
+
+  Cell_flipper_3 flipper(C);
+  Vertex_smoother_3 smoother(C, strata, reference);
+  // Tetrahedra below this quality are worked on (the target is 15).
+  const double threshold = np.improvement_threshold_;
+  struct Bad { double q; std::array<std::uint32_t, 4> v; };
+  std::vector<Bad> bad;
+  auto worst_quality = [&] {
+    double w = 180;
+    for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it)
+      if(!C.is_infinite(it)) w = std::min(w, Cell_flipper_3::quality(Cell_handle(it)));
+    return w;
+  };
+  stats.worst_quality_before = worst_quality();
+  for(int round = 0; round < np.improvement_rounds_; ++round) {
+    bad.clear();
+    for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
+      if(C.is_infinite(it)) continue;
+      const double q = Cell_flipper_3::quality(Cell_handle(it));
+      if(q >= threshold) continue;
+      Bad b{q, {it->vertex(0)->info(), it->vertex(1)->info(), it->vertex(2)->info(), it->vertex(3)->info()}};
+      std::sort(b.v.begin(), b.v.end());
+      bad.push_back(b);
+    }
+    if(bad.empty()) break;
+    std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.q != b.q ? a.q < b.q : a.v < b.v; });
+    ++stats.rounds;
+    std::size_t changes = 0;
+    for(const Bad& b : bad) {
+      Cell_handle c;
+      int i0, i1, i2, i3;
+      const Vertex_handle* V = &C.vertices[0];
+      if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
+      if(Cell_flipper_3::quality(c) >= threshold) continue;
+      if(flipper.improve(c)) { ++changes; continue; }
+      for(std::uint32_t v : b.v)
+        if(smoother.smooth(v)) { ++changes; ++stats.vertex_moves; }
+    }
+    if(changes == 0) break;
+  }
+  stats.flips_2_3 = flipper.counts.flips_2_3;
+  stats.flips_3_2 = flipper.counts.flips_3_2;
+  stats.edge_removals = flipper.counts.edge_removals;
+  stats.worst_quality_after = worst_quality();
+  Tetrahedral_mesh_3 out = improvement_complex_to_mesh_3(C);
+  stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if(np.improvement_statistics_) *np.improvement_statistics_ = stats;
+  return out;
+}
+
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif // CGAL_LABELED_DUAL_CONTOURING_IMPROVE_TETRAHEDRAL_MESH_3_H

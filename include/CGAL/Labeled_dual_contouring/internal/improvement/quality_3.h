@@ -1,0 +1,66 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_QUALITY_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_QUALITY_3_H
+
+// The one quality measure every improvement operation maximises (the worst over the tetrahedra it
+// touches): min(smallest dihedral angle, 0.6 * (180 - largest dihedral angle)) in degrees. Both
+// ends matter to solvers; with the factor 0.6 the targets "min dihedral >= 15, max <= 155" are the
+// single condition quality >= 15. Legality never rests on it: that is the exact orientation test.
+
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+template <class P>
+double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
+{
+  // Dihedral angles from the outward face normals (two acos per tet, no other transcendental).
+  const double v[4][3] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
+  static const int F[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+  double n[4][3];
+  for(int i = 0; i < 4; ++i) {
+    const double* a = v[F[i][0]];
+    const double u[3] = {v[F[i][1]][0] - a[0], v[F[i][1]][1] - a[1], v[F[i][1]][2] - a[2]};
+    const double w[3] = {v[F[i][2]][0] - a[0], v[F[i][2]][1] - a[1], v[F[i][2]][2] - a[2]};
+    n[i][0] = u[1] * w[2] - u[2] * w[1];
+    n[i][1] = u[2] * w[0] - u[0] * w[2];
+    n[i][2] = u[0] * w[1] - u[1] * w[0];
+    const double l = std::sqrt(n[i][0] * n[i][0] + n[i][1] * n[i][1] + n[i][2] * n[i][2]);
+    if(!(l > 0)) return -1.0;
+    n[i][0] /= l; n[i][1] /= l; n[i][2] /= l;
+  }
+  const double e0[3] = {v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
+  // Signed volume: the outward normal of face 0 points away from vertex 0.
+  if(!((n[0][0] * e0[0] + n[0][1] * e0[1] + n[0][2] * e0[2]) > 0)) return -1.0;
+  double cmin = 1, cmax = -1;
+  for(int i = 0; i < 4; ++i)
+    for(int j = i + 1; j < 4; ++j) {
+      const double c = -(n[i][0] * n[j][0] + n[i][1] * n[j][1] + n[i][2] * n[j][2]);
+      cmin = std::min(cmin, c);
+      cmax = std::max(cmax, c);
+    }
+  const double k = 180.0 / 3.14159265358979323846;
+  const double min_d = std::acos(std::min(1.0, cmax)) * k, max_d = std::acos(std::max(-1.0, cmin)) * k;
+  return std::min(min_d, 0.6 * (180.0 - max_d));
+}
+
+/// Exact (EPICK's filtered predicate): is (a, b, c, d) positively oriented?
+template <class P>
+bool improvement_positive_3(const P& a, const P& b, const P& c, const P& d)
+{
+  return CGAL::orientation(a, b, c, d) == CGAL::POSITIVE;
+}
+
+} // namespace internal
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif // CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_QUALITY_3_H

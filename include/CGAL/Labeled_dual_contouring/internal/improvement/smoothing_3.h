@@ -1,0 +1,323 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_SMOOTHING_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_SMOOTHING_3_H
+
+// Optimization-based smoothing of one vertex (Freitag-style, simplified): the vertex moves along
+// the gradient of the worst tetrahedron of its star (or of the near-worst ones together, or towards
+// the star's centroid), restricted to its stratum, with a halving line search. A position is taken
+// only if every finite tetrahedron of the star is positive under the exact `CGAL::orientation` and
+// the star's worst quality strictly rises. Interface vertices move in their tangent plane or along
+// their curve and are then projected back onto the interface of the unimproved mesh, so interfaces
+// stay where the mesher put them; box vertices get their plane coordinates assigned exactly.
+
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+typedef std::array<double, 3> Improvement_vector_3;
+
+/// The interfaces of the unimproved mesh, to project moved interface vertices back onto.
+struct Improvement_reference_3
+{
+  std::vector<Improvement_vector_3> points;
+  std::vector<std::array<std::uint32_t, 3>> triangles;
+  std::vector<std::array<std::uint32_t, 2>> pairs; // sorted labels
+  std::vector<std::size_t> begin;                   // vertex -> triangles (CSR)
+  std::vector<std::uint32_t> incident;
+
+  void build(const Tetrahedral_mesh_3& m)
+  {
+    points.resize(m.points.size());
+    for(std::size_t v = 0; v < m.points.size(); ++v) points[v] = {m.points[v].x(), m.points[v].y(), m.points[v].z()};
+    triangles = m.interface_triangles;
+    pairs.resize(triangles.size());
+    for(std::size_t f = 0; f < triangles.size(); ++f) {
+      pairs[f] = m.triangle_materials[f];
+      if(pairs[f][0] > pairs[f][1]) std::swap(pairs[f][0], pairs[f][1]);
+    }
+    begin.assign(points.size() + 1, 0);
+    for(const auto& t : triangles)
+      for(std::uint32_t v : t) ++begin[v + 1];
+    for(std::size_t v = 0; v < points.size(); ++v) begin[v + 1] += begin[v];
+    incident.resize(begin.back());
+    std::vector<std::size_t> fill(begin.begin(), begin.end() - 1);
+    for(std::size_t f = 0; f < triangles.size(); ++f)
+      for(std::uint32_t v : triangles[f]) incident[fill[v]++] = std::uint32_t(f);
+  }
+};
+
+inline Improvement_vector_3 iv_sub(const Improvement_vector_3& a, const Improvement_vector_3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
+inline Improvement_vector_3 iv_add(const Improvement_vector_3& a, const Improvement_vector_3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
+inline Improvement_vector_3 iv_mul(const Improvement_vector_3& a, double s) { return {a[0] * s, a[1] * s, a[2] * s}; }
+inline double iv_dot(const Improvement_vector_3& a, const Improvement_vector_3& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+inline Improvement_vector_3 iv_cross(const Improvement_vector_3& a, const Improvement_vector_3& b)
+{
+  return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]};
+}
+
+// Closest point of triangle abc to p (Ericson, Real-Time Collision Detection, 5.1.5).
+inline Improvement_vector_3 closest_on_triangle_3(const Improvement_vector_3& p, const Improvement_vector_3& a,
+                                                  const Improvement_vector_3& b, const Improvement_vector_3& c)
+{
+  const auto ab = iv_sub(b, a), ac = iv_sub(c, a), ap = iv_sub(p, a);
+  const double d1 = iv_dot(ab, ap), d2 = iv_dot(ac, ap);
+  if(d1 <= 0 && d2 <= 0) return a;
+  const auto bp = iv_sub(p, b);
+  const double d3 = iv_dot(ab, bp), d4 = iv_dot(ac, bp);
+  if(d3 >= 0 && d4 <= d3) return b;
+  const double vc = d1 * d4 - d3 * d2;
+  if(vc <= 0 && d1 >= 0 && d3 <= 0) return iv_add(a, iv_mul(ab, d1 / (d1 - d3)));
+  const auto cp = iv_sub(p, c);
+  const double d5 = iv_dot(ab, cp), d6 = iv_dot(ac, cp);
+  if(d6 >= 0 && d5 <= d6) return c;
+  const double vb = d5 * d2 - d1 * d6;
+  if(vb <= 0 && d2 >= 0 && d6 <= 0) return iv_add(a, iv_mul(ac, d2 / (d2 - d6)));
+  const double va = d3 * d6 - d5 * d4;
+  if(va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return iv_add(b, iv_mul(iv_sub(c, b), (d4 - d3) / ((d4 - d3) + (d5 - d6))));
+  const double den = 1.0 / (va + vb + vc);
+  return iv_add(a, iv_add(iv_mul(ab, vb * den), iv_mul(ac, vc * den)));
+}
+
+inline Improvement_vector_3 closest_on_segment_3(const Improvement_vector_3& p, const Improvement_vector_3& a, const Improvement_vector_3& b)
+{
+  const auto ab = iv_sub(b, a);
+  const double l2 = iv_dot(ab, ab);
+  if(!(l2 > 0)) return a;
+  const double t = std::min(1.0, std::max(0.0, iv_dot(iv_sub(p, a), ab) / l2));
+  return iv_add(a, iv_mul(ab, t));
+}
+
+class Vertex_smoother_3
+{
+public:
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  typedef Improvement_complex_3::Vertex_handle Vertex_handle;
+  typedef Improvement_kernel::Point_3 Point_3;
+
+  Vertex_smoother_3(Improvement_complex_3& C, const std::vector<Vertex_stratum_3>& S, const Improvement_reference_3& R)
+    : m_c(C), m_s(S), m_r(R)
+  {}
+
+  /// Tries to raise the worst quality of v's star; true if v moved.
+  bool smooth(std::uint32_t v, int max_iterations = 4)
+  {
+    const Vertex_stratum_3& s = m_s[v];
+    if(s.kind == Move_kind_3::fixed || m_c.pinched[v]) return false;
+    const Vertex_handle vh = m_c.vertices[v];
+    m_star.clear();
+    m_c.tds.incident_cells(vh, std::back_inserter(m_star));
+    m_finite.clear();
+    for(Cell_handle c : m_star)
+      if(!m_c.is_infinite(c)) m_finite.push_back(c);
+    if(m_finite.empty()) return false;
+    double lmin = std::numeric_limits<double>::infinity();
+    for(Cell_handle c : m_finite)
+      for(int i = 0; i < 4; ++i)
+        if(c->vertex(i) != vh) lmin = std::min(lmin, std::sqrt(CGAL::squared_distance(c->vertex(i)->point(), vh->point())));
+    if(!(lmin > 0)) return false;
+    double best = star_quality();
+    const double start = best;
+    for(int it = 0; it < max_iterations; ++it) {
+      const Improvement_vector_3 x = vec(vh->point());
+      // Directions: gradient of the worst, summed unit gradients of the near-worst, centroid.
+      std::vector<Improvement_vector_3> dirs;
+      Improvement_vector_3 sum = {0, 0, 0};
+      Improvement_vector_3 worst_g = {0, 0, 0};
+      double worst = std::numeric_limits<double>::infinity();
+      for(Cell_handle c : m_finite) {
+        const double q = cell_quality(c);
+        if(q > best + 1.0) continue;
+        const Improvement_vector_3 g = gradient(c, vh, 1e-5 * lmin);
+        const double l = std::sqrt(iv_dot(g, g));
+        if(l > 0) sum = iv_add(sum, iv_mul(g, 1.0 / l));
+        if(q < worst) { worst = q; worst_g = g; }
+      }
+      dirs.push_back(worst_g);
+      dirs.push_back(sum);
+      Improvement_vector_3 cen = {0, 0, 0};
+      double nc = 0;
+      for(Cell_handle c : m_finite)
+        for(int i = 0; i < 4; ++i) {
+          cen = iv_add(cen, vec(c->vertex(i)->point()));
+          nc += 1;
+        }
+      dirs.push_back(iv_sub(iv_mul(cen, 1.0 / nc), x));
+      bool moved = false;
+      for(std::size_t k = 0; k < dirs.size() && !moved; ++k) {
+        Improvement_vector_3 d = tangent(v, dirs[k]);
+        const double l = std::sqrt(iv_dot(d, d));
+        if(!(l > 1e-12 * lmin)) continue;
+        d = iv_mul(d, 1.0 / l);
+        double step = k == 2 ? std::min(l, 0.5 * lmin) : 0.25 * lmin;
+        for(int h = 0; h < 5 && !moved; ++h, step *= 0.5) {
+          const Improvement_vector_3 y = constrain(v, iv_add(x, iv_mul(d, step)));
+          const Point_3 py(y[0], y[1], y[2]);
+          if(py == vh->point()) continue;
+          const Point_3 old = vh->point();
+          vh->set_point(py);
+          bool ok = true;
+          for(Cell_handle c : m_finite)
+            if(!improvement_positive_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point())) {
+              ok = false;
+              break;
+            }
+          double q = ok ? star_quality() : -1;
+          if(ok && q > best) {
+            best = q;
+            moved = true;
+          } else
+            vh->set_point(old);
+        }
+      }
+      if(!moved) break;
+    }
+    return best > start;
+  }
+
+  double cell_quality(Cell_handle c) const
+  {
+    return improvement_quality_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+  }
+
+private:
+  static Improvement_vector_3 vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
+
+  double star_quality() const
+  {
+    double q = std::numeric_limits<double>::infinity();
+    for(Cell_handle c : m_finite) q = std::min(q, cell_quality(c));
+    return q;
+  }
+
+  Improvement_vector_3 gradient(Cell_handle c, Vertex_handle vh, double h) const
+  {
+    const int iv = c->index(vh);
+    Point_3 p[4];
+    for(int i = 0; i < 4; ++i) p[i] = c->vertex(i)->point();
+    Improvement_vector_3 g;
+    const Improvement_vector_3 x = vec(p[iv]);
+    for(int d = 0; d < 3; ++d) {
+      Improvement_vector_3 a = x, b = x;
+      a[d] += h;
+      b[d] -= h;
+      p[iv] = Point_3(a[0], a[1], a[2]);
+      const double qa = improvement_quality_3(p[0], p[1], p[2], p[3]);
+      p[iv] = Point_3(b[0], b[1], b[2]);
+      const double qb = improvement_quality_3(p[0], p[1], p[2], p[3]);
+      g[d] = (qa - qb) / (2 * h);
+    }
+    return g;
+  }
+
+  // The part of d the stratum allows.
+  Improvement_vector_3 tangent(std::uint32_t v, Improvement_vector_3 d) const
+  {
+    const Vertex_stratum_3& s = m_s[v];
+    switch(s.kind) {
+    case Move_kind_3::free: return d;
+    case Move_kind_3::plane: d[s.axis] = 0; return d;
+    case Move_kind_3::line: {
+      Improvement_vector_3 r = {0, 0, 0};
+      r[s.axis] = d[s.axis];
+      return r;
+    }
+    case Move_kind_3::curve: {
+      const Improvement_vector_3 t = iv_sub(vec(m_c.vertices[s.curve_neighbors[1]]->point()), vec(m_c.vertices[s.curve_neighbors[0]]->point()));
+      const double l2 = iv_dot(t, t);
+      if(!(l2 > 0)) return {0, 0, 0};
+      return iv_mul(t, iv_dot(d, t) / l2);
+    }
+    case Move_kind_3::surface: {
+      // Area-weighted normal of the current interface faces at v (from the lower label's side).
+      Improvement_vector_3 n = {0, 0, 0};
+      const Vertex_handle vh = m_c.vertices[v];
+      for(Cell_handle c : m_star) {
+        if(m_c.is_infinite(c) || (c->info() != s.pair[0] && c->info() != s.pair[1])) continue;
+        const std::uint32_t other = c->info() == s.pair[0] ? s.pair[1] : s.pair[0];
+        const double sign = c->info() == s.pair[0] ? 1.0 : -1.0;
+        const int iv = c->index(vh);
+        for(int i = 0; i < 4; ++i) {
+          if(i == iv || c->neighbor(i)->info() != other) continue;
+          const auto a = vec(c->vertex(improvement_face_3[i][0])->point()), b = vec(c->vertex(improvement_face_3[i][1])->point()),
+                     cc = vec(c->vertex(improvement_face_3[i][2])->point());
+          n = iv_add(n, iv_mul(iv_cross(iv_sub(b, a), iv_sub(cc, a)), sign));
+        }
+      }
+      const double l2 = iv_dot(n, n);
+      if(!(l2 > 0)) return {0, 0, 0};
+      return iv_sub(d, iv_mul(n, iv_dot(d, n) / l2));
+    }
+    default: return {0, 0, 0};
+    }
+  }
+
+  // y moved back onto the stratum: exact box coordinates, reference interfaces.
+  Improvement_vector_3 constrain(std::uint32_t v, Improvement_vector_3 y) const
+  {
+    const Vertex_stratum_3& s = m_s[v];
+    if(s.kind == Move_kind_3::surface) {
+      double best = std::numeric_limits<double>::infinity();
+      Improvement_vector_3 r = y;
+      // Reference triangles of the pair around v's original position: moves are a fraction of
+      // the shortest star edge, so v stays over its original one-ring, or is held at its rim.
+      for(std::size_t i = m_r.begin[v]; i < m_r.begin[v + 1]; ++i) {
+        const std::uint32_t f = m_r.incident[i];
+        if(m_r.pairs[f][0] != s.pair[0] || m_r.pairs[f][1] != s.pair[1]) continue;
+        const auto& U = m_r.triangles[f];
+        const auto c = closest_on_triangle_3(y, m_r.points[U[0]], m_r.points[U[1]], m_r.points[U[2]]);
+        const auto e = iv_sub(c, y);
+        const double d2 = iv_dot(e, e);
+        if(d2 < best) { best = d2; r = c; }
+      }
+      return r;
+    }
+    if(s.kind == Move_kind_3::curve) {
+      // Reference polyline through v: its curve edges and the next ones.
+      double best = std::numeric_limits<double>::infinity();
+      Improvement_vector_3 r = y;
+      auto try_segment = [&](std::uint32_t a, std::uint32_t b) {
+        const auto c = closest_on_segment_3(y, m_r.points[a], m_r.points[b]);
+        const auto e = iv_sub(c, y);
+        const double d2 = iv_dot(e, e);
+        if(d2 < best) { best = d2; r = c; }
+      };
+      for(int k = 0; k < 2; ++k) {
+        const std::uint32_t w = s.curve_neighbors[k];
+        try_segment(v, w);
+        const Vertex_stratum_3& t = m_s[w];
+        if(t.kind == Move_kind_3::curve)
+          for(int l = 0; l < 2; ++l)
+            if(t.curve_neighbors[l] != v) try_segment(w, t.curve_neighbors[l]);
+      }
+      y = r;
+    }
+    for(int k = 0; k < 2; ++k)
+      if(s.plane_axis[k] >= 0) y[s.plane_axis[k]] = s.plane_value[k];
+    return y;
+  }
+
+  Improvement_complex_3& m_c;
+  const std::vector<Vertex_stratum_3>& m_s;
+  const Improvement_reference_3& m_r;
+  std::vector<Cell_handle> m_star, m_finite;
+};
+
+} // namespace internal
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif // CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_SMOOTHING_3_H

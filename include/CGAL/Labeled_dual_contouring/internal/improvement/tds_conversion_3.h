@@ -1,0 +1,320 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_TDS_CONVERSION_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_TDS_CONVERSION_3_H
+
+// Tetrahedral_mesh_3 <-> CGAL::Triangulation_data_structure_3 for the quality improvement.
+// Cells carry their material. Every face of the mesh on its boundary (image box or unmeshed
+// background) is closed by one infinite vertex: the infinite cell over it carries the label of
+// what lies beyond (outside_label on the box, 0 against the background), so that "a face between
+// two cells of different labels" is the one definition of an interface, and no operation that keeps
+// cell labels can cross one. Infinite cells are never modified; they are dropped on output.
+
+#include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_cell_base_with_info_3.h>
+#include <CGAL/Triangulation_data_structure_3.h>
+#include <CGAL/Triangulation_vertex_base_with_info_3.h>
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+typedef CGAL::Exact_predicates_inexact_constructions_kernel Improvement_kernel;
+typedef CGAL::Triangulation_data_structure_3<
+    CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Improvement_kernel>,
+    CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, Improvement_kernel>>
+    Improvement_tds_3;
+
+// Outward (from the cell) vertex order of the face opposite vertex i of a positive tetrahedron.
+static const int improvement_face_3[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+
+struct Improvement_complex_3
+{
+  typedef Improvement_tds_3 Tds;
+  typedef Tds::Vertex_handle Vertex_handle;
+  typedef Tds::Cell_handle Cell_handle;
+  static constexpr std::uint32_t infinite_id = std::numeric_limits<std::uint32_t>::max();
+
+  Tds tds;
+  Vertex_handle infinite;
+  std::vector<Vertex_handle> vertices; // by mesh index
+  /// Vertices whose star is not connected through faces (a pinch on the mesh boundary): the TDS
+  /// cannot walk their star, so nothing touches them.
+  std::vector<char> pinched;
+
+  bool is_infinite(Cell_handle c) const { return c->has_vertex(infinite); }
+};
+
+// Parity of the permutation taking (0,1,2,3) to p.
+inline bool improvement_odd_3(const int* p)
+{
+  int inv = 0;
+  for(int i = 0; i < 4; ++i)
+    for(int j = i + 1; j < 4; ++j) inv += p[i] > p[j];
+  return (inv & 1) != 0;
+}
+
+/// Builds the complex of `mesh`. Throws std::invalid_argument on a non-conforming mesh (a face in
+/// more than two tetrahedra).
+inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvement_complex_3& C)
+{
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  typedef Improvement_complex_3::Vertex_handle Vertex_handle;
+  auto& tds = C.tds;
+  tds.clear();
+  tds.set_dimension(3);
+  const std::size_t nv = mesh.points.size(), nt = mesh.tetrahedra.size();
+  C.vertices.resize(nv);
+  for(std::size_t v = 0; v < nv; ++v) {
+    C.vertices[v] = tds.create_vertex();
+    C.vertices[v]->set_point(mesh.points[v]);
+    C.vertices[v]->info() = std::uint32_t(v);
+  }
+  C.infinite = tds.create_vertex();
+  C.infinite->info() = Improvement_complex_3::infinite_id;
+
+  bool finite_zero = false;
+  std::vector<Cell_handle> cells(nt);
+  for(std::size_t t = 0; t < nt; ++t) {
+    const auto& T = mesh.tetrahedra[t];
+    cells[t] = tds.create_cell(C.vertices[T[0]], C.vertices[T[1]], C.vertices[T[2]], C.vertices[T[3]]);
+    cells[t]->info() = mesh.tetrahedron_materials[t];
+    finite_zero |= (mesh.tetrahedron_materials[t] == 0);
+    for(int i = 0; i < 4; ++i) C.vertices[T[i]]->set_cell(cells[t]);
+  }
+
+  // Faces: sorted key, pair equal keys.
+  struct Face_entry { std::array<std::uint32_t, 3> key; std::uint32_t cell; std::uint8_t index; };
+  std::vector<Face_entry> faces;
+  faces.reserve(4 * nt);
+  for(std::size_t t = 0; t < nt; ++t)
+    for(int i = 0; i < 4; ++i) {
+      Face_entry e;
+      int k = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != i) e.key[k++] = mesh.tetrahedra[t][j];
+      std::sort(e.key.begin(), e.key.end());
+      e.cell = std::uint32_t(t);
+      e.index = std::uint8_t(i);
+      faces.push_back(e);
+    }
+  std::sort(faces.begin(), faces.end(), [](const Face_entry& a, const Face_entry& b) {
+    return a.key != b.key ? a.key < b.key : (a.cell != b.cell ? a.cell < b.cell : a.index < b.index);
+  });
+
+  // What lies beyond a boundary face: the second label of its interface triangle.
+  struct Pair_entry { std::array<std::uint32_t, 3> key; std::uint32_t beyond; };
+  std::vector<Pair_entry> given;
+  given.reserve(mesh.interface_triangles.size());
+  for(std::size_t f = 0; f < mesh.interface_triangles.size() && f < mesh.triangle_materials.size(); ++f) {
+    Pair_entry e;
+    e.key = mesh.interface_triangles[f];
+    std::sort(e.key.begin(), e.key.end());
+    e.beyond = mesh.triangle_materials[f][1];
+    given.push_back(e);
+  }
+  std::sort(given.begin(), given.end(), [](const Pair_entry& a, const Pair_entry& b) { return a.key < b.key; });
+  const std::uint32_t default_beyond = finite_zero ? outside_label : 0u;
+  auto beyond_of = [&](const std::array<std::uint32_t, 3>& key) {
+    auto it = std::lower_bound(given.begin(), given.end(), key, [](const Pair_entry& a, const std::array<std::uint32_t, 3>& k) { return a.key < k; });
+    return (it != given.end() && it->key == key) ? it->beyond : default_beyond;
+  };
+
+  std::vector<std::pair<Cell_handle, int>> boundary; // (finite cell, face index)
+  for(std::size_t i = 0; i < faces.size();) {
+    std::size_t j = i + 1;
+    while(j < faces.size() && faces[j].key == faces[i].key) ++j;
+    if(j - i > 2)
+      throw std::invalid_argument("improve: a triangle is shared by " + std::to_string(j - i) + " tetrahedra");
+    if(j - i == 2)
+      tds.set_adjacency(cells[faces[i].cell], faces[i].index, cells[faces[i + 1].cell], faces[i + 1].index);
+    else
+      boundary.push_back({cells[faces[i].cell], faces[i].index});
+    i = j;
+  }
+  if(boundary.empty()) throw std::invalid_argument("improve: the mesh has no boundary");
+
+  // Infinite cells: the finite cell's vertices, the opposite one replaced by the infinite vertex and
+  // two others swapped (consistent orientation).
+  struct Edge_entry { std::uint32_t a, b; Cell_handle inf; int index; };
+  std::vector<Edge_entry> edges;
+  edges.reserve(3 * boundary.size());
+  for(const auto& bf : boundary) {
+    const Cell_handle c = bf.first;
+    const int i = bf.second;
+    Vertex_handle w[4];
+    for(int k = 0; k < 4; ++k) w[k] = c->vertex(k);
+    w[i] = C.infinite;
+    std::swap(w[(i + 1) & 3], w[(i + 2) & 3]);
+    const Cell_handle ic = tds.create_cell(w[0], w[1], w[2], w[3]);
+    std::array<std::uint32_t, 3> key;
+    int k = 0;
+    for(int j = 0; j < 4; ++j)
+      if(j != i) key[k++] = c->vertex(j)->info();
+    std::sort(key.begin(), key.end());
+    ic->info() = beyond_of(key);
+    tds.set_adjacency(c, i, ic, i);
+    C.infinite->set_cell(ic);
+    for(int j = 0; j < 4; ++j) {
+      if(j == i) continue;
+      std::uint32_t e[2];
+      int m = 0;
+      for(int l = 0; l < 4; ++l)
+        if(l != i && l != j) e[m++] = ic->vertex(l)->info();
+      if(e[0] > e[1]) std::swap(e[0], e[1]);
+      edges.push_back({e[0], e[1], ic, j});
+    }
+  }
+  // Stable: equal edges keep their creation order (determinism).
+  std::stable_sort(edges.begin(), edges.end(), [](const Edge_entry& x, const Edge_entry& y) {
+    return x.a != y.a ? x.a < y.a : x.b < y.b;
+  });
+  for(std::size_t i = 0; i < edges.size();) {
+    std::size_t j = i + 1;
+    while(j < edges.size() && edges[j].a == edges[i].a && edges[j].b == edges[i].b) ++j;
+    if(j - i == 2) {
+      tds.set_adjacency(edges[i].inf, edges[i].index, edges[i + 1].inf, edges[i + 1].index);
+    } else {
+      // A non-manifold boundary edge (2k boundary faces): walk each fan of finite cells around the
+      // edge from its start face to its end face, then close the fans in a cycle through the
+      // infinite cells: end of fan f next to the start of fan f+1.
+      const Vertex_handle va = C.vertices[edges[i].a], vb = C.vertices[edges[i].b];
+      std::vector<std::pair<std::size_t, std::size_t>> fans; // (start entry, end entry)
+      std::vector<char> used(j - i, 0);
+      auto entry_of = [&](Cell_handle inf) {
+        for(std::size_t k = i; k < j; ++k)
+          if(edges[k].inf == inf) return k;
+        return j;
+      };
+      for(std::size_t k = i; k < j; ++k) {
+        if(used[k - i]) continue;
+        // The finite cell behind the infinite cell, and the walk through it around (a, b).
+        Cell_handle ic = edges[k].inf;
+        const int ii = ic->index(C.infinite);
+        Cell_handle c = ic->neighbor(ii);
+        Vertex_handle x; // third vertex of the boundary face
+        for(int l = 0; l < 4; ++l) {
+          Vertex_handle u = ic->vertex(l);
+          if(u != C.infinite && u != va && u != vb) x = u;
+        }
+        std::size_t end = j;
+        for(std::size_t guard = 0; guard < 10000; ++guard) {
+          // Leave c through the face containing a, b and not x.
+          const int ix = c->index(x);
+          Cell_handle n = c->neighbor(ix);
+          if(n->has_vertex(C.infinite)) { end = entry_of(n); break; }
+          Vertex_handle y;
+          for(int l = 0; l < 4; ++l) {
+            Vertex_handle u = c->vertex(l);
+            if(u != va && u != vb && u != x) y = u;
+          }
+          // Into n, the next x is c's fourth vertex.
+          x = y;
+          c = n;
+        }
+        if(end == j || used[end - i]) throw std::invalid_argument("improve: cannot close a non-manifold boundary edge");
+        used[k - i] = used[end - i] = 1;
+        fans.push_back({k, end});
+      }
+      for(std::size_t f = 0; f < fans.size(); ++f) {
+        const Edge_entry& e1 = edges[fans[f].second];
+        const Edge_entry& e2 = edges[fans[(f + 1) % fans.size()].first];
+        tds.set_adjacency(e1.inf, e1.index, e2.inf, e2.index);
+      }
+    }
+    i = j;
+  }
+
+  // Stars the TDS can walk: compare with the mesh's vertex degrees.
+  std::vector<std::uint32_t> degree(nv, 0);
+  for(const auto& T : mesh.tetrahedra)
+    for(int i = 0; i < 4; ++i) ++degree[T[i]];
+  C.pinched.assign(nv, 0);
+  std::vector<Cell_handle> star;
+  for(std::size_t v = 0; v < nv; ++v) {
+    if(degree[v] == 0) { C.pinched[v] = 1; continue; }
+    star.clear();
+    tds.incident_cells(C.vertices[v], std::back_inserter(star));
+    std::uint32_t finite = 0;
+    for(Cell_handle c : star) finite += !c->has_vertex(C.infinite);
+    if(finite != degree[v]) C.pinched[v] = 1;
+  }
+}
+
+/// The mesh of the complex: finite cells, and one interface triangle per face between cells of
+/// different labels (the pair rule of algorithm.md section 5: A meshed, A < B between two meshed
+/// materials; normal from A to B).
+inline Tetrahedral_mesh_3 improvement_complex_to_mesh_3(const Improvement_complex_3& C)
+{
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  Tetrahedral_mesh_3 mesh;
+  mesh.points.resize(C.vertices.size());
+  for(std::size_t v = 0; v < C.vertices.size(); ++v) mesh.points[v] = C.vertices[v]->point();
+  for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
+    Cell_handle c = it;
+    if(c->has_vertex(C.infinite)) continue;
+    mesh.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+    mesh.tetrahedron_materials.push_back(c->info());
+  }
+  // Canonical order (by vertices), so that the output depends only on the final complex.
+  std::vector<std::size_t> order(mesh.tetrahedra.size());
+  for(std::size_t t = 0; t < order.size(); ++t) order[t] = t;
+  auto sorted_key = [&](std::size_t t) {
+    auto k = mesh.tetrahedra[t];
+    std::sort(k.begin(), k.end());
+    return k;
+  };
+  std::vector<std::array<std::uint32_t, 4>> keys(order.size());
+  for(std::size_t t = 0; t < order.size(); ++t) keys[t] = sorted_key(t);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
+  {
+    std::vector<std::array<std::uint32_t, 4>> T(order.size());
+    std::vector<std::uint32_t> M(order.size());
+    for(std::size_t t = 0; t < order.size(); ++t) { T[t] = mesh.tetrahedra[order[t]]; M[t] = mesh.tetrahedron_materials[order[t]]; }
+    mesh.tetrahedra.swap(T);
+    mesh.tetrahedron_materials.swap(M);
+  }
+  struct Tri { std::array<std::uint32_t, 3> v; std::array<std::uint32_t, 2> m; };
+  std::vector<Tri> tris;
+  for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
+    Cell_handle c = it;
+    if(c->has_vertex(C.infinite)) continue;
+    for(int i = 0; i < 4; ++i) {
+      Cell_handle n = c->neighbor(i);
+      const std::uint32_t a = c->info(), b = n->info();
+      if(a == b) continue;
+      if(!n->has_vertex(C.infinite) && !(a < b)) continue;
+      Tri t;
+      for(int k = 0; k < 3; ++k) t.v[k] = c->vertex(improvement_face_3[i][k])->info();
+      // Rotate the smallest index first (orientation kept) for a canonical order.
+      while(t.v[0] > t.v[1] || t.v[0] > t.v[2]) std::rotate(t.v.begin(), t.v.begin() + 1, t.v.end());
+      t.m = {a, b};
+      tris.push_back(t);
+    }
+  }
+  std::sort(tris.begin(), tris.end(), [](const Tri& x, const Tri& y) { return x.v != y.v ? x.v < y.v : x.m < y.m; });
+  for(const Tri& t : tris) {
+    mesh.interface_triangles.push_back(t.v);
+    mesh.triangle_materials.push_back(t.m);
+  }
+  return mesh;
+}
+
+} // namespace internal
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif // CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_TDS_CONVERSION_3_H
