@@ -21,6 +21,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <string>
@@ -151,12 +152,29 @@ void run(const std::string& name, const Oracle& oracle)
     const double a = it == v1.end() ? 0 : it->second;
     worst = std::max(worst, std::abs(a - e.second) / e.second);
   }
-  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals; time %.2fx meshing\n", st.rounds,
-              st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, imp_s / mesh_s);
+  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals, %zu edge splits; time %.2fx meshing\n",
+              st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, imp_s / mesh_s);
   std::printf("  groups (vertices/movable):");
   for(int g = 1; g <= 7; ++g) std::printf(" %d: %zu/%zu", g, st.group_vertices[g], st.group_movable[g]);
   std::printf("\n  worst material volume change %.4f%%, interface displacement %.4f voxel, box faces planar: %s\n",
               100 * worst, interface_displacement(m, im), box_planar(im) ? "yes" : "NO");
+  if(std::getenv("LDC_BENCH_WORST")) {
+    // The worst tetrahedra left and the groups of their vertices.
+    using namespace LDC::internal;
+    Improvement_complex_3 C;
+    build_improvement_complex_3(im, C);
+    const auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+    std::vector<std::pair<double, std::size_t>> w;
+    for(std::size_t t = 0; t < im.tetrahedra.size(); ++t) {
+      const auto& T = im.tetrahedra[t];
+      w.push_back({improvement_quality_3(im.points[T[0]], im.points[T[1]], im.points[T[2]], im.points[T[3]]), t});
+    }
+    std::sort(w.begin(), w.end());
+    for(std::size_t k = 0; k < 12 && k < w.size(); ++k) {
+      const auto& T = im.tetrahedra[w[k].second];
+      std::printf("    q %.2f groups %d %d %d %d\n", w[k].first, S[T[0]].group, S[T[1]].group, S[T[2]].group, S[T[3]].group);
+    }
+  }
   std::fflush(stdout);
 }
 

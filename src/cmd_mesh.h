@@ -27,7 +27,7 @@ inline void mesh_3_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
-         "                    [--json] [--quiet]\n"
+         "                    [--improve | --no-improve] [--json] [--quiet]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
          "filling the voxel box with planar box faces. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -44,6 +44,8 @@ inline void mesh_3_usage(std::ostream& out)
          "  --smooth N          N sweeps of quality-improving smoothing (vertex moves only, kept\n"
          "                      when all tets stay positive and the worst dihedral angle does not\n"
          "                      drop; grid points, box and triple-line vertices stay; default off)\n"
+         "  --improve           quality improvement (vertex groups, smoothing, flips, edge removal:\n"
+         "                      improve_tetrahedral_mesh_3); --no-improve: off (the default)\n"
          "  --json              print the statistics as one JSON object\n"
          "  --quiet             no progress display and no text report\n";
 }
@@ -57,6 +59,7 @@ inline int cmd_mesh(int argc, char** argv)
   std::size_t cell_size = 1;
   std::size_t smooth = 0;
   bool background = false, json = false, qef = true, quiet = false;
+  bool improve = false;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -80,6 +83,8 @@ inline int cmd_mesh(int argc, char** argv)
     else if(arg == "--smooth") smooth = parse_positive_size(arg, value());
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
+    else if(arg == "--improve") improve = true;
+    else if(arg == "--no-improve") improve = false;
     else if(arg == "--json") json = true;
     else if(arg == "--quiet" || arg == "-q") quiet = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh mesh --help')");
@@ -104,6 +109,7 @@ inline int cmd_mesh(int argc, char** argv)
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
   if(smooth > 0) np.smoothing_iterations(int(smooth));
+  np.improve_quality(improve);
   if(!quiet) np.progress(progress);
   LDC::Mesh_statistics_3 st;
   const bool report = json || !quiet;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "cmd_check.h"
+#include "cmd_improve.h"
 #include "cmd_info.h"
 #include "cmd_mesh.h"
 #include "cmd_mesh_2.h"
@@ -26,6 +27,7 @@ void usage(std::ostream& out)
          "  mesh IMAGE -o OUT.{mesh,vtu}    tetrahedral mesh of a 3D label image\n"
          "  mesh2d IMAGE -o OUT.{mesh,vtu,svg}  triangle mesh of a 2D label image\n"
          "  check MESH IMAGE                validate a mesh against its image\n"
+         "  improve IN.mesh -o OUT.mesh     improve the worst tetrahedra of a labelled mesh\n"
          "  help                            this text\n"
          "Run 'ldcmesh COMMAND --help' for the options of a command.\n";
 }
@@ -49,6 +51,7 @@ int main(int argc, char** argv)
     if(cmd == "mesh") return cmd_mesh(argc - 1, argv + 1);
     if(cmd == "mesh2d") return cmd_mesh_2(argc - 1, argv + 1);
     if(cmd == "check") return cmd_check(argc - 1, argv + 1);
+    if(cmd == "improve") return cmd_improve(argc - 1, argv + 1);
     std::cerr << "ldcmesh: unknown command '" << cmd << "' (try 'ldcmesh help')\n";
     return 2;
   } catch(const Usage_error& e) {

@@ -5,6 +5,7 @@
 
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/flips_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/insertion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
@@ -28,6 +29,7 @@ struct Improvement_statistics_3
   std::size_t rounds = 0;
   std::size_t vertex_moves = 0;
   std::size_t flips_2_3 = 0, flips_3_2 = 0, edge_removals = 0;
+  std::size_t edge_splits = 0; ///< vertices inserted
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
   std::array<std::size_t, 8> group_vertices{}, group_movable{};
   double worst_quality_before = 0, worst_quality_after = 0; ///< min(min dihedral, 0.6 (180 - max dihedral))
@@ -39,7 +41,8 @@ struct Improvement_statistics_3
 /// after Zhang & Qian 2012, section 6: vertices are classified into the paper's seven groups, then
 /// the worst tetrahedra are treated first, round after round: the best 2-3 flip, 3-2 flip or edge
 /// removal (Shewchuk's optimal ring triangulation) inside one material, else optimization-based
-/// smoothing of their vertices within their group. Every accepted operation keeps all touched
+/// smoothing of their vertices within their group, else, when none of its vertices may move
+/// freely, the split of an edge through its material (a new material-interior vertex). Every accepted operation keeps all touched
 /// tetrahedra positive under the exact `CGAL::orientation` and strictly raises the worst quality
 /// it touches; no tetrahedron changes material, no interface face changes, interface vertices
 /// stay on the unimproved interfaces and box vertices exactly on their planes. So the returned mesh
@@ -61,7 +64,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   build_improvement_complex_3(mesh, C);
   Improvement_reference_3 reference;
   reference.build(improvement_complex_to_mesh_3(C));
-  const std::vector<Vertex_stratum_3> strata = compute_vertex_strata_3(C, improvement_box_3(C));
+  std::vector<Vertex_stratum_3> strata = compute_vertex_strata_3(C, improvement_box_3(C));
   for(std::size_t v = 0; v < strata.size(); ++v) {
     ++stats.group_vertices[strata[v].group];
     stats.group_movable[strata[v].group] += strata[v].kind != Move_kind_3::fixed;
@@ -69,6 +72,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
 
   Cell_flipper_3 flipper(C);
   Vertex_smoother_3 smoother(C, strata, reference);
+  Edge_splitter_3 splitter(C, strata, reference);
   // Tetrahedra below this quality are worked on (the target is 15).
   const double threshold = np.improvement_threshold_;
   struct Bad { double q; std::array<std::uint32_t, 4> v; };
@@ -80,10 +84,21 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
     return w;
   };
   stats.worst_quality_before = worst_quality();
+  // Round of the last change around each vertex: a cell whose vertices saw no change since the
+  // previous round failed everything then and would fail again.
+  std::vector<int> changed(C.vertices.size(), 0);
+  auto mark_cell = [&](Cell_handle c, int round) {
+    for(int i = 0; i < 4; ++i)
+      if(c->vertex(i) != C.infinite) changed[c->vertex(i)->info()] = round + 1;
+  };
+  std::vector<Cell_handle> star;
   for(int round = 0; round < np.improvement_rounds_; ++round) {
     bad.clear();
     for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
       if(C.is_infinite(it)) continue;
+      if(round > 0 && changed[it->vertex(0)->info()] < round && changed[it->vertex(1)->info()] < round &&
+         changed[it->vertex(2)->info()] < round && changed[it->vertex(3)->info()] < round)
+        continue;
       const double q = Cell_flipper_3::quality(Cell_handle(it));
       if(q >= threshold) continue;
       Bad b{q, {it->vertex(0)->info(), it->vertex(1)->info(), it->vertex(2)->info(), it->vertex(3)->info()}};
@@ -100,15 +115,39 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       const Vertex_handle* V = &C.vertices[0];
       if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
       if(Cell_flipper_3::quality(c) >= threshold) continue;
-      if(flipper.improve(c)) { ++changes; continue; }
+      if(flipper.improve(c)) {
+        ++changes;
+        for(std::uint32_t v : b.v) changed[v] = round + 1;
+        for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
+        continue;
+      }
       for(std::uint32_t v : b.v)
-        if(smoother.smooth(v)) { ++changes; ++stats.vertex_moves; }
+        if(smoother.smooth(v)) {
+          ++changes;
+          ++stats.vertex_moves;
+          // The star's other vertices see new neighbours' positions.
+          star.clear();
+          C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
+          for(Cell_handle n : star) mark_cell(n, round);
+        }
+      // Four vertices that may not move freely: split an edge through the material instead.
+      bool pinned = true;
+      for(std::uint32_t v : b.v) pinned &= strata[v].kind != Move_kind_3::free;
+      if(pinned && Cell_flipper_3::quality(c) < threshold && splitter.improve(c)) {
+        ++changes;
+        const std::uint32_t nv = std::uint32_t(C.vertices.size() - 1);
+        changed.push_back(round + 1);
+        star.clear();
+        C.tds.incident_cells(C.vertices[nv], std::back_inserter(star));
+        for(Cell_handle n : star) mark_cell(n, round);
+      }
     }
     if(changes == 0) break;
   }
   stats.flips_2_3 = flipper.counts.flips_2_3;
   stats.flips_3_2 = flipper.counts.flips_3_2;
   stats.edge_removals = flipper.counts.edge_removals;
+  stats.edge_splits = splitter.splits;
   stats.worst_quality_after = worst_quality();
   Tetrahedral_mesh_3 out = improvement_complex_to_mesh_3(C);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

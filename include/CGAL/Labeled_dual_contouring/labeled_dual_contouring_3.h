@@ -12,6 +12,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/smoothing_3.h>
+#include <CGAL/Labeled_dual_contouring/improve_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -126,7 +127,9 @@ bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
 ///
 /// Named parameters: `cell_size` (leaf edge in voxels; above 1 small grains can be lost),
 /// `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
-/// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off).
+/// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off),
+/// `improve_quality` (run `improve_tetrahedral_mesh_3()` on the result; default off) with its
+/// `improvement_rounds`, `improvement_threshold`, `improvement_statistics`.
 template <class Oracle>
 Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
                                              const parameters::Named_parameters& np = parameters::default_values())
@@ -557,6 +560,13 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     }
     smooth_tetrahedral_mesh_3(mesh, np.smoothing_iterations_, fixed, &bounds);
     times.emplace_back("smoothing", secs(t5, now()));
+    t5 = now();
+  }
+
+  // --- Optional quality improvement (improve_tetrahedral_mesh_3.h) ---------------------------
+  if(np.improve_quality_) {
+    mesh = improve_tetrahedral_mesh_3(mesh, np);
+    times.emplace_back("improvement", secs(t5, now()));
     t5 = now();
   }
 

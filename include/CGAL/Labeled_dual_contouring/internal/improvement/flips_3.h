@@ -68,8 +68,9 @@ public:
     std::vector<Cell_handle> cells; // the removed cells
   };
 
-  /// The 2-3 flip of face i of c, if legal.
-  bool evaluate_face(Cell_handle c, int i, Candidate& out) const
+  /// The 2-3 flip of face i of c, if legal (and, with `require_improvement`, if it raises the
+  /// worst quality).
+  bool evaluate_face(Cell_handle c, int i, Candidate& out, bool require_improvement = true) const
   {
     if(m_c.is_infinite(c)) return false;
     const Cell_handle n = c->neighbor(i);
@@ -91,14 +92,14 @@ public:
       out.tets.push_back(t);
     }
     out.cells = {c, n};
-    if(!(out.after > out.before)) return false;
+    if(require_improvement && !(out.after > out.before)) return false;
     for(const Tet& t : out.tets)
       if(!positive(t)) return false;
     return !m_c.tds.is_edge(c->vertex(i), w);
   }
 
   /// Removal of edge (i, j) of c (3-2 flip for three cells), if legal.
-  bool evaluate_edge(Cell_handle c, int i, int j, Candidate& out) const
+  bool evaluate_edge(Cell_handle c, int i, int j, Candidate& out, bool require_improvement = true) const
   {
     if(m_c.is_infinite(c)) return false;
     const Vertex_handle a = c->vertex(i), b = c->vertex(j);
@@ -159,7 +160,7 @@ public:
         arg[p * n + q] = bk;
       }
     out.after = best[n - 1];
-    if(!(out.after > out.before)) return false;
+    if(require_improvement && !(out.after > out.before)) return false;
     std::vector<std::pair<std::size_t, std::size_t>> todo = {{0, n - 1}};
     while(!todo.empty()) {
       const auto pq = todo.back();
@@ -194,13 +195,26 @@ public:
     return true;
   }
 
-private:
-  bool untouchable(Vertex_handle v) const
+  /// Applies a candidate `evaluate_*` returned true for (on the unchanged complex).
+  void apply(Cell_handle c, const Candidate& k)
   {
-    return v == m_c.infinite || m_c.pinched[v->info()];
+    m_last_vertices.clear();
+    for(const Tet& t : k.tets) m_last_vertices.insert(m_last_vertices.end(), t.begin(), t.end());
+    apply_(c, k);
   }
 
-  void apply(Cell_handle c, const Candidate& k)
+  /// Finite cells around the vertices of the last applied operation's new tetrahedra.
+  const std::vector<Cell_handle>& last_cells()
+  {
+    m_last.clear();
+    for(Vertex_handle v : m_last_vertices)
+      if(v != m_c.infinite) m_c.tds.incident_cells(v, std::back_inserter(m_last));
+    m_last_vertices.clear();
+    return m_last;
+  }
+
+private:
+  void apply_(Cell_handle c, const Candidate& k)
   {
     const std::uint32_t label = c->info();
     if(k.kind == 1) {
@@ -222,6 +236,11 @@ private:
     }
     replace_cavity(k.cells, k.tets, label);
     ++counts.edge_removals;
+  }
+
+  bool untouchable(Vertex_handle v) const
+  {
+    return v == m_c.infinite || m_c.pinched[v->info()];
   }
 
   // Replaces `old` (a cavity) by `tets`, gluing them to the cavity's outside and to each other.
@@ -268,6 +287,8 @@ private:
 
   Improvement_complex_3& m_c;
   int m_max_ring;
+  std::vector<Cell_handle> m_last;
+  std::vector<Vertex_handle> m_last_vertices;
 };
 
 } // namespace internal

@@ -188,6 +188,25 @@ public:
     return best > start;
   }
 
+  /// Moves v to p if every finite tetrahedron of its star stays positive under the exact
+  /// predicate (no quality or stratum condition: for tests).
+  bool try_move(std::uint32_t v, const Point_3& p)
+  {
+    if(m_c.pinched[v]) return false;
+    const Vertex_handle vh = m_c.vertices[v];
+    m_star.clear();
+    m_c.tds.incident_cells(vh, std::back_inserter(m_star));
+    const Point_3 old = vh->point();
+    vh->set_point(p);
+    for(Cell_handle c : m_star)
+      if(!m_c.is_infinite(c) &&
+         !improvement_positive_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point())) {
+        vh->set_point(old);
+        return false;
+      }
+    return true;
+  }
+
   double cell_quality(Cell_handle c) const
   {
     return improvement_quality_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());

@@ -166,6 +166,8 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
       if(j != i) key[k++] = c->vertex(j)->info();
     std::sort(key.begin(), key.end());
     ic->info() = beyond_of(key);
+    // A boundary face must separate two labels (a file's triangle references may not be pairs).
+    if(ic->info() == c->info()) ic->info() = default_beyond;
     tds.set_adjacency(c, i, ic, i);
     C.infinite->set_cell(ic);
     for(int j = 0; j < 4; ++j) {

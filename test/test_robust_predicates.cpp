@@ -1,0 +1,314 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Quality improvement (improve_tetrahedral_mesh_3) and its robustness: the TDS round trip, the
+// vertex strata, what the improvement must keep, and operations fed configurations on which the
+// double-precision orientation gives the wrong sign.
+
+#include "robust_predicates_3.h"
+
+#include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
+#include <CGAL/Labeled_dual_contouring/improve_tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <set>
+#include <vector>
+
+namespace {
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+namespace params = LDC::parameters;
+using Mesh = LDC::Tetrahedral_mesh_3;
+using Point_3 = Mesh::Point_3;
+using namespace ldc_robust;
+
+// The validator's checks that hold for any mesh. Its lattice checks (locality, grains looked up
+// at grid points) assume vertices where the mesher put them, so they are left out for improved
+// meshes until the mesher-neutral validator (branch validator) lands.
+template <class Oracle>
+std::size_t neutral_failures(const Mesh& m, const Oracle& o, bool background = false)
+{
+  const auto r = LDC::validate_tetrahedral_mesh_3(m, o, params::mesh_background(background));
+  std::size_t n = 0;
+  for(int c = 0; c < int(LDC::Check_3::number_of_checks); ++c)
+    if(LDC::Check_3(c) != LDC::Check_3::locality && LDC::Check_3(c) != LDC::Check_3::lost_grain) n += r.count(LDC::Check_3(c));
+  if(n) ADD_FAILURE() << r.text();
+  return n;
+}
+
+std::set<std::array<std::uint32_t, 5>> tet_set(const Mesh& m)
+{
+  std::set<std::array<std::uint32_t, 5>> s;
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    const auto& T = m.tetrahedra[t];
+    s.insert({T[0], T[1], T[2], T[3], m.tetrahedron_materials[t]});
+  }
+  return s;
+}
+
+// Oriented triangles, rotated to start at the smallest index, with their pair.
+std::multiset<std::array<std::uint32_t, 5>> triangle_set(const Mesh& m)
+{
+  std::multiset<std::array<std::uint32_t, 5>> s;
+  for(std::size_t f = 0; f < m.interface_triangles.size(); ++f) {
+    auto v = m.interface_triangles[f];
+    while(v[0] > v[1] || v[0] > v[2]) std::rotate(v.begin(), v.begin() + 1, v.end());
+    s.insert({v[0], v[1], v[2], m.triangle_materials[f][0], m.triangle_materials[f][1]});
+  }
+  return s;
+}
+
+double worst_min_dihedral(const Mesh& m, double* worst_max = nullptr)
+{
+  double w = 180, x = 0;
+  for(const auto& T : m.tetrahedra) {
+    const auto q = LDC::tetrahedron_quality(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]);
+    w = std::min(w, q.min_dihedral);
+    x = std::max(x, q.max_dihedral);
+  }
+  if(worst_max) *worst_max = x;
+  return w;
+}
+
+std::map<std::uint32_t, double> volumes(const Mesh& m)
+{
+  std::map<std::uint32_t, double> v;
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    const auto& T = m.tetrahedra[t];
+    v[m.tetrahedron_materials[t]] += CGAL::volume(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]);
+  }
+  return v;
+}
+
+auto ball_oracle()
+{
+  auto ball = [](const CGAL::Epick::Point_3& p) -> std::uint32_t {
+    const double r2 = p.x() * p.x() + p.y() * p.y() + p.z() * p.z();
+    return r2 < 1.5 * 1.5 ? 2 : (r2 < 3.3 * 3.3 ? 1 : 0);
+  };
+  return LDC::make_implicit_labeling_oracle_3(ball, {11, 11, 11}, {1, 1, 1}, {-5, -5, -5});
+}
+
+// The naive double determinant: what an orientation test without exact arithmetic computes.
+double naive_orientation(const Point_3& p, const Point_3& q, const Point_3& r, const Point_3& s)
+{
+  const double ax = q.x() - p.x(), ay = q.y() - p.y(), az = q.z() - p.z();
+  const double bx = r.x() - p.x(), by = r.y() - p.y(), bz = r.z() - p.z();
+  const double cx = s.x() - p.x(), cy = s.y() - p.y(), cz = s.z() - p.z();
+  return ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx);
+}
+
+} // namespace
+
+TEST(Improvement, ComplexRoundTripKeepsTetsAndInterfaces)
+{
+  using namespace LDC::internal;
+  const Mesh a = LDC::labeled_dual_contouring_3(LDC::voronoi_polycrystal_3({10, 10, 10}, 6, 2));
+  const Mesh b = LDC::labeled_dual_contouring_3(ball_oracle()); // background 0 around a ball
+  for(const Mesh* m : {&a, &b}) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(*m, C);
+    EXPECT_TRUE(C.tds.is_valid(false)) << "TDS not valid";
+    const Mesh back = improvement_complex_to_mesh_3(C);
+    EXPECT_EQ(back.points, m->points);
+    EXPECT_EQ(tet_set(back), tet_set(*m));
+    EXPECT_EQ(triangle_set(back), triangle_set(*m));
+  }
+}
+
+TEST(Improvement, SevenVertexGroups)
+{
+  using namespace LDC::internal;
+  const Mesh m = LDC::labeled_dual_contouring_3(LDC::voronoi_polycrystal_3({10, 10, 10}, 6, 2));
+  Improvement_complex_3 C;
+  build_improvement_complex_3(m, C);
+  const Box_planes_3 B = improvement_box_3(C);
+  const auto S = compute_vertex_strata_3(C, B);
+  std::array<std::size_t, 8> n{};
+  for(const auto& s : S) ++n[s.group];
+  EXPECT_EQ(n[1], 8u); // box corners
+  for(int g = 2; g <= 6; ++g) EXPECT_GT(n[g], 0u) << "group " << g;
+  for(std::size_t v = 0; v < S.size(); ++v) {
+    const auto& p = m.points[v];
+    int planes = 0;
+    for(int d = 0; d < 3; ++d) planes += (p[d] == B.lo[d] || p[d] == B.hi[d]);
+    if(planes == 3) EXPECT_EQ(S[v].group, 1);
+    if(planes == 2) EXPECT_EQ(S[v].group, 2);
+    if(planes == 1) EXPECT_EQ(S[v].group, 3);
+    if(planes == 0) EXPECT_GE(S[v].group, 4);
+    if(S[v].group == 1 || S[v].group == 7) EXPECT_EQ(S[v].kind, Move_kind_3::fixed);
+    if(S[v].group == 4) EXPECT_NE(S[v].kind, Move_kind_3::surface);
+  }
+}
+
+TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
+{
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 1);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  LDC::Improvement_statistics_3 st;
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(m, params::improvement_statistics(&st));
+  double max0, max1;
+  const double min0 = worst_min_dihedral(m, &max0), min1 = worst_min_dihedral(im, &max1);
+  EXPECT_LT(min0, 5.0);
+  EXPECT_GE(min1, 15.0);
+  EXPECT_GT(max0, 170.0);
+  EXPECT_LE(max1, 155.0);
+  EXPECT_GT(st.flips_2_3 + st.flips_3_2 + st.edge_removals, 0u);
+  EXPECT_GT(st.vertex_moves, 0u);
+  EXPECT_EQ(count_not_positive_epeck(im), 0u);
+  EXPECT_EQ(neutral_failures(im, img), 0u);
+  // Interfaces: the same triangles (vertex ids, orientation, pairs); flips never touch them.
+  EXPECT_EQ(triangle_set(im), triangle_set(m));
+  const auto v0 = volumes(m), v1 = volumes(im);
+  ASSERT_EQ(v0.size(), v1.size());
+  for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 0.005 * e.second) << "material " << e.first;
+  // Box: whatever was on a box plane stays exactly on it.
+  for(std::size_t v = 0; v < m.points.size(); ++v)
+    for(int d = 0; d < 3; ++d)
+      for(double plane : {-0.5, 11.5})
+        if(m.points[v][d] == plane) EXPECT_EQ(im.points[v][d], plane);
+}
+
+TEST(Improvement, BackgroundAndDeterminism)
+{
+  const auto o = ball_oracle();
+  const Mesh m = LDC::labeled_dual_contouring_3(o);
+  LDC::Improvement_statistics_3 st;
+  const Mesh a = LDC::improve_tetrahedral_mesh_3(m, params::improvement_statistics(&st).parallel(true));
+  const Mesh b = LDC::improve_tetrahedral_mesh_3(m, params::parallel(false));
+  EXPECT_GT(st.worst_quality_after, st.worst_quality_before);
+  EXPECT_GT(worst_min_dihedral(a), worst_min_dihedral(m));
+  EXPECT_EQ(count_not_positive_epeck(a), 0u);
+  EXPECT_EQ(neutral_failures(a, o), 0u);
+  EXPECT_EQ(triangle_set(a), triangle_set(m));
+  EXPECT_EQ(a.points, b.points);
+  EXPECT_EQ(a.tetrahedra, b.tetrahedra);
+  EXPECT_EQ(a.interface_triangles, b.interface_triangles);
+}
+
+// A 2-3 flip whose new tetrahedron (a, b, w, u) is nearly flat: u and w are placed so that
+// segment uw passes within rounding error of edge ab. The flip's legality must be the exact
+// predicate's verdict, also where the double determinant has the other sign.
+TEST(RobustPredicates, FlipRefusesWhatTheExactPredicateRejects)
+{
+  using namespace LDC::internal;
+  std::uint64_t seed = 12345;
+  std::size_t mismatches = 0, refused_mismatches = 0, trials = 0, accepted = 0;
+  for(int t = 0; t < 4000; ++t) {
+    auto jitter = [&](double x) { return x + (uniform(seed) - 0.5) * 1e-15; };
+    const Point_3 a(jitter(0.1), jitter(0.2), 0.3), b(jitter(1.7), jitter(0.9), 0.3), c(0.5, 3.1, 0.3);
+    // u above, w below, on a line through a point of ab.
+    const double s = 0.1 + 0.8 * uniform(seed);
+    const Point_3 m(a.x() + s * (b.x() - a.x()), a.y() + s * (b.y() - a.y()), 0.3);
+    const double dx = 0.3 * (uniform(seed) - 0.5), dy = 0.3 * (uniform(seed) - 0.5);
+    const Point_3 u(m.x() + dx, m.y() + dy, 1.3), w(jitter(m.x() - dx), jitter(m.y() - dy), -0.7);
+    Mesh mesh;
+    mesh.points = {a, b, c, u, w};
+    mesh.tetrahedra = {{0, 1, 2, 3}, {0, 2, 1, 4}};
+    mesh.tetrahedron_materials = {1, 1};
+    if(CGAL::orientation(a, b, c, u) != CGAL::POSITIVE || CGAL::orientation(a, c, b, w) != CGAL::POSITIVE) continue;
+    ++trials;
+    Improvement_complex_3 C;
+    build_improvement_complex_3(mesh, C);
+    Cell_flipper_3 flipper(C);
+    Improvement_complex_3::Cell_handle c0;
+    int i0, i1, i2, i3;
+    ASSERT_TRUE(C.tds.is_cell(C.vertices[0], C.vertices[1], C.vertices[2], C.vertices[3], c0, i0, i1, i2, i3));
+    // The flip of the face opposite u creates (a, b, w, u), (w, b, c, u), (a, w, c, u).
+    const bool exact = CGAL::orientation(a, b, w, u) == CGAL::POSITIVE && CGAL::orientation(w, b, c, u) == CGAL::POSITIVE &&
+                       CGAL::orientation(a, w, c, u) == CGAL::POSITIVE;
+    const bool naive = naive_orientation(a, b, w, u) > 0 && naive_orientation(w, b, c, u) > 0 && naive_orientation(a, w, c, u) > 0;
+    Cell_flipper_3::Candidate cand;
+    const bool legal = flipper.evaluate_face(c0, i3, cand, false);
+    EXPECT_EQ(legal, exact);
+    accepted += legal;
+    if(naive != exact) {
+      ++mismatches;
+      refused_mismatches += !legal && naive;
+    }
+    if(legal) {
+      flipper.apply(c0, cand);
+      const Mesh out = improvement_complex_to_mesh_3(C);
+      EXPECT_EQ(out.tetrahedra.size(), 3u);
+      EXPECT_EQ(count_not_positive_epeck(out), 0u);
+    }
+  }
+  EXPECT_GT(trials, 3000u);
+  EXPECT_GT(accepted, 0u);
+  EXPECT_GT(mismatches, 0u) << "no configuration where double orientation is wrong";
+  EXPECT_GT(refused_mismatches, 0u) << "no flip the double test would have accepted wrongly";
+}
+
+// A vertex moved to a point within rounding error of the plane of a star face.
+TEST(RobustPredicates, MoveRefusesWhatTheExactPredicateRejects)
+{
+  using namespace LDC::internal;
+  std::uint64_t seed = 777;
+  std::size_t mismatches = 0, refused_mismatches = 0;
+  const Point_3 a(0.1, 0.2, 0.3), b(1.7, 0.9, 0.4), c(0.5, 3.1, 0.2), d(0.7, 1.1, 2.3);
+  Mesh mesh;
+  mesh.points = {a, b, c, d};
+  mesh.tetrahedra = {{0, 1, 2, 3}};
+  mesh.tetrahedron_materials = {1};
+  ASSERT_EQ(CGAL::orientation(a, b, c, d), CGAL::POSITIVE);
+  Improvement_complex_3 C;
+  build_improvement_complex_3(mesh, C);
+  Improvement_reference_3 R;
+  R.build(improvement_complex_to_mesh_3(C));
+  const auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+  Vertex_smoother_3 smoother(C, S, R);
+  for(int t = 0; t < 4000; ++t) {
+    const double s = uniform(seed), r = uniform(seed) * (1 - s);
+    const Point_3 p(a.x() + s * (b.x() - a.x()) + r * (c.x() - a.x()) + (uniform(seed) - 0.5) * 1e-15,
+                    a.y() + s * (b.y() - a.y()) + r * (c.y() - a.y()) + (uniform(seed) - 0.5) * 1e-15,
+                    a.z() + s * (b.z() - a.z()) + r * (c.z() - a.z()));
+    const bool exact = CGAL::orientation(a, b, c, p) == CGAL::POSITIVE;
+    const bool naive = naive_orientation(a, b, c, p) > 0;
+    const bool moved = smoother.try_move(3, p);
+    EXPECT_EQ(moved, exact);
+    if(naive != exact) {
+      ++mismatches;
+      refused_mismatches += naive && !moved;
+    }
+    smoother.try_move(3, d); // back
+    ASSERT_EQ(C.vertices[3]->point(), d);
+  }
+  EXPECT_GT(mismatches, 0u);
+  EXPECT_GT(refused_mismatches, 0u);
+}
+
+// Cell centres instead of QEF minimizers: every coordinate on the half-voxel grid, so many
+// quadruples are exactly coplanar or cospherical.
+TEST(RobustPredicates, GridSnappedMeshImprovedStaysPositiveExactly)
+{
+  const auto img = LDC::voronoi_polycrystal_3({10, 9, 8}, 7, 5);
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(false));
+  std::size_t on_grid = 0;
+  for(const auto& p : m.points) on_grid += (std::fmod(p.x() * 4, 1.0) == 0 && std::fmod(p.y() * 4, 1.0) == 0 && std::fmod(p.z() * 4, 1.0) == 0);
+  EXPECT_GT(on_grid, m.points.size() / 2);
+  LDC::Improvement_statistics_3 st;
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(m, params::improvement_statistics(&st));
+  EXPECT_GE(st.worst_quality_after, st.worst_quality_before);
+  EXPECT_EQ(count_not_positive_epeck(im), 0u);
+  EXPECT_EQ(neutral_failures(im, img), 0u);
+  EXPECT_EQ(triangle_set(im), triangle_set(m));
+}
+
+TEST(RobustPredicates, RandomOperationsOnGridSnappedMesh)
+{
+  const auto img = LDC::voronoi_polycrystal_3({8, 8, 8}, 5, 9);
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(false));
+  Mesh out;
+  const std::size_t applied = random_operations(m, 4000, 99, &out);
+  EXPECT_GT(applied, 500u);
+  EXPECT_EQ(neutral_failures(out, img), 0u);
+}
