@@ -36,7 +36,11 @@ inline void check_usage(std::ostream& out)
          "  --json                   print the report as JSON\n"
          "  --mesh-background        label 0 is a material (default: when the mesh has tets of label 0)\n"
          "  --no-mesh-background     label 0 is background\n"
-         "  --cell-size N            the cell size the mesh was made with (default 1)\n";
+         "  --cell-size N            the cell size the mesh was made with (default 1)\n"
+         "  --lattice                also the checks that hold for ldcmesh's own lattice meshes only\n"
+         "                           (locality, grains at grid points, interface convention); default:\n"
+         "                           when the file has the line '# generator ldcmesh lattice'\n"
+         "  --no-lattice             the mesher-neutral checks only, whatever the file says\n";
 }
 
 inline int cmd_check(int argc, char** argv)
@@ -46,6 +50,7 @@ inline int cmd_check(int argc, char** argv)
   bool json = false;
   int background = -1; // -1: from the mesh
   std::size_t cell_size = 1;
+  int lattice = -1; // -1: from the file's '# generator' line
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--help" || a == "-h") {
@@ -54,6 +59,8 @@ inline int cmd_check(int argc, char** argv)
     } else if(a == "--json") json = true;
     else if(a == "--mesh-background") background = 1;
     else if(a == "--no-mesh-background") background = 0;
+    else if(a == "--lattice") lattice = 1;
+    else if(a == "--no-lattice") lattice = 0;
     else if(a == "--cell-size") {
       if(i + 1 >= argc) throw Usage_error("--cell-size needs a value");
       char* end = nullptr;
@@ -71,7 +78,9 @@ inline int cmd_check(int argc, char** argv)
   if(background < 0)
     for(std::uint32_t m : mesh.tetrahedron_materials)
       if(m == 0) { mesh_background = true; break; }
-  const auto np = LDC::parameters::mesh_background(mesh_background).cell_size(cell_size);
+  const bool from_ldcmesh = info.generator.rfind("ldcmesh", 0) == 0 && info.generator.find("lattice") != std::string::npos;
+  const bool lattice_checks = lattice < 0 ? from_ldcmesh : lattice == 1;
+  const auto np = LDC::parameters::mesh_background(mesh_background).cell_size(cell_size).lattice_checks(lattice_checks);
 
   auto run = [&](const auto& oracle) {
     std::vector<std::string> notes;
@@ -87,6 +96,8 @@ inline int cmd_check(int argc, char** argv)
     }
     LDC::Validation_report_3 report = LDC::validate_tetrahedral_mesh_3(mesh, oracle, np);
     report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
+    report.notes.push_back(std::string(lattice_checks ? "mesher-neutral and lattice checks" : "mesher-neutral checks only")
+                           + (lattice < 0 ? (from_ldcmesh ? " (the file says '# generator " + info.generator + "')" : std::string(" (no '# generator ldcmesh lattice' line)")) : std::string()));
     if(background < 0)
       report.notes.push_back(std::string("background ") + (mesh_background ? "meshed" : "not meshed") + " (from the mesh's materials)");
     if(json) std::cout << report.json() << "\n";

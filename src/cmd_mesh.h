@@ -118,8 +118,10 @@ inline int cmd_mesh(int argc, char** argv)
   if(mesh.tetrahedra.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
 
   const auto t1 = std::chrono::steady_clock::now();
+  // The mesher's own lattice mesh: `ldcmesh check` runs its lattice checks on it too.
+  const std::string generator = "ldcmesh lattice";
   for(const std::string& out : outputs)
-    write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
+    write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh, generator); });
   for(const std::string& out : surfaces)
     write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
   if(report) {

@@ -233,6 +233,44 @@ TEST(Topology_3, ValidatorCatchesMutationsOfTheMesherOutput)
   }
 }
 
+TEST(Topology_3, JitteredMesherOutputPassesTheNeutralChecks)
+{
+  // The mesher's output with every vertex moved by up to 1e-6 voxel (along the box planes on the
+  // box), a move undone where it would make a tet non-positive: the mesher-neutral checks still
+  // pass; no grid point is a vertex any more, so the lattice grain rule fails for every grain.
+  Image img = LDC::voronoi_polycrystal_3({14, 12, 10}, 10, 77, {0.5, 0.7, 0.9}, {0.1, -2, 3});
+  for(auto& x : img.data()) x = x == 3 ? 0 : x;
+  const auto mesh = LDC::labeled_dual_contouring_3(img, params(false));
+  auto m = mesh;
+  std::uint64_t s = 99;
+  auto rnd = [&s]() { s = s * 6364136223846793005ull + 1442695040888963407ull; return double(s >> 11) / double(1ull << 53) - 0.5; };
+  std::array<double, 3> lo, hi;
+  for(int d = 0; d < 3; ++d) {
+    lo[d] = img.origin()[d] - 0.5 * img.spacing()[d];
+    hi[d] = img.origin()[d] + (double(img.dimensions()[d]) - 0.5) * img.spacing()[d];
+  }
+  for(auto& p : m.points) {
+    double c[3] = {p.x(), p.y(), p.z()};
+    for(int d = 0; d < 3; ++d)
+      if(c[d] != lo[d] && c[d] != hi[d]) c[d] += 2e-6 * img.spacing()[d] * rnd();
+    p = LDC::Tetrahedral_mesh_3::Point_3(c[0], c[1], c[2]);
+  }
+  for(bool changed = true; changed;) {
+    changed = false;
+    for(const auto& t : m.tetrahedra)
+      if(CGAL::orientation(m.points[t[0]], m.points[t[1]], m.points[t[2]], m.points[t[3]]) != CGAL::POSITIVE)
+        for(auto v : t)
+          if(m.points[v] != mesh.points[v]) { m.points[v] = mesh.points[v]; changed = true; }
+  }
+  const auto neutral = params(false).lattice_checks(false);
+  const auto r = LDC::validate_tetrahedral_mesh_3(m, img, neutral);
+  EXPECT_TRUE(r.ok()) << r.text();
+  const auto rl = LDC::validate_tetrahedral_mesh_3(m, img, params(false));
+  std::size_t grains = 0;
+  for(const auto& mr : rl.materials) grains += mr.grains;
+  EXPECT_GT(rl.count(LDC::Check_3::grid_point_grain), grains / 2) << rl.text();
+}
+
 TEST(Topology_3, CellSizeTwoSkipsTheReferenceButChecksGeometry)
 {
   const Image img = LDC::voronoi_polycrystal_3({12, 12, 12}, 8, 4);

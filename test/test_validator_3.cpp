@@ -251,11 +251,13 @@ TEST_F(Broken_mesh_3, RemovedInteriorTetIsAHole)
   mesh.tetrahedron_materials.erase(mesh.tetrahedron_materials.begin() + std::ptrdiff_t(t));
   const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
   EXPECT_FALSE(r.ok());
-  // 4 faces of the cavity: not on the box, and no background grid point anywhere.
-  EXPECT_EQ(r.count(Check_3::boundary), 4u) << show(r);
+  EXPECT_EQ(r.count(Check_3::boundary), 0u) << show(r);  // neutral: a face against the unmeshed space
   EXPECT_EQ(r.count(Check_3::interface), 4u) << show(r); // expected (2,0) triangles missing
   EXPECT_GE(r.count(Check_3::topology), 1u) << show(r);  // a cavity: chi 1 + 1
   EXPECT_EQ(material(r, 2)->euler, 2);
+  // Lattice: the 4 faces of the cavity have no background grid point anywhere near.
+  const auto rl = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  EXPECT_EQ(rl.count(Check_3::boundary), 4u) << show(rl);
 }
 
 TEST_F(Broken_mesh_3, RemovedInteriorTetIsAHoleWhenBackgroundIsMeshed)
@@ -297,13 +299,15 @@ TEST_F(Broken_mesh_3, WrongInterfacePairFails)
   EXPECT_GE(r.count(Check_3::interface_closed), 1u) << show(r); // material 2's interface is open there
 }
 
-TEST_F(Broken_mesh_3, ReversedInterfaceTriangleFails)
+TEST_F(Broken_mesh_3, ReversedInterfaceTriangleFailsTheLatticeConventionOnly)
 {
   auto mesh = good;
   std::swap(mesh.interface_triangles[3][1], mesh.interface_triangles[3][2]);
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
   EXPECT_EQ(r.count(Check_3::interface), 1u) << show(r);
   EXPECT_NE(r.failures[0].find("oriented"), std::string::npos) << show(r);
+  // Neutral: either orientation is consistent with the tets on either side.
+  EXPECT_TRUE(LDC::validate_tetrahedral_mesh_3(mesh, img).ok()) << show(LDC::validate_tetrahedral_mesh_3(mesh, img));
 }
 
 TEST_F(Broken_mesh_3, MissingAndExtraInterfaceTrianglesFail)
@@ -333,10 +337,14 @@ TEST_F(Broken_mesh_3, WrongMaterialFailsLocalityAndTopology)
   auto mesh = good;
   const std::size_t t = interior_tet(2);
   mesh.tetrahedron_materials[t] = 1; // a tet of 1 in the middle of the block of 2
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
   EXPECT_EQ(r.count(Check_3::locality), 1u) << show(r);
   EXPECT_GE(r.count(Check_3::topology), 1u) << show(r);
   EXPECT_GE(r.count(Check_3::interface), 4u) << show(r);
+  const auto rn = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  EXPECT_EQ(rn.count(Check_3::locality), 0u) << show(rn);
+  EXPECT_GE(rn.count(Check_3::topology), 1u) << show(rn); // a second component of 1
+  EXPECT_GE(rn.count(Check_3::interface), 4u) << show(rn);
 }
 
 TEST_F(Broken_mesh_3, IndexOutOfRangeIsReportedNotCrashed)
@@ -402,9 +410,10 @@ TEST(Validator_3, MissingGrainAndLabelAreLost)
   EXPECT_TRUE(LDC::validate_tetrahedral_mesh_3(voxel_mesh(img, false), img).ok());
 }
 
-TEST(Validator_3, ShiftedGridPointIsLost)
+TEST(Validator_3, ShiftedGridPointIsLostToTheLatticeRuleOnly)
 {
-  // Grid points are compared exactly: one ulp off and a one-voxel grain is lost.
+  // Lattice: grid points are compared exactly, one ulp off and a one-voxel grain is lost.
+  // Neutral: the grain's voxel centre still lies in the tets of its material.
   Image img(3, 3, 3, {0.1, 0.1, 0.1}, {0.3, 0.7, 1.1}, 0);
   img.set_label(1, 1, 1, 5);
   auto mesh = voxel_mesh(img, false);
@@ -412,8 +421,13 @@ TEST(Validator_3, ShiftedGridPointIsLost)
   const Point_3 centre(0.3 + 1.0 * 0.1, 0.7 + 1.0 * 0.1, 1.1 + 1.0 * 0.1);
   for(auto& p : mesh.points)
     if(p == centre) p = Point_3(std::nextafter(p.x(), 1e9), p.y(), p.z());
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
-  EXPECT_EQ(r.count(Check_3::lost_grain), 1u) << show(r);
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  EXPECT_EQ(r.count(Check_3::grid_point_grain), 1u) << show(r);
+  EXPECT_EQ(r.count(Check_3::lost_grain), 0u) << show(r);
+  const auto rn = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  EXPECT_TRUE(rn.ok()) << show(rn);
+  EXPECT_EQ(material(rn, 5)->grains, 1u);
+  EXPECT_EQ(material(rn, 5)->lost_grains, 0u);
 }
 
 TEST(Validator_3, BackgroundFacesMustBeNearTheBackground)
@@ -424,9 +438,147 @@ TEST(Validator_3, BackgroundFacesMustBeNearTheBackground)
   holed.set_label(1, 2, 1, 0);
   const auto mesh = voxel_mesh(holed, false);
   ASSERT_TRUE(LDC::validate_tetrahedral_mesh_3(mesh, holed).ok());
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
   EXPECT_EQ(r.count(Check_3::boundary), 6u * 4 * 2) << show(r); // every face of the voxel cavity
   EXPECT_GE(r.count(Check_3::topology), 1u);
+  // Neutral: the cavity is a face against the unmeshed space; its topology gives it away.
+  const auto rn = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  EXPECT_EQ(rn.count(Check_3::boundary), 0u) << show(rn);
+  EXPECT_GE(rn.count(Check_3::topology), 1u) << show(rn);
+}
+
+// ---------------------------------------------------------------- meshes from elsewhere: neutral checks
+
+namespace {
+// The label-1/label-2 halves of a 4x2x2 image meshed by a mesh that knows nothing of its grid:
+// the voxel mesh of the 2x1x1 image with twice the spacing, whose vertices (at -0.5 + k) are no
+// grid points and whose tets span two voxels.
+struct Coarse_halves
+{
+  Image fine{4, 2, 2, {1, 1, 1}, {0, 0, 0}, 1};
+  LDC::Tetrahedral_mesh_3 mesh;
+  Coarse_halves()
+  {
+    fill(fine, {2, 0, 0}, {4, 2, 2}, 2);
+    Image coarse(2, 1, 1, {2, 2, 2}, {0.5, 0.5, 0.5}, 1);
+    coarse.set_label(1, 0, 0, 2);
+    mesh = voxel_mesh(coarse, false);
+  }
+};
+} // namespace
+
+TEST(Validator_3, CoarseMeshFromElsewherePassesTheNeutralChecksOnly)
+{
+  Coarse_halves c;
+  const auto r = LDC::validate_tetrahedral_mesh_3(c.mesh, c.fine);
+  EXPECT_TRUE(r.ok()) << show(r);
+  EXPECT_EQ(material(r, 1)->grains, 1u);
+  EXPECT_EQ(material(r, 2)->lost_grains, 0u);
+  EXPECT_EQ(material(r, 2)->reference_euler, 1);
+  const auto rl = LDC::validate_tetrahedral_mesh_3(c.mesh, c.fine, LDC::parameters::lattice_checks(true));
+  EXPECT_EQ(rl.count(Check_3::grid_point_grain), 2u) << show(rl);
+}
+
+TEST(Validator_3, InterfaceTrianglesInEitherOrientationAndPairOrder)
+{
+  Coarse_halves c;
+  // Every triangle reversed with its pair swapped, and the box triangles named (m, 0): still
+  // consistent with the tets on either side.
+  auto m = c.mesh;
+  for(std::size_t f = 0; f < m.interface_triangles.size(); ++f) {
+    std::swap(m.interface_triangles[f][1], m.interface_triangles[f][2]);
+    auto& p = m.triangle_materials[f];
+    if(p[1] == LDC::outside_label) p[1] = 0;
+    else std::swap(p[0], p[1]);
+  }
+  auto r = LDC::validate_tetrahedral_mesh_3(m, c.fine);
+  EXPECT_TRUE(r.ok()) << show(r);
+  EXPECT_GE(LDC::validate_tetrahedral_mesh_3(m, c.fine, LDC::parameters::lattice_checks(true)).count(Check_3::interface), 1u);
+  // Once per side: each (1,2) triangle also given in the other orientation.
+  m = c.mesh;
+  std::size_t copies = 0;
+  for(std::size_t f = 0, nf = m.interface_triangles.size(); f < nf; ++f)
+    if(m.triangle_materials[f][1] == 2) {
+      m.interface_triangles.push_back({m.interface_triangles[f][0], m.interface_triangles[f][2], m.interface_triangles[f][1]});
+      m.triangle_materials.push_back({2, 1});
+      ++copies;
+    }
+  ASSERT_GT(copies, 0u);
+  r = LDC::validate_tetrahedral_mesh_3(m, c.fine);
+  EXPECT_TRUE(r.ok()) << show(r);
+  EXPECT_EQ(LDC::validate_tetrahedral_mesh_3(m, c.fine, LDC::parameters::lattice_checks(true)).count(Check_3::interface), copies);
+  // A second copy in the same orientation, a third copy, a copy naming other materials: fail.
+  auto m2 = m;
+  m2.interface_triangles.push_back(m.interface_triangles[0]);
+  m2.triangle_materials.push_back(m.triangle_materials[0]);
+  EXPECT_EQ(LDC::validate_tetrahedral_mesh_3(m2, c.fine).count(Check_3::interface), 1u);
+  m2 = m;
+  m2.interface_triangles.push_back(m.interface_triangles.back());
+  m2.triangle_materials.push_back(m.triangle_materials.back());
+  EXPECT_EQ(LDC::validate_tetrahedral_mesh_3(m2, c.fine).count(Check_3::interface), 1u);
+  m2 = m;
+  m2.triangle_materials.back() = {2, LDC::outside_label};
+  r = LDC::validate_tetrahedral_mesh_3(m2, c.fine);
+  EXPECT_EQ(r.count(Check_3::interface), 1u) << show(r);
+  // A box triangle named against a material: not the unmeshed space it faces.
+  m2 = c.mesh;
+  std::size_t f = 0;
+  while(m2.triangle_materials[f][1] != LDC::outside_label) ++f;
+  m2.triangle_materials[f][1] = m2.triangle_materials[f][0] == 1 ? 2 : 1;
+  r = LDC::validate_tetrahedral_mesh_3(m2, c.fine);
+  EXPECT_EQ(r.count(Check_3::interface), 1u) << show(r);
+}
+
+TEST(Validator_3, GrainFoundByLocatingItsVoxelCentre)
+{
+  // One tet of material 2 whose centroid is in a voxel of label 1 but which contains the voxel
+  // centre (0,0,0) of the one-voxel grain of 2: found by the exact point location. Moved off that
+  // centre, the grain is lost.
+  const Image img = image_from(4, 1, 1, {2, 1, 1, 1});
+  for(double ax : {-0.5, 0.2}) {
+    LDC::Tetrahedral_mesh_3 m;
+    m.points = {Point_3(ax, -0.5, -0.5), Point_3(ax, 0.5, 0.5), Point_3(3.4, 0.5, -0.5), Point_3(3.4, -0.5, 0.5)};
+    std::array<std::uint32_t, 4> t{0, 1, 2, 3};
+    if(CGAL::orientation(m.points[0], m.points[1], m.points[2], m.points[3]) == CGAL::NEGATIVE) std::swap(t[2], t[3]);
+    m.tetrahedra = {t};
+    m.tetrahedron_materials = {2};
+    const auto r = LDC::validate_tetrahedral_mesh_3(m, img);
+    ASSERT_TRUE(material(r, 2));
+    EXPECT_EQ(material(r, 2)->lost_grains, ax < 0 ? 0u : 1u) << "x " << ax << "\n" << show(r);
+    EXPECT_EQ(material(r, 1)->lost_grains, 1u) << show(r); // label 1 has no tet at all
+  }
+}
+
+TEST_F(Broken_mesh_3, RelabelledGrainIsLostByOverlap)
+{
+  // The block of 2 meshed as 1: grain of 2 lost, its label too, and 1's topology wrong.
+  auto mesh = good;
+  for(auto& m : mesh.tetrahedron_materials) m = 1;
+  mesh.interface_triangles.clear();
+  mesh.triangle_materials.clear();
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  EXPECT_EQ(r.count(Check_3::lost_grain), 1u) << show(r);
+  EXPECT_EQ(r.lost_labels, std::vector<std::uint32_t>{2});
+  EXPECT_GE(r.count(Check_3::interface), 1u) << show(r); // the box triangles are missing
+}
+
+TEST_F(Broken_mesh_3, JitteredVoxelMeshPassesTheNeutralChecks)
+{
+  // Every vertex moved by up to 1e-6 (along the box planes only on the box): still a valid mesh
+  // of the image; no grid point is a vertex any more, so the lattice grain rule fails.
+  auto mesh = good;
+  std::uint64_t s = 12345;
+  auto rnd = [&s]() { s = s * 6364136223846793005ull + 1442695040888963407ull; return double(s >> 11) / double(1ull << 53) - 0.5; };
+  for(auto& p : mesh.points) {
+    double c[3] = {p.x(), p.y(), p.z()};
+    for(int d = 0; d < 3; ++d)
+      if(c[d] != -0.5 && c[d] != 3.5) c[d] += 2e-6 * rnd();
+    p = Point_3(c[0], c[1], c[2]);
+  }
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
+  EXPECT_TRUE(r.ok()) << show(r);
+  const auto rl = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  EXPECT_EQ(rl.count(Check_3::grid_point_grain), 2u) << show(rl);
 }
 
 // ---------------------------------------------------------------- the reference topology
@@ -802,6 +954,20 @@ TEST(Ldcmesh_check, ExitStatusFollowsTheVerdict)
   EXPECT_EQ(run(exe + " check " + dir + "/bad.mesh " + dir + "/img.inr --json", &out), 1) << out;
   EXPECT_NE(out.find("\"valid\": false"), std::string::npos) << out;
   EXPECT_NE(out.find("\"orientation\": 1"), std::string::npos) << out;
+  // Lattice checks from the file's generator line, or forced either way.
+  Coarse_halves c;
+  write_inr(dir + "/halves.inr", c.fine);
+  std::string coarse = to_medit(c.mesh, true);
+  { std::ofstream(dir + "/coarse.mesh") << coarse; }
+  coarse.insert(coarse.find('\n') + 1, "# generator ldcmesh lattice\n");
+  { std::ofstream(dir + "/coarse_ldc.mesh") << coarse; }
+  EXPECT_EQ(run(exe + " check " + dir + "/coarse.mesh " + dir + "/halves.inr", &out), 0) << out;
+  EXPECT_NE(out.find("mesher-neutral checks only"), std::string::npos) << out;
+  EXPECT_EQ(run(exe + " check " + dir + "/coarse.mesh " + dir + "/halves.inr --lattice", &out), 1) << out;
+  EXPECT_NE(out.find("grid_point_grain: 2"), std::string::npos) << out;
+  EXPECT_EQ(run(exe + " check " + dir + "/coarse_ldc.mesh " + dir + "/halves.inr", &out), 1) << out;
+  EXPECT_NE(out.find("generator ldcmesh lattice"), std::string::npos) << out;
+  EXPECT_EQ(run(exe + " check " + dir + "/coarse_ldc.mesh " + dir + "/halves.inr --no-lattice", &out), 0) << out;
   EXPECT_EQ(run(exe + " check " + dir + "/good.mesh", &out), 2) << out;
   EXPECT_EQ(run(exe + " check " + dir + "/good.mesh " + dir + "/img.inr --frobnicate", &out), 2) << out;
   EXPECT_EQ(run(exe + " check " + dir + "/missing.mesh " + dir + "/img.inr", &out), 1) << out;

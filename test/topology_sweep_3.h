@@ -32,7 +32,8 @@ typedef LDC::Labeled_image_3<std::uint16_t> Image;
 
 inline LDC::parameters::Named_parameters params(bool bg, bool parallel = false)
 {
-  return LDC::parameters::mesh_background(bg).parallel(parallel);
+  // The mesher ignores lattice_checks; the validator judges the mesher's own meshes by all checks.
+  return LDC::parameters::mesh_background(bg).parallel(parallel).lattice_checks(true);
 }
 
 // The mesher and the validator; an exception of the mesher is a failure too. `parallel` applies

@@ -40,6 +40,11 @@ struct Named_parameters
   int smoothing_iterations_ = 0;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
+  /// validate_tetrahedral_mesh_3() only: also run the checks that hold for this package's lattice
+  /// meshes alone (locality, grains at grid points, interface orientation convention). Default:
+  /// the mesher-neutral checks only.
+  bool lattice_checks_ = false;
+  Named_parameters& lattice_checks(bool v) { lattice_checks_ = v; return *this; }
 
   Named_parameters& cell_size(std::size_t v) { cell_size_ = v; return *this; }
   Named_parameters& mesh_background(bool v) { mesh_background_ = v; return *this; }
@@ -64,6 +69,7 @@ inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters()
 inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
+inline Named_parameters lattice_checks(bool v) { return Named_parameters().lattice_checks(v); }
 
 } // namespace parameters
 } // namespace Labeled_dual_contouring

@@ -40,7 +40,8 @@ enum class Check_3 {
   interface,            ///< interface triangles differ from the faces between materials
   interface_closed,     ///< an interface is not closed
   locality,             ///< an element far from any grid point of its material
-  coverage,             ///< the tetrahedra do not fill the box (background meshed) or overfill it
+  coverage,             ///< a vertex outside the box; the tetrahedra do not fill the box (background meshed) or overfill it
+  grid_point_grain,     ///< lattice: a grain has no tet of its material with a vertex exactly at one of its grid points
   number_of_checks
 };
 
@@ -48,7 +49,8 @@ inline const char* check_name(Check_3 c)
 {
   static const char* names[] = {"input", "orientation", "duplicate", "face", "boundary",
                                 "manifold_vertex", "manifold_edge", "topology", "lost_grain",
-                                "interface", "interface_closed", "locality", "coverage"};
+                                "interface", "interface_closed", "locality", "coverage",
+                                "grid_point_grain"};
   return names[int(c)];
 }
 
@@ -202,10 +204,14 @@ inline void sort3(std::uint32_t* v)
 } // namespace internal
 
 /// \ingroup PkgLabeledDualContouringRef
-/// Checks `mesh` against the labeled image `oracle` (a `LabeledImageOracle_3`): orientation,
-/// conformity, manifoldness, topology against the reference of algorithm.md section 7, lost
-/// grains, interface triangles and their closure. `np.mesh_background_` says whether label 0 is a
-/// material. The reference checks assume `np.cell_size_ == 1` and are skipped (with a note) otherwise.
+/// Checks `mesh` against the labeled image `oracle` (a `LabeledImageOracle_3`). By default only the
+/// mesher-neutral checks, which hold for any conforming multi-material mesh of the image whatever
+/// made it: orientation, conformity, manifoldness, topology against the reference of algorithm.md
+/// section 7, every grain overlapped by its material, interface triangles on the faces between
+/// materials and closed. `np.lattice_checks_` adds the checks that hold only for this package's
+/// lattice meshes (locality, grains at exact grid points, the interface pair order and
+/// orientation convention). `np.mesh_background_` says whether label 0 is a material. The
+/// reference checks assume `np.cell_size_ == 1` and are skipped (with a note) otherwise.
 template <class Oracle>
 Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, const Oracle& oracle,
                                                 const parameters::Named_parameters& np = parameters::default_values())
@@ -224,6 +230,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   R.number_of_tetrahedra = T.size();
   R.number_of_interface_triangles = F.size();
   const bool background = np.mesh_background_;
+  const bool lattice = np.lattice_checks_;
   const std::size_t cell = np.cell_size_ == 0 ? 1 : np.cell_size_;
 
   const std::array<std::size_t, 3> n{oracle.dimensions()[0], oracle.dimensions()[1], oracle.dimensions()[2]};
@@ -268,7 +275,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       const double x = P[v][d];
       if(!std::isfinite(x) || x < box_lo[d] - tol[d] || x > box_hi[d] + tol[d]) inside = false;
     }
-    if(!inside) R.fail(Check_3::locality, "vertex " + std::to_string(v) + " " + pt(std::uint32_t(v)) + " is outside the image box");
+    if(!inside) R.fail(Check_3::coverage, "vertex " + std::to_string(v) + " " + pt(std::uint32_t(v)) + " is outside the image box");
   }
 
   // Image labels, dense.
@@ -367,7 +374,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   };
 
   // Expected interface faces (one per group that separates two sides).
-  struct Expected { std::size_t first; std::uint32_t a, b; std::uint32_t side_a; };
+  struct Expected { std::size_t first; std::uint32_t a, b; std::uint32_t side_a; bool single; };
   // side_a: tet-face of the tet of material a (whose normal must point away), or NONE.
   std::vector<Expected> expected;
   std::vector<std::int64_t> Fm(L + 1, 0);
@@ -379,13 +386,13 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       const std::uint32_t tf = faces[i].owner, t = tf / 4;
       ++Fm[tmat[t]];
       if(on_box_plane(faces[i].v, 3)) {
-        expected.push_back({i, TM[t], outside_label, tf});
+        expected.push_back({i, TM[t], outside_label, tf, true});
       } else if(background) {
         R.fail(Check_3::boundary, "face of " + tet_str(t) + " opposite vertex " + std::to_string(T[t][tf % 4]) + " has no tet on its other side and is not on the box (a hole)");
       } else {
-        if(!near_label(faces[i].v, 3, index_of(0)))
+        if(lattice && !near_label(faces[i].v, 3, index_of(0)))
           R.fail(Check_3::boundary, "face of " + tet_str(t) + " opposite vertex " + std::to_string(T[t][tf % 4]) + " has no tet on its other side, is not on the box, and no background grid point is near");
-        expected.push_back({i, TM[t], 0, tf});
+        expected.push_back({i, TM[t], 0, tf, true});
       }
     } else if(cnt == 2) {
       const std::uint32_t f0 = faces[i].owner, f1 = faces[i + 1].owner;
@@ -396,8 +403,8 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       else {
         ++Fm[tmat[t0]];
         ++Fm[tmat[t1]];
-        if(TM[t0] < TM[t1]) expected.push_back({i, TM[t0], TM[t1], f0});
-        else expected.push_back({i, TM[t1], TM[t0], f1});
+        if(TM[t0] < TM[t1]) expected.push_back({i, TM[t0], TM[t1], f0, false});
+        else expected.push_back({i, TM[t1], TM[t0], f1, false});
       }
     } else {
       std::string who;
@@ -560,7 +567,12 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     R.notes.push_back("cell_size " + std::to_string(cell) + " != 1: reference topology, lost grains and exact grid points not checked");
   }
 
-  // ---- 5. Lost grains: 6-connected components of each meshed label must touch the mesh.
+  // ---- 5. Lost grains: every 6-connected component of a meshed label must be overlapped by a
+  // tetrahedron of its material. Overlap is decided without knowing the mesher: a grain is found
+  // when a tet of its material has its centroid in one of the grain's voxels (nearest grid
+  // point), or when one of the grain's voxel centres lies in a closed tet of its material (exact
+  // orientation tests; a vertex exactly at a grid point is the cheap case of it). Sound for any
+  // mesh: each rule exhibits a point of the grain's voxels covered by its material.
   std::vector<std::size_t> grains(L, 0), lost(L, 0);
   if(reference) {
     Union_find gu(N);
@@ -572,6 +584,18 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
           if(j + 1 < n[1] && dense[g] == dense[g + st[1]]) gu.unite(std::uint32_t(g), std::uint32_t(g + st[1]));
           if(k + 1 < n[2] && dense[g] == dense[g + st[2]]) gu.unite(std::uint32_t(g), std::uint32_t(g + st[2]));
         }
+    auto grid_point = [&](std::size_t g) {
+      const std::size_t i = g % n[0], j = (g / n[0]) % n[1], k = g / (n[0] * n[1]);
+      return Point_3(org[0] + double(i) * sp[0], org[1] + double(j) * sp[1], org[2] + double(k) * sp[2]);
+    };
+    auto grain_str = [&](std::size_t g) {
+      const std::size_t i = g % n[0], j = (g / n[0]) % n[1], k = g / (n[0] * n[1]);
+      std::ostringstream o;
+      o << std::setprecision(12) << "grain of label " << labels[dense[g]] << " containing grid point (" << i << "," << j
+        << "," << k << ") at (" << org[0] + double(i) * sp[0] << ", " << org[1] + double(j) * sp[1] << ", "
+        << org[2] + double(k) * sp[2] << ")";
+      return o.str();
+    };
     // Grid point of each mesh vertex, if it is exactly one.
     std::vector<std::uint32_t> grid_of(P.size(), NONE);
     for(std::size_t v = 0; v < P.size(); ++v) {
@@ -584,24 +608,80 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       }
       if(exact) grid_of[v] = std::uint32_t(idx[0] + n[0] * (idx[1] + n[1] * idx[2]));
     }
-    std::vector<char> present(N, 0);
-    for(std::size_t t = 0; t < NT; ++t)
+    // at_grid_point: the lattice rule (a vertex exactly at a grid point of the grain); found: overlap.
+    std::vector<char> at_grid_point(lattice ? N : 0, 0), found(N, 0);
+    for(std::size_t t = 0; t < NT; ++t) {
       for(int i = 0; i < 4; ++i) {
         const std::uint32_t g = grid_of[T[t][i]];
-        if(g != NONE && dense[g] == tmat[t]) present[gu.find(g)] = 1;
+        if(g != NONE && dense[g] == tmat[t]) {
+          const std::uint32_t r = gu.find(g);
+          found[r] = 1;
+          if(lattice) at_grid_point[r] = 1;
+        }
       }
+      long idx[3];
+      bool in = true;
+      for(int d = 0; d < 3 && in; ++d) {
+        const double c = (P[T[t][0]][d] + P[T[t][1]][d] + P[T[t][2]][d] + P[T[t][3]][d]) / 4;
+        const double g = std::round((c - org[d]) / sp[d]);
+        in = g >= 0 && g < double(n[d]);
+        idx[d] = long(g);
+      }
+      if(in) {
+        const std::size_t g = std::size_t(idx[0]) + n[0] * (std::size_t(idx[1]) + n[1] * std::size_t(idx[2]));
+        if(dense[g] == tmat[t]) found[gu.find(std::uint32_t(g))] = 1;
+      }
+    }
+    // Grains still unfound: locate their voxel centres in the tets of their material.
+    std::vector<char> query;
+    bool any_query = false;
+    for(std::size_t g = 0; g < N; ++g) {
+      if(!meshed_label(labels[dense[g]]) || found[gu.find(std::uint32_t(g))]) continue;
+      if(query.empty()) query.assign(N, 0);
+      query[g] = 1;
+      any_query = true;
+    }
+    if(any_query) {
+      for(std::size_t t = 0; t < NT; ++t) {
+        long lo[3], hi[3];
+        bool empty = false;
+        for(int d = 0; d < 3; ++d) {
+          double mn = std::numeric_limits<double>::infinity(), mx = -mn;
+          for(int i = 0; i < 4; ++i) {
+            const double g = (P[T[t][i]][d] - org[d]) / sp[d];
+            mn = std::min(mn, g);
+            mx = std::max(mx, g);
+          }
+          lo[d] = std::max<long>(0, long(std::floor(mn - 1e-7)));
+          hi[d] = std::min<long>(long(n[d]) - 1, long(std::ceil(mx + 1e-7)));
+          if(lo[d] > hi[d]) empty = true;
+        }
+        if(empty) continue;
+        const Point_3 &a = P[T[t][0]], &b = P[T[t][1]], &c = P[T[t][2]], &d = P[T[t][3]];
+        for(long k = lo[2]; k <= hi[2]; ++k)
+          for(long j = lo[1]; j <= hi[1]; ++j)
+            for(long i = lo[0]; i <= hi[0]; ++i) {
+              const std::size_t g = std::size_t(i) + n[0] * (std::size_t(j) + n[1] * std::size_t(k));
+              if(!query[g] || dense[g] != tmat[t]) continue;
+              const std::uint32_t r = gu.find(std::uint32_t(g));
+              if(found[r]) continue;
+              const Point_3 p = grid_point(g);
+              if(CGAL::orientation(p, b, c, d) != CGAL::NEGATIVE && CGAL::orientation(a, p, c, d) != CGAL::NEGATIVE &&
+                 CGAL::orientation(a, b, p, d) != CGAL::NEGATIVE && CGAL::orientation(a, b, c, p) != CGAL::NEGATIVE)
+                found[r] = 1;
+            }
+      }
+    }
     for(std::size_t g = 0; g < N; ++g) {
       if(!gu.is_root(std::uint32_t(g))) continue;
       ++grains[dense[g]];
-      if(!meshed_label(labels[dense[g]]) || present[g]) continue;
+      if(!meshed_label(labels[dense[g]])) continue;
+      if(lattice && !at_grid_point[g])
+        R.fail(Check_3::grid_point_grain, grain_str(g) + " has no tet of its material with a vertex at one of its grid points");
+      if(found[g]) continue;
       ++lost[dense[g]];
       ++R.lost_grains;
-      const std::size_t i = g % n[0], j = (g / n[0]) % n[1], k = g / (n[0] * n[1]);
-      std::ostringstream o;
-      o << std::setprecision(12) << "grain of label " << labels[dense[g]] << " containing grid point (" << i << "," << j
-        << "," << k << ") at (" << org[0] + double(i) * sp[0] << ", " << org[1] + double(j) * sp[1] << ", "
-        << org[2] + double(k) * sp[2] << ") has no tet of its material at any of its grid points";
-      R.fail(Check_3::lost_grain, o.str());
+      R.fail(Check_3::lost_grain, grain_str(g) + " is overlapped by no tet of its material (no voxel centre in one, no centroid in its voxels)");
     }
   }
 
@@ -634,7 +714,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   }
 
   // ---- 7. Locality of the tetrahedra.
-  if(reference)
+  if(reference && lattice)
     for(std::size_t t = 0; t < NT; ++t)
       if(tmat[t] < L && !near_label(T[t].data(), 4, tmat[t]))
         R.fail(Check_3::locality, tet_str(t) + " is more than a cell away from every grid point of its material");
@@ -659,12 +739,47 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
         << lab(FM[f][0]) << "," << lab(FM[f][1]) << ") at " << pt(F[f][0]) << " " << pt(F[f][1]) << " " << pt(F[f][2]);
       return o.str();
     };
+    // Neutral: a triangle is consistent with the tets on either side when its pair, in either
+    // order, names their materials (an unmeshed side: 0 or outside_label), whatever its vertex
+    // order; a face may be given twice, once in each orientation (one copy per side). Lattice:
+    // the package's convention, once each, (a<b), 0 or outside_label by the box, normal a -> b.
+    auto unmeshed = [&](std::uint32_t l) { return l == outside_label || (l == 0 && !background); };
+    auto pair_ok = [&](std::uint32_t f, const Expected& x) {
+      if(lattice) return FM[f][0] == x.a && FM[f][1] == x.b;
+      for(int s = 0; s < 2; ++s) {
+        const std::uint32_t p = FM[f][s], q = FM[f][1 - s];
+        if(p != x.a) continue;
+        if(x.single ? unmeshed(q) : q == x.b) return true;
+      }
+      return false;
+    };
+    auto same_orientation = [&](std::uint32_t f, std::uint32_t g) {
+      // Cyclic rotations of one vertex order are the same orientation.
+      for(int r = 0; r < 3; ++r)
+        if(F[g][r] == F[f][0]) return F[g][(r + 1) % 3] == F[f][1];
+      return false;
+    };
+    std::vector<char> second_copy(F.size(), 0);
     std::size_t e = 0;
     for(std::size_t g = 0; g < given.size(); ++g) {
       const std::uint32_t f = given[g].id;
       const std::uint32_t* v = given[g].v;
       if(v[0] == v[1] || v[1] == v[2]) { R.fail(Check_3::interface, tri_str(f) + " is degenerate"); continue; }
-      if(g > 0 && !less3(given[g - 1].v, v)) { R.fail(Check_3::interface, tri_str(f) + " duplicates triangle " + std::to_string(given[g - 1].id)); continue; }
+      if(g > 0 && !less3(given[g - 1].v, v)) {
+        const std::uint32_t f0 = given[g - 1].id;
+        const bool first_repeat = g < 2 || less3(given[g - 2].v, v);
+        if(lattice || !first_repeat || same_orientation(f, f0)) {
+          R.fail(Check_3::interface, tri_str(f) + " duplicates triangle " + std::to_string(f0)
+                 + (lattice || !first_repeat ? "" : " in the same orientation"));
+          second_copy[f] = 1;
+          continue;
+        }
+        second_copy[f] = 1;
+        // (When the first copy was no expected face, that is reported already.)
+        if(e > 0 && !less3(faces[expected[e - 1].first].v, v) && !pair_ok(f, expected[e - 1]))
+          R.fail(Check_3::interface, tri_str(f) + " should name the materials " + lab(expected[e - 1].a) + " and " + lab(expected[e - 1].b));
+        continue;
+      }
       while(e < expected.size() && less3(faces[expected[e].first].v, v)) {
         const Expected& x = expected[e];
         R.fail(Check_3::interface, "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
@@ -673,10 +788,12 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       if(e < expected.size() && !less3(v, faces[expected[e].first].v)) {
         const Expected& x = expected[e];
         ++e;
-        if(FM[f][0] != x.a || FM[f][1] != x.b) {
-          R.fail(Check_3::interface, tri_str(f) + " should have the pair (" + lab(x.a) + "," + lab(x.b) + ")");
+        if(!pair_ok(f, x)) {
+          if(lattice) R.fail(Check_3::interface, tri_str(f) + " should have the pair (" + lab(x.a) + "," + lab(x.b) + ")");
+          else R.fail(Check_3::interface, tri_str(f) + " should name the materials " + lab(x.a) + " and " + lab(x.b) + " of the tets on either side");
           continue;
         }
+        if(!lattice) continue;
         const std::uint32_t t = x.side_a / 4;
         const std::uint32_t apex = T[t][x.side_a % 4];
         if(CGAL::orientation(P[F[f][0]], P[F[f][1]], P[F[f][2]], P[apex]) != CGAL::NEGATIVE)
@@ -708,12 +825,15 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     std::vector<Edge_side> es;
     es.reserve(6 * F.size());
     for(std::size_t f = 0; f < F.size(); ++f)
-      for(int i = 0; i < 3; ++i) {
+      for(int i = 0; i < 3 && !second_copy[f]; ++i) {
         std::uint32_t a = F[f][i], b = F[f][(i + 1) % 3];
         if(a > b) std::swap(a, b);
         if(a == b) continue;
-        es.push_back({a, b, FM[f][0], std::uint32_t(f)});
-        if(FM[f][1] != FM[f][0]) es.push_back({a, b, FM[f][1], std::uint32_t(f)});
+        // Neutral: 0 (unmeshed) and outside_label are one side, the unmeshed space.
+        const std::uint32_t s0 = !lattice && unmeshed(FM[f][0]) ? outside_label : FM[f][0];
+        const std::uint32_t s1 = !lattice && unmeshed(FM[f][1]) ? outside_label : FM[f][1];
+        es.push_back({a, b, s0, std::uint32_t(f)});
+        if(s1 != s0) es.push_back({a, b, s1, std::uint32_t(f)});
       }
     std::sort(es.begin(), es.end(), [](const Edge_side& x, const Edge_side& y) {
       return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : (x.side != y.side ? x.side < y.side : x.tri < y.tri));

@@ -35,6 +35,9 @@ struct Medit_read_info_3
   /// Without a pair map: the triangle references as read (the caller may rebuild the pairs with
   /// `rebuild_triangle_pairs_3()`); `triangle_materials` is then {ref, ref}.
   std::vector<std::uint32_t> triangle_references;
+  /// The words after `# generator` (the package's writer: `ldcmesh lattice` for the mesher's own
+  /// lattice meshes), empty without such a line.
+  std::string generator;
 };
 
 namespace internal {
@@ -114,11 +117,19 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   if(in.bad()) throw std::runtime_error("medit: read error");
   internal::Medit_tokenizer tok(text);
   std::map<std::uint64_t, std::array<std::uint32_t, 2>> pairs;
-  auto on_comment = [&pairs](const std::string& c, std::size_t line) {
+  std::string generator;
+  auto on_comment = [&pairs, &generator](const std::string& c, std::size_t line) {
     std::istringstream s(c);
     std::string w, a, b;
     std::uint64_t id;
-    if(!(s >> w) || w != "pair") return;
+    if(!(s >> w)) return;
+    if(w == "generator") {
+      std::string word;
+      generator.clear();
+      while(s >> word) generator += (generator.empty() ? "" : " ") + word;
+      return;
+    }
+    if(w != "pair") return;
     if(!(s >> id >> a >> b))
       throw std::runtime_error("medit line " + std::to_string(line) + ": malformed '# pair ID A B' line");
     auto label = [line](const std::string& t) -> std::uint32_t {
@@ -214,6 +225,7 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   if(info) {
     info->has_pair_map = mapped;
     info->triangle_references = std::move(tri_refs);
+    info->generator = generator;
   }
   return mesh;
 }

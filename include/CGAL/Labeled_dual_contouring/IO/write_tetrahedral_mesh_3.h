@@ -77,11 +77,15 @@ inline std::map<std::array<std::uint32_t, 2>, std::uint32_t> interface_pair_ids(
 
 /// Medit .mesh: Vertices (reference 0), Triangles (the interface triangles, reference = pair id,
 /// the mapping written as comment lines `# pair ID A B` just before the section; B = 4294967295
-/// is the image box), Tetrahedra (reference = material label). Indices are 1-based.
-inline void write_medit(std::ostream& os, const Tetrahedral_mesh_3& mesh)
+/// is the image box), Tetrahedra (reference = material label). Indices are 1-based. A non-empty
+/// `generator` is written as `# generator WORDS` (`ldcmesh check` runs its lattice checks on
+/// `ldcmesh lattice`; say so only for a mesh whose vertices the mesher placed).
+inline void write_medit(std::ostream& os, const Tetrahedral_mesh_3& mesh, const std::string& generator = std::string())
 {
   internal::Writer w(os);
-  w.t("MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n").u(mesh.points.size()).c('\n');
+  w.t("MeshVersionFormatted 2\n");
+  if(!generator.empty()) w.t("# generator ").t(generator).c('\n');
+  w.t("\nDimension 3\n\nVertices\n").u(mesh.points.size()).c('\n');
   for(const auto& p : mesh.points) w.d(p.x()).c(' ').d(p.y()).c(' ').d(p.z()).t(" 0\n");
   const auto ids = interface_pair_ids(mesh);
   w.t("\n# interface pair ids: # pair ID A B (A < B; B = 0 is the background, 4294967295 the image box)\n");
@@ -247,9 +251,11 @@ inline void write_interface_ply(std::ostream& os, const Tetrahedral_mesh_3& mesh
 
 /// Writes the tetrahedral mesh (.mesh or .vtu) or the interface surface (.off or .ply) by
 /// extension. Throws std::invalid_argument for another extension, std::runtime_error on I/O error.
-inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_for_format, const Tetrahedral_mesh_3& mesh)
+/// `generator`: see `write_medit()` (.mesh only).
+inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_for_format, const Tetrahedral_mesh_3& mesh,
+                                     const std::string& generator = std::string())
 {
-  if(internal::ends_with_nocase(path_for_format, ".mesh")) write_medit(os, mesh);
+  if(internal::ends_with_nocase(path_for_format, ".mesh")) write_medit(os, mesh, generator);
   else if(internal::ends_with_nocase(path_for_format, ".vtu")) write_vtu(os, mesh);
   else if(internal::ends_with_nocase(path_for_format, ".off")) write_interface_off(os, mesh);
   else if(internal::ends_with_nocase(path_for_format, ".ply")) write_interface_ply(os, mesh);
@@ -257,9 +263,10 @@ inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_f
 }
 
 /// Writes through a temporary file renamed into place, so a failed write leaves nothing behind.
-inline void write_tetrahedral_mesh_3(const std::string& path, const Tetrahedral_mesh_3& mesh)
+inline void write_tetrahedral_mesh_3(const std::string& path, const Tetrahedral_mesh_3& mesh,
+                                     const std::string& generator = std::string())
 {
-  internal::write_atomically(path, [&](std::ostream& out) { write_tetrahedral_mesh_3(out, path, mesh); });
+  internal::write_atomically(path, [&](std::ostream& out) { write_tetrahedral_mesh_3(out, path, mesh, generator); });
 }
 
 } // namespace IO
