@@ -72,7 +72,7 @@ Check_result check_mesh(const Mesh& m, const Oracle& o, bool mesh_background = f
   Check_result r;
 #ifdef LDC_TEST_HAS_VALIDATOR
   {
-    const auto report = LDC::validate_tetrahedral_mesh_3(m, o, params::mesh_background(mesh_background).cell_size(cell_size));
+    const auto report = LDC::validate_tetrahedral_mesh_3(m, o, params::mesh_background(mesh_background).cell_size(cell_size).lattice_checks(true));
     EXPECT_TRUE(report.ok()) << report.text();
   }
 #endif
@@ -505,7 +505,7 @@ void check_smoothing(const Oracle& oracle, const char* what)
   const Mesh m0 = LDC::labeled_dual_contouring_3(oracle, params::statistics(&s0));
   const Mesh m1 = LDC::labeled_dual_contouring_3(oracle, params::smoothing_iterations(3).statistics(&s1));
   ASSERT_FALSE(m0.tetrahedra.empty());
-  const auto rep = LDC::validate_tetrahedral_mesh_3(m1, oracle, params::smoothing_iterations(3));
+  const auto rep = LDC::validate_tetrahedral_mesh_3(m1, oracle, params::smoothing_iterations(3).lattice_checks(true));
   EXPECT_TRUE(rep.ok()) << rep.text();
   ASSERT_EQ(m0.points.size(), m1.points.size());
   EXPECT_EQ(m0.tetrahedra, m1.tetrahedra);
