@@ -54,6 +54,11 @@ struct Named_parameters
   Named_parameters& improvement_threshold(double v) { improvement_threshold_ = v; return *this; }
   Named_parameters& improvement_statistics(Improvement_statistics_3* s) { improvement_statistics_ = s; return *this; }
   // ---
+  /// validate_tetrahedral_mesh_3() only: also run the checks that hold for this package's lattice
+  /// meshes alone (locality, grains at grid points, interface orientation convention). Default:
+  /// the mesher-neutral checks only.
+  bool lattice_checks_ = false;
+  Named_parameters& lattice_checks(bool v) { lattice_checks_ = v; return *this; }
 
   Named_parameters& cell_size(std::size_t v) { cell_size_ = v; return *this; }
   Named_parameters& mesh_background(bool v) { mesh_background_ = v; return *this; }
@@ -82,6 +87,7 @@ inline Named_parameters improve_quality(bool v) { return Named_parameters().impr
 inline Named_parameters improvement_rounds(int v) { return Named_parameters().improvement_rounds(v); }
 inline Named_parameters improvement_threshold(double v) { return Named_parameters().improvement_threshold(v); }
 inline Named_parameters improvement_statistics(Improvement_statistics_3* s) { return Named_parameters().improvement_statistics(s); }
+inline Named_parameters lattice_checks(bool v) { return Named_parameters().lattice_checks(v); }
 
 } // namespace parameters
 } // namespace Labeled_dual_contouring
