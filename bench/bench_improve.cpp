@@ -133,18 +133,14 @@ void run(const std::string& name, const Oracle& oracle)
   const Mesh im = LDC::improve_tetrahedral_mesh_3(m, LDC::parameters::improvement_statistics(&st));
   auto t2 = std::chrono::steady_clock::now();
   const double mesh_s = std::chrono::duration<double>(t1 - t0).count(), imp_s = std::chrono::duration<double>(t2 - t1).count();
-  // Until the mesher-neutral validator lands, the lattice checks (locality, grid-point grains)
-  // do not apply to moved vertices: report them apart.
-  auto verdict = [&](const Mesh& x) {
-    const auto r = LDC::validate_tetrahedral_mesh_3(x, oracle);
-    std::size_t neutral = 0;
-    for(int c = 0; c < int(LDC::Check_3::number_of_checks); ++c)
-      if(LDC::Check_3(c) != LDC::Check_3::locality && LDC::Check_3(c) != LDC::Check_3::lost_grain) neutral += r.count(LDC::Check_3(c));
-    return std::string(neutral == 0 ? "neutral checks VALID" : "neutral checks INVALID") + " (lattice: locality " +
-           std::to_string(r.count(LDC::Check_3::locality)) + ", lost_grain " + std::to_string(r.count(LDC::Check_3::lost_grain)) + ")";
+  // The mesher-neutral validator (default set); the lattice checks only for the unimproved mesh.
+  auto verdict = [&](const Mesh& x, bool lattice) {
+    const auto r = LDC::validate_tetrahedral_mesh_3(x, oracle, LDC::parameters::lattice_checks(lattice));
+    return std::string(r.ok() ? "VALID" : "INVALID (" + std::to_string(r.number_of_failures()) + " failures)") +
+           (lattice ? " incl. lattice checks" : " (neutral checks)");
   };
-  print("before", figures(m), mesh_s, verdict(m));
-  print("improved", figures(im), imp_s, verdict(im));
+  print("before", figures(m), mesh_s, verdict(m, true));
+  print("improved", figures(im), imp_s, verdict(im, false));
   const auto v0 = volumes(m), v1 = volumes(im);
   double worst = 0;
   for(const auto& e : v0) {

@@ -89,7 +89,7 @@ inline int cmd_improve(int argc, char** argv)
     throw std::runtime_error(input + ": " + e.what());
   }
   for(const std::string& o : outputs)
-    write_atomically(o, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, o, out); });
+    write_atomically(o, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, o, out, "ldcmesh improved"); });
   if(!quiet) {
     LDC::Mesh_statistics_3 before, after;
     LDC::compute_mesh_quality_3(mesh, before);

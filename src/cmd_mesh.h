@@ -125,7 +125,7 @@ inline int cmd_mesh(int argc, char** argv)
 
   const auto t1 = std::chrono::steady_clock::now();
   // The mesher's own lattice mesh: `ldcmesh check` runs its lattice checks on it too.
-  const std::string generator = "ldcmesh lattice";
+  const std::string generator = improve ? "ldcmesh improved" : "ldcmesh lattice"; // improved: vertices moved
   for(const std::string& out : outputs)
     write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh, generator); });
   for(const std::string& out : surfaces)

@@ -31,18 +31,13 @@ using Mesh = LDC::Tetrahedral_mesh_3;
 using Point_3 = Mesh::Point_3;
 using namespace ldc_robust;
 
-// The validator's checks that hold for any mesh. Its lattice checks (locality, grains looked up
-// at grid points) assume vertices where the mesher put them, so they are left out for improved
-// meshes until the mesher-neutral validator (branch validator) lands.
+// The mesher-neutral validator (its default), nothing in it skipped.
 template <class Oracle>
 std::size_t neutral_failures(const Mesh& m, const Oracle& o, bool background = false)
 {
   const auto r = LDC::validate_tetrahedral_mesh_3(m, o, params::mesh_background(background));
-  std::size_t n = 0;
-  for(int c = 0; c < int(LDC::Check_3::number_of_checks); ++c)
-    if(LDC::Check_3(c) != LDC::Check_3::locality && LDC::Check_3(c) != LDC::Check_3::lost_grain) n += r.count(LDC::Check_3(c));
-  if(n) ADD_FAILURE() << r.text();
-  return n;
+  if(!r.ok()) ADD_FAILURE() << r.text();
+  return r.number_of_failures();
 }
 
 std::set<std::array<std::uint32_t, 5>> tet_set(const Mesh& m)
