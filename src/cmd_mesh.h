@@ -60,7 +60,7 @@ inline void mesh_3_usage(std::ostream& out)
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu,msh,inp,xdmf} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
          "                    [--adaptive [--tolerance E] [--max-cell-size N]]\n"
-         "                    [--json] [--quiet]\n"
+         "                    [--improve | --no-improve] [--json] [--quiet]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
          "filling the voxel box with planar box faces. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -88,6 +88,8 @@ inline void mesh_3_usage(std::ostream& out)
          "  --tolerance E       adaptive: largest RMS distance, in voxels, from a merged cell's\n"
          "                      vertex to the interface inside it (default 0.5)\n"
          "  --max-cell-size N   adaptive: largest cell edge in voxels (default: no limit)\n"
+         "  --improve           quality improvement (vertex groups, smoothing, flips, edge removal:\n"
+         "                      improve_tetrahedral_mesh_3); --no-improve: off (the default)\n"
          "  --json              print the statistics as one JSON object\n"
          "  --quiet             no progress display and no text report\n";
 }
@@ -104,6 +106,7 @@ inline int cmd_mesh(int argc, char** argv)
   IO::Mesh_write_options write_options;
   IO::Read_options read_options;
   Adaptive_options_3 adaptive;
+  bool improve = false;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -133,6 +136,8 @@ inline int cmd_mesh(int argc, char** argv)
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(parse_adaptive_option_3(arg, value, adaptive)) {}
+    else if(arg == "--improve") improve = true;
+    else if(arg == "--no-improve") improve = false;
     else if(arg == "--json") json = true;
     else if(arg == "--quiet" || arg == "-q") quiet = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh mesh --help')");
@@ -163,6 +168,7 @@ inline int cmd_mesh(int argc, char** argv)
   if(cell_size > 1)
     std::cerr << "ldcmesh mesh: warning: --cell-size " << cell_size << " subsamples the image; grains thinner than "
               << cell_size << " voxels can be lost (--adaptive coarsens without losing any)\n";
+  np.improve_quality(improve);
   if(!quiet) np.progress(progress);
   LDC::Mesh_statistics_3 st;
   const bool report = json || !quiet;
@@ -177,6 +183,9 @@ inline int cmd_mesh(int argc, char** argv)
   if(mesh.tetrahedra.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
 
   const auto t1 = std::chrono::steady_clock::now();
+  // The mesher's own lattice mesh: `ldcmesh check` runs its lattice checks on it too; an
+  // improved mesh has its vertices moved off the lattice.
+  write_options.generator = improve ? "ldcmesh improved" : adaptive.on ? "ldcmesh lattice adaptive" : "ldcmesh lattice";
   for(const std::string& out : outputs) IO::write_tetrahedral_mesh_3(out, mesh, write_options);
   for(const std::string& out : surfaces)
     write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });

@@ -80,11 +80,15 @@ inline std::map<std::array<std::uint32_t, 2>, std::uint32_t> interface_pair_ids(
 
 /// Medit .mesh: Vertices (reference 0), Triangles (the interface triangles, reference = pair id,
 /// the mapping written as comment lines `# pair ID A B` just before the section; B = 4294967295
-/// is the image box), Tetrahedra (reference = material label). Indices are 1-based.
-inline void write_medit(std::ostream& os, const Tetrahedral_mesh_3& mesh)
+/// is the image box), Tetrahedra (reference = material label). Indices are 1-based. A non-empty
+/// `generator` is written as `# generator WORDS` (`ldcmesh check` runs its lattice checks on
+/// `ldcmesh lattice`; say so only for a mesh whose vertices the mesher placed).
+inline void write_medit(std::ostream& os, const Tetrahedral_mesh_3& mesh, const std::string& generator = std::string())
 {
   internal::Writer w(os);
-  w.t("MeshVersionFormatted 2\n\nDimension 3\n\nVertices\n").u(mesh.points.size()).c('\n');
+  w.t("MeshVersionFormatted 2\n");
+  if(!generator.empty()) w.t("# generator ").t(generator).c('\n');
+  w.t("\nDimension 3\n\nVertices\n").u(mesh.points.size()).c('\n');
   for(const auto& p : mesh.points) w.d(p.x()).c(' ').d(p.y()).c(' ').d(p.z()).t(" 0\n");
   const auto ids = interface_pair_ids(mesh);
   w.t("\n# interface pair ids: # pair ID A B (A < B; B = 0 is the background, 4294967295 the image box)\n");
@@ -253,6 +257,8 @@ struct Mesh_write_options
 {
   /// Gmsh .msh files in binary (smaller, faster to load) rather than ASCII.
   bool msh_binary = true;
+  /// Written as a `# generator` comment line into .mesh files (see `write_medit()`).
+  std::string generator;
 };
 
 /// Whether `write_tetrahedral_mesh_3()` writes a tetrahedral mesh (not just its surface) to a file
@@ -275,7 +281,7 @@ inline bool is_tetrahedral_mesh_output(const std::string& path)
 inline void write_tetrahedral_mesh_3(std::ostream& os, const std::string& path_for_format, const Tetrahedral_mesh_3& mesh,
                                      const Mesh_write_options& options = Mesh_write_options())
 {
-  if(internal::ends_with_nocase(path_for_format, ".mesh")) write_medit(os, mesh);
+  if(internal::ends_with_nocase(path_for_format, ".mesh")) write_medit(os, mesh, options.generator);
   else if(internal::ends_with_nocase(path_for_format, ".vtu")) write_vtu(os, mesh);
   else if(internal::ends_with_nocase(path_for_format, ".msh")) internal::write_gmsh_3(os, mesh, options.msh_binary);
   else if(internal::ends_with_nocase(path_for_format, ".inp")) internal::write_abaqus_3(os, mesh);
