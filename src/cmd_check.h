@@ -18,6 +18,7 @@
 #include <CGAL/Labeled_dual_contouring/Image_3_oracle.h>
 #endif
 
+#include <chrono>
 #include <cstdlib>
 #include <iostream>
 #include <string>
@@ -40,7 +41,8 @@ inline void check_usage(std::ostream& out)
          "  --lattice                also the checks that hold for ldcmesh's own lattice meshes only\n"
          "                           (locality, grains at grid points, interface convention); default:\n"
          "                           when the file has the line '# generator ldcmesh lattice'\n"
-         "  --no-lattice             the mesher-neutral checks only, whatever the file says\n";
+         "  --no-lattice             the mesher-neutral checks only, whatever the file says\n"
+         "  --timings                the time of reading and of each validation stage, on stderr\n";
 }
 
 inline int cmd_check(int argc, char** argv)
@@ -51,6 +53,7 @@ inline int cmd_check(int argc, char** argv)
   int background = -1; // -1: from the mesh
   std::size_t cell_size = 1;
   int lattice = -1; // -1: from the file's '# generator' line
+  bool timings = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "--help" || a == "-h") {
@@ -60,6 +63,7 @@ inline int cmd_check(int argc, char** argv)
     else if(a == "--mesh-background") background = 1;
     else if(a == "--no-mesh-background") background = 0;
     else if(a == "--lattice") lattice = 1;
+    else if(a == "--timings") timings = true;
     else if(a == "--no-lattice") lattice = 0;
     else if(a == "--cell-size") {
       if(i + 1 >= argc) throw Usage_error("--cell-size needs a value");
@@ -72,8 +76,10 @@ inline int cmd_check(int argc, char** argv)
   }
   if(files.size() != 2) throw Usage_error("expected MESH and IMAGE (see 'ldcmesh check --help')");
 
+  const auto t0 = std::chrono::steady_clock::now();
   LDC::IO::Medit_read_info_3 info;
   LDC::Tetrahedral_mesh_3 mesh = LDC::IO::read_medit_mesh_3(files[0], &info);
+  const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   bool mesh_background = background == 1;
   if(background < 0)
     for(std::uint32_t m : mesh.tetrahedron_materials)
@@ -95,6 +101,10 @@ inline int cmd_check(int argc, char** argv)
                       + (orphans ? " (" + std::to_string(orphans) + " triangles bound no tetrahedron)" : std::string()));
     }
     LDC::Validation_report_3 report = LDC::validate_tetrahedral_mesh_3(mesh, oracle, np);
+    if(timings) {
+      std::cerr << "read_mesh " << read_seconds << " s\n";
+      for(const auto& st : report.stage_seconds) std::cerr << st.first << " " << st.second << " s\n";
+    }
     report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
     report.notes.push_back(std::string(lattice_checks ? "mesher-neutral and lattice checks" : "mesher-neutral checks only")
                            + (lattice < 0 ? (from_ldcmesh ? " (the file says '# generator " + info.generator + "')" : std::string(" (no '# generator ldcmesh lattice' line)")) : std::string()));

@@ -11,12 +11,14 @@
 #include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
 
 #include <cerrno>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <variant>
 #include <vector>
@@ -27,7 +29,7 @@ inline void mesh_3_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
-         "                    [--json] [--quiet]\n"
+         "                    [--json] [--quiet] [--no-check] [--keep-invalid]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
          "filling the voxel box with planar box faces. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -45,6 +47,10 @@ inline void mesh_3_usage(std::ostream& out)
          "                      when all tets stay positive and the worst dihedral angle does not\n"
          "                      drop; grid points, box and triple-line vertices stay; default off)\n"
          "  --json              print the statistics as one JSON object\n"
+         "  --no-check          do not validate the mesh before writing it (by default it is\n"
+         "                      validated, see 'ldcmesh check', and the verdict is reported)\n"
+         "  --keep-invalid      write the mesh even when it is invalid (exit status 3 all the same;\n"
+         "                      without it an invalid mesh is not written)\n"
          "  --quiet             no progress display and no text report\n";
 }
 
@@ -57,6 +63,7 @@ inline int cmd_mesh(int argc, char** argv)
   std::size_t cell_size = 1;
   std::size_t smooth = 0;
   bool background = false, json = false, qef = true, quiet = false;
+  bool validate = true, keep_invalid = false;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -82,6 +89,8 @@ inline int cmd_mesh(int argc, char** argv)
     else if(arg == "--no-qef") qef = false;
     else if(arg == "--json") json = true;
     else if(arg == "--quiet" || arg == "-q") quiet = true;
+    else if(arg == "--no-check") validate = false;
+    else if(arg == "--keep-invalid") keep_invalid = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh mesh --help')");
     else if(image_path.empty()) image_path = arg;
     else throw Usage_error("more than one image given ('" + image_path + "' and '" + arg + "')");
@@ -117,6 +126,36 @@ inline int cmd_mesh(int argc, char** argv)
   }, image);
   if(mesh.tetrahedra.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
 
+  // Tests of the refusal below need an invalid mesh, which the mesher does not make.
+  if(const char* fault = std::getenv("LDCMESH_INJECT_FAULT"))
+    if(std::string(fault) == "flip-tet") std::swap(mesh.tetrahedra[0][0], mesh.tetrahedra[0][1]);
+  // Validate before writing: the topology promise is checked on every mesh that leaves.
+  bool valid = true;
+  std::string verdict_text, verdict_json;
+  if(validate) {
+    const auto tv = std::chrono::steady_clock::now();
+    if(!quiet) progress("validate", 0);
+    const LDC::Validation_report_3 vr = std::visit([&](const auto& im) {
+      // Our own lattice mesh (smoothing keeps grid points and locality): all checks, as the
+      // file's generator line promises. A step that moves vertices off the lattice must drop both.
+      return LDC::validate_tetrahedral_mesh_3(mesh, im, LDC::parameters::cell_size(cell_size).mesh_background(background)
+                                                          .lattice_checks(true));
+    }, image);
+    if(!quiet) progress("validate", 1);
+    const double vs = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
+    valid = vr.ok();
+    verdict_text = "validation: " + std::string(valid ? "VALID" : "INVALID") + " (" + std::to_string(vs) + " s)\n";
+    if(!valid) verdict_text += vr.text();
+    verdict_json = "\"validation\": " + vr.json() + ", \"validation_seconds\": " + std::to_string(vs);
+    if(!valid && !keep_invalid) {
+      std::cerr << "ldcmesh mesh: " << image_path << ": the mesh is INVALID (" << vr.number_of_failures()
+                << " failures); nothing written (--keep-invalid writes it anyway)\n";
+      if(json) std::cout << "{" << verdict_json << "}\n";
+      else std::cout << vr.text();
+      return 3;
+    }
+  }
+
   const auto t1 = std::chrono::steady_clock::now();
   // The mesher's own lattice mesh: `ldcmesh check` runs its lattice checks on it too.
   const std::string generator = "ldcmesh lattice";
@@ -127,10 +166,19 @@ inline int cmd_mesh(int argc, char** argv)
   if(report) {
     st.stage_seconds.insert(st.stage_seconds.begin(), {"read", read_seconds});
     st.stage_seconds.emplace_back("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
-    if(json) LDC::write_statistics_json(std::cout, st);
-    else LDC::write_statistics_text(std::cout, st);
+    if(json) {
+      std::ostringstream js;
+      LDC::write_statistics_json(js, st);
+      std::string j = js.str();
+      const std::size_t close = j.rfind('}');
+      if(validate && close != std::string::npos) j.insert(close, ", " + verdict_json);
+      std::cout << j;
+    } else {
+      LDC::write_statistics_text(std::cout, st);
+      std::cout << verdict_text;
+    }
   }
-  return 0;
+  return valid ? 0 : 3;
 }
 
 } // namespace ldcmesh

@@ -974,3 +974,54 @@ TEST(Ldcmesh_check, ExitStatusFollowsTheVerdict)
   EXPECT_NE(out.find("ldcmesh check: "), std::string::npos) << out;
   run("rm -rf " + dir);
 }
+
+TEST(Ldcmesh_mesh, ValidatesBeforeWriting)
+{
+  const std::string dir = std::string(LDC_BINARY_DIR) + "/test_validator_3_mesh." + std::to_string(::getpid());
+  ASSERT_EQ(run("mkdir -p " + dir), 0);
+  Image img(5, 4, 3, {1, 1, 1}, {0, 0, 0}, 1);
+  fill(img, {2, 0, 0}, {5, 4, 3}, 2);
+  img.set_label(4, 3, 2, 3);
+  write_inr(dir + "/img.inr", img);
+  const std::string exe = LDC_LDCMESH;
+  std::string out;
+  EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/a.mesh", &out), 0) << out;
+  EXPECT_NE(out.find("validation: VALID"), std::string::npos) << out;
+  std::ifstream written(dir + "/a.mesh");
+  std::string first, second;
+  std::getline(written, first);
+  std::getline(written, second);
+  EXPECT_EQ(second, "# generator ldcmesh lattice");
+  EXPECT_EQ(run(exe + " check " + dir + "/a.mesh " + dir + "/img.inr", &out), 0) << out;
+  EXPECT_NE(out.find("mesher-neutral and lattice checks (the file says"), std::string::npos) << out;
+  EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/b.mesh --json --quiet", &out), 0) << out;
+  EXPECT_NE(out.find("\"validation\": {\"valid\": true"), std::string::npos) << out;
+  EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/c.mesh --json --no-check", &out), 0) << out;
+  EXPECT_EQ(out.find("\"validation\""), std::string::npos) << out;
+  // An invalid mesh (a tet flipped on purpose) is not written, exit status 3; --keep-invalid writes it.
+  EXPECT_EQ(run("LDCMESH_INJECT_FAULT=flip-tet " + exe + " mesh " + dir + "/img.inr -o " + dir + "/d.mesh --quiet", &out), 3) << out;
+  EXPECT_NE(out.find("INVALID"), std::string::npos) << out;
+  EXPECT_NE(out.find("orientation: 1"), std::string::npos) << out;
+  EXPECT_FALSE(std::ifstream(dir + "/d.mesh").good());
+  EXPECT_EQ(run("LDCMESH_INJECT_FAULT=flip-tet " + exe + " mesh " + dir + "/img.inr -o " + dir + "/e.mesh --quiet --keep-invalid", &out), 3) << out;
+  EXPECT_TRUE(std::ifstream(dir + "/e.mesh").good());
+  EXPECT_EQ(run(exe + " check " + dir + "/e.mesh " + dir + "/img.inr", &out), 1) << out;
+  EXPECT_EQ(run("LDCMESH_INJECT_FAULT=flip-tet " + exe + " mesh " + dir + "/img.inr -o " + dir + "/f.mesh --quiet --no-check", &out), 0) << out;
+  run("rm -rf " + dir);
+}
+
+TEST(Validator_3, SameReportForAnyNumberOfThreads)
+{
+  // Failures are merged in chunk order: the report of a broken mesh is the same in parallel.
+  const Image img = LDC::voronoi_polycrystal_3({12, 12, 12}, 9, 5);
+  auto mesh = voxel_mesh(img, false);
+  for(std::size_t t = 0; t < mesh.tetrahedra.size(); t += 997) std::swap(mesh.tetrahedra[t][0], mesh.tetrahedra[t][1]);
+  mesh.interface_triangles.resize(mesh.interface_triangles.size() - 50);
+  mesh.triangle_materials.resize(mesh.triangle_materials.size() - 50);
+  const auto a = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::parallel(false).lattice_checks(true));
+  const auto b = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::parallel(true).lattice_checks(true));
+  EXPECT_FALSE(a.ok());
+  EXPECT_GE(a.count(Check_3::orientation), 10u);
+  EXPECT_EQ(a.text(), b.text());
+  EXPECT_EQ(a.json(), b.json());
+}

@@ -10,10 +10,12 @@
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/reference_topology_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/validator_parallel_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -21,6 +23,7 @@
 #include <limits>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -82,6 +85,9 @@ struct Validation_report_3
   std::vector<Material_report_3> materials;
   bool reference_computed = false;
   double mesh_volume = 0, box_volume = 0;
+  /// Wall time of the validator's stages (not part of text() or json(), which do not depend on
+  /// the machine).
+  std::vector<std::pair<std::string, double>> stage_seconds;
 
   bool ok() const
   {
@@ -180,20 +186,6 @@ struct Validation_report_3
 
 namespace internal {
 
-struct Validator_face_3
-{
-  std::uint32_t v[3];
-  std::uint32_t owner; // tet * 4 + local face (opposite local vertex)
-  bool operator<(const Validator_face_3& o) const
-  {
-    if(v[0] != o.v[0]) return v[0] < o.v[0];
-    if(v[1] != o.v[1]) return v[1] < o.v[1];
-    if(v[2] != o.v[2]) return v[2] < o.v[2];
-    return owner < o.owner;
-  }
-  bool same(const Validator_face_3& o) const { return v[0] == o.v[0] && v[1] == o.v[1] && v[2] == o.v[2]; }
-};
-
 inline void sort3(std::uint32_t* v)
 {
   if(v[0] > v[1]) std::swap(v[0], v[1]);
@@ -258,6 +250,12 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   };
   auto lab = [](std::uint32_t l) { return l == outside_label ? std::string("outside") : std::to_string(l); };
 
+  auto clock_start = std::chrono::steady_clock::now();
+  auto stage = [&](const char* name) {
+    const auto now = std::chrono::steady_clock::now();
+    R.stage_seconds.emplace_back(name, std::chrono::duration<double>(now - clock_start).count());
+    clock_start = now;
+  };
   // ---- 0. Input sanity: without it nothing below is safe.
   if(TM.size() != T.size()) R.fail(Check_3::input, "tetrahedron_materials has " + std::to_string(TM.size()) + " entries for " + std::to_string(T.size()) + " tetrahedra");
   if(FM.size() != F.size()) R.fail(Check_3::input, "triangle_materials has " + std::to_string(FM.size()) + " entries for " + std::to_string(F.size()) + " triangles");
@@ -299,45 +297,44 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       R.fail(Check_3::input, tet_str(t) + ": material " + lab(TM[t]) + (tmat[t] == L ? " is not in the image" : " is not meshed"));
   }
 
-  // ---- 1. Orientation, volume, duplicates.
-  for(std::size_t t = 0; t < T.size(); ++t) {
-    const Point_3 &a = P[T[t][0]], &b = P[T[t][1]], &c = P[T[t][2]], &d = P[T[t][3]];
-    const CGAL::Orientation o = CGAL::orientation(a, b, c, d);
-    if(o != CGAL::POSITIVE)
-      R.fail(Check_3::orientation, tet_str(t) + (o == CGAL::ZERO ? " is flat" : " is negative"));
-    R.mesh_volume += CGAL::volume(a, b, c, d);
-  }
-  {
-    std::vector<std::array<std::uint32_t, 5>> keys(T.size());
-    for(std::size_t t = 0; t < T.size(); ++t) {
-      std::array<std::uint32_t, 4> s = T[t];
-      std::sort(s.begin(), s.end());
-      keys[t] = {s[0], s[1], s[2], s[3], std::uint32_t(t)};
+  // The passes below run on fixed chunks, in parallel when np.parallel_; failures are merged in
+  // chunk order and sums are of integers (or per chunk, added in order), so the report does not
+  // depend on the number of threads.
+  typedef internal::Chunk_failures_3<std::size_t(Check_3::number_of_checks)> Chunk;
+  const bool par = np.parallel_;
+  auto merge = [&R](Chunk& c) {
+    std::array<std::size_t, std::size_t(Check_3::number_of_checks)> shown{};
+    for(auto& m : c.messages) {
+      const std::size_t k = std::size_t(m.first);
+      if(R.failure_counts[k] + shown[k]++ < Validation_report_3::messages_per_kind)
+        R.failures.push_back(std::string("[") + check_name(Check_3(k)) + "] " + m.second);
     }
-    std::sort(keys.begin(), keys.end());
-    for(std::size_t i = 1; i < keys.size(); ++i)
-      if(std::equal(keys[i].begin(), keys[i].begin() + 4, keys[i - 1].begin()))
-        R.fail(Check_3::duplicate, tet_str(keys[i][4]) + " has the vertices of tet " + std::to_string(keys[i - 1][4]));
+    for(std::size_t k = 0; k < c.counts.size(); ++k) R.failure_counts[k] += c.counts[k];
+    c = Chunk();
+  };
+  const std::size_t NT = T.size();
+  const std::size_t tet_chunk = std::size_t(1) << 15;
+  const std::size_t tet_chunks = (NT + tet_chunk - 1) / tet_chunk;
+
+  stage("input");
+  // ---- 1. Orientation and volume.
+  {
+    std::vector<Chunk> parts(tet_chunks);
+    std::vector<double> vol(tet_chunks, 0.0);
+    internal::for_chunks(NT, tet_chunk, par, [&](std::size_t b, std::size_t e, std::size_t c) {
+      for(std::size_t t = b; t < e; ++t) {
+        const Point_3 &p0 = P[T[t][0]], &p1 = P[T[t][1]], &p2 = P[T[t][2]], &p3 = P[T[t][3]];
+        const CGAL::Orientation o = CGAL::orientation(p0, p1, p2, p3);
+        if(o != CGAL::POSITIVE)
+          parts[c].fail(int(Check_3::orientation), tet_str(t) + (o == CGAL::ZERO ? " is flat" : " is negative"));
+        vol[c] += CGAL::volume(p0, p1, p2, p3);
+      }
+    }, [&](std::size_t c) { merge(parts[c]); R.mesh_volume += vol[c]; });
   }
   if(R.mesh_volume > R.box_volume * (1 + 1e-9))
     R.fail(Check_3::coverage, "the tetrahedra's volume exceeds the box's: some overlap");
   if(background && std::abs(R.mesh_volume - R.box_volume) > 1e-9 * R.box_volume)
     R.fail(Check_3::coverage, "with the background meshed, the tetrahedra should fill the box");
-
-  // ---- 2. Faces: sort the 4T faces; nb[t*4+i] = the tet-face across, NONE if none.
-  const std::size_t NT = T.size();
-  std::vector<internal::Validator_face_3> faces(4 * NT);
-  for(std::size_t t = 0; t < NT; ++t)
-    for(int i = 0; i < 4; ++i) {
-      internal::Validator_face_3& f = faces[4 * t + i];
-      int k = 0;
-      for(int j = 0; j < 4; ++j)
-        if(j != i) f.v[k++] = T[t][j];
-      internal::sort3(f.v);
-      f.owner = std::uint32_t(4 * t + i);
-    }
-  std::sort(faces.begin(), faces.end());
-  std::vector<std::uint32_t> nb(4 * NT, NONE);
 
   auto on_box_plane = [&](const std::uint32_t* v, int cnt) {
     for(int d = 0; d < 3; ++d)
@@ -373,195 +370,294 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     return false;
   };
 
-  // Expected interface faces (one per group that separates two sides).
-  struct Expected { std::size_t first; std::uint32_t a, b; std::uint32_t side_a; bool single; };
-  // side_a: tet-face of the tet of material a (whose normal must point away), or NONE.
-  std::vector<Expected> expected;
-  std::vector<std::int64_t> Fm(L + 1, 0);
-  for(std::size_t i = 0; i < faces.size();) {
-    std::size_t j = i + 1;
-    while(j < faces.size() && faces[j].same(faces[i])) ++j;
-    const std::size_t cnt = j - i;
-    if(cnt == 1) {
-      const std::uint32_t tf = faces[i].owner, t = tf / 4;
-      ++Fm[tmat[t]];
-      if(on_box_plane(faces[i].v, 3)) {
-        expected.push_back({i, TM[t], outside_label, tf, true});
-      } else if(background) {
-        R.fail(Check_3::boundary, "face of " + tet_str(t) + " opposite vertex " + std::to_string(T[t][tf % 4]) + " has no tet on its other side and is not on the box (a hole)");
-      } else {
-        if(lattice && !near_label(faces[i].v, 3, index_of(0)))
-          R.fail(Check_3::boundary, "face of " + tet_str(t) + " opposite vertex " + std::to_string(T[t][tf % 4]) + " has no tet on its other side, is not on the box, and no background grid point is near");
-        expected.push_back({i, TM[t], 0, tf, true});
-      }
-    } else if(cnt == 2) {
-      const std::uint32_t f0 = faces[i].owner, f1 = faces[i + 1].owner;
-      nb[f0] = f1;
-      nb[f1] = f0;
-      const std::uint32_t t0 = f0 / 4, t1 = f1 / 4;
-      if(TM[t0] == TM[t1]) ++Fm[tmat[t0]];
-      else {
-        ++Fm[tmat[t0]];
-        ++Fm[tmat[t1]];
-        if(TM[t0] < TM[t1]) expected.push_back({i, TM[t0], TM[t1], f0, false});
-        else expected.push_back({i, TM[t1], TM[t0], f1, false});
-      }
-    } else {
-      std::string who;
-      for(std::size_t k = i; k < j && k < i + 6; ++k) who += " " + std::to_string(faces[k].owner / 4);
-      R.fail(Check_3::face, "triangle [" + std::to_string(faces[i].v[0]) + " " + std::to_string(faces[i].v[1]) + " " + std::to_string(faces[i].v[2]) + "] at " + pt(faces[i].v[0]) + " is in " + std::to_string(cnt) + " tets:" + who);
-      std::vector<std::uint32_t> seen;
-      for(std::size_t k = i; k < j; ++k) {
-        const std::uint32_t m = tmat[faces[k].owner / 4];
-        if(std::find(seen.begin(), seen.end(), m) == seen.end()) { seen.push_back(m); ++Fm[m]; }
-      }
-    }
-    i = j;
+  // The given interface triangles, sorted by their vertex sets; `match[g]` is filled by the face
+  // pass with the face that the triangle must be (one writer per face, so no race).
+  struct Given { std::uint32_t v[3]; std::uint32_t id; };
+  std::vector<Given> given(F.size());
+  for(std::size_t f = 0; f < F.size(); ++f) {
+    given[f] = {{F[f][0], F[f][1], F[f][2]}, std::uint32_t(f)};
+    internal::sort3(given[f].v);
+  }
+  auto less3 = [](const std::uint32_t* a, const std::uint32_t* b) {
+    return a[0] != b[0] ? a[0] < b[0] : (a[1] != b[1] ? a[1] < b[1] : a[2] < b[2]);
+  };
+  std::sort(given.begin(), given.end(), [&](const Given& a, const Given& b) {
+    return less3(a.v, b.v) || (!less3(b.v, a.v) && a.id < b.id);
+  });
+  // side_a: tet-face of the tet of material a (the lower one), b: the other side's label
+  // (outside_label or 0 for a face of one tet: `single`).
+  struct Expected { std::uint32_t side_a = std::numeric_limits<std::uint32_t>::max(); std::uint32_t a = 0, b = 0; bool single = false; };
+  std::vector<Expected> match(given.size());
+
+  stage("orientation");
+  // ---- 2. Vertex stars (tets around each vertex, increasing), the only big array besides the mesh.
+  const std::size_t NV = P.size();
+  std::vector<std::uint32_t> start(NV + 1, 0), star(4 * NT);
+  for(std::size_t t = 0; t < NT; ++t)
+    for(int i = 0; i < 4; ++i) ++start[T[t][i] + 1];
+  for(std::size_t v = 0; v < NV; ++v) start[v + 1] += start[v];
+  {
+    std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
+    for(std::size_t t = 0; t < NT; ++t)
+      for(int i = 0; i < 4; ++i) star[fill[T[t][i]]++] = std::uint32_t(t);
   }
 
-  // ---- 3. Vertex stars: manifoldness, and V and E of each material's closed complex.
-  std::vector<std::int64_t> Vm(L + 1, 0), Em(L + 1, 0), Tm(L + 1, 0);
+  stage("stars");
+  // ---- 3. One pass over the vertex stars. Every face is judged at its smallest vertex: how
+  // many tets share it (conformity), whether it is on the box, a hole, or an interface (matched
+  // against the given triangles), and the union of the two tets when of one material
+  // (components). At every vertex: duplicates of the tets whose smallest vertex it is, and per
+  // material the manifold fan around the vertex and around each edge, with V and E of each
+  // material's closed complex.
+  std::vector<std::int64_t> Vm(L + 1, 0), Em(L + 1, 0), Fm(L + 1, 0), Tm(L + 1, 0);
   for(std::size_t t = 0; t < NT; ++t) ++Tm[tmat[t]];
+  internal::Concurrent_union_find tet_uf(NT);
   {
-    std::vector<std::uint32_t> start(P.size() + 1, 0), star(4 * NT);
-    for(std::size_t t = 0; t < NT; ++t)
-      for(int i = 0; i < 4; ++i) ++start[T[t][i] + 1];
-    for(std::size_t v = 0; v < P.size(); ++v) start[v + 1] += start[v];
-    {
-      std::vector<std::uint32_t> fill(start.begin(), start.end() - 1);
-      for(std::size_t t = 0; t < NT; ++t)
-        for(int i = 0; i < 4; ++i) star[fill[T[t][i]]++] = std::uint32_t(t); // increasing per vertex
-    }
-    struct Entry { std::uint32_t mat, w, local; };
-    std::vector<Entry> entries;
-    std::vector<std::uint32_t> parent;
-    auto find = [&parent](std::uint32_t x) {
-      while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
-      return x;
+    internal::Thread_sums<std::int64_t> sums(3 * (L + 1)); // V, E, F per material
+    const std::size_t vchunk = 1024;
+    const std::size_t nvch = (NV + vchunk - 1) / vchunk;
+    std::vector<Chunk> parts(nvch);
+    std::vector<std::size_t> bad_vertices(nvch, 0), bad_edges(nvch, 0);
+    auto find_given = [&](const std::uint32_t* key) {
+      auto it = std::lower_bound(given.begin(), given.end(), key, [&](const Given& g, const std::uint32_t* k) { return less3(g.v, k); });
+      std::size_t g0 = std::size_t(it - given.begin()), g1 = g0;
+      while(g1 < given.size() && !less3(key, given[g1].v)) ++g1;
+      return std::make_pair(g0, g1);
     };
-    for(std::uint32_t v = 0; v < P.size(); ++v) {
-      const std::uint32_t* S = star.data() + start[v];
-      const std::uint32_t ns = start[v + 1] - start[v];
-      if(ns == 0) continue;
-      auto local_of = [&](std::uint32_t t) { return std::uint32_t(std::lower_bound(S, S + ns, t) - S); };
-      entries.clear();
-      for(std::uint32_t l = 0; l < ns; ++l) {
-        const std::uint32_t t = S[l];
-        for(int i = 0; i < 4; ++i)
-          if(T[t][i] != v) entries.push_back({tmat[t], T[t][i], l});
-      }
-      std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-        return a.mat != b.mat ? a.mat < b.mat : (a.w != b.w ? a.w < b.w : a.local < b.local);
-      });
-      parent.resize(ns);
-      for(std::uint32_t l = 0; l < ns; ++l) parent[l] = l;
-      // Faces of the star of v within one material: unite across the faces that contain v.
-      for(std::uint32_t l = 0; l < ns; ++l) {
-        const std::uint32_t t = S[l];
-        for(int i = 0; i < 4; ++i) {
-          if(T[t][i] == v) continue;
-          const std::uint32_t o = nb[4 * t + i];
-          if(o == NONE || tmat[o / 4] != tmat[t]) continue;
-          const std::uint32_t a = find(l), b = find(local_of(o / 4));
-          if(a != b) parent[a] = b;
-        }
-      }
-      bool vertex_bad = false;
-      std::size_t e0 = 0;
-      while(e0 < entries.size()) {
-        const std::uint32_t m = entries[e0].mat;
-        std::size_t e1 = e0;
-        while(e1 < entries.size() && entries[e1].mat == m) ++e1;
-        ++Vm[m];
-        // Link of v in material m: vertices = distinct w, edges = faces at v, triangles = tets.
-        std::int64_t link_v = 0, link_e2 = 0, link_f = 0;
-        bool link_boundary = false;
-        std::uint32_t roots = 0;
-        for(std::size_t e = e0; e < e1; ++e) {
-          if(e == e0 || entries[e].w != entries[e - 1].w) ++link_v;
-        }
-        // Each tet appears 3 times in [e0,e1); visit it once through a mark on its local index.
-        for(std::size_t e = e0; e < e1; ++e) {
-          const std::uint32_t l = entries[e].local, t = S[l];
-          // the entry whose w is the smallest other vertex of t is the one that visits it
-          std::uint32_t wmin = NONE;
-          for(int i = 0; i < 4; ++i)
-            if(T[t][i] != v) wmin = std::min(wmin, T[t][i]);
-          if(entries[e].w != wmin) continue;
-          ++link_f;
-          if(find(l) == l) ++roots;
+    internal::for_chunks(NV, vchunk, par, [&](std::size_t vb, std::size_t ve, std::size_t c) {
+      Chunk& out = parts[c];
+      std::vector<std::int64_t>& S3 = sums.local();
+      std::int64_t* SV = S3.data();
+      std::int64_t* SE = S3.data() + (L + 1);
+      std::int64_t* SF = S3.data() + 2 * (L + 1);
+      struct Face_entry { std::uint32_t a, b, local; int opposite; };
+      struct Entry { std::uint32_t mat, w, local; };
+      std::vector<Face_entry> fe;
+      std::vector<Entry> entries;
+      std::vector<std::uint32_t> nbl, parent;
+      std::vector<std::array<std::uint32_t, 5>> keys;
+      std::vector<std::uint32_t> seen;
+      auto find = [&parent](std::uint32_t x) {
+        while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
+        return x;
+      };
+      for(std::uint32_t v = std::uint32_t(vb); v < ve; ++v) {
+        const std::uint32_t* S = star.data() + start[v];
+        const std::uint32_t ns = start[v + 1] - start[v];
+        if(ns == 0) continue;
+        // Faces at v: the two other vertices (a < b), sorted, give the local neighbours.
+        fe.clear();
+        for(std::uint32_t l = 0; l < ns; ++l) {
+          const std::uint32_t t = S[l];
           for(int i = 0; i < 4; ++i) {
             if(T[t][i] == v) continue;
-            const std::uint32_t o = nb[4 * t + i];
-            const bool shared = o != NONE && tmat[o / 4] == m;
-            link_e2 += shared ? 1 : 2;
-            if(!shared) link_boundary = true;
+            std::uint32_t o[3];
+            int k = 0;
+            bool skipped_v = false;
+            for(int j = 0; j < 4; ++j) {
+              if(j == i) continue;
+              if(T[t][j] == v && !skipped_v) { skipped_v = true; continue; }
+              if(k < 2) o[k++] = T[t][j];
+            }
+            if(k < 2) continue; // v absent from this face: a tet with a repeated vertex
+            fe.push_back({std::min(o[0], o[1]), std::max(o[0], o[1]), l, i});
           }
         }
-        const std::int64_t chi = link_v - link_e2 / 2 + link_f;
-        if(roots != 1 || chi != (link_boundary ? 1 : 2)) {
-          vertex_bad = true;
-          {
-            std::ostringstream o;
-            o << "vertex " << v << " " << pt(v) << ": the " << link_f << " tets of material "
-              << lab(m < L ? labels[m] : 0) << " around it ";
-            if(roots != 1) o << "form " << roots << " face-connected fans";
-            else o << "have a link of Euler characteristic " << chi << " (" << (link_boundary ? "not a disk" : "not a sphere") << ")";
-            R.fail(Check_3::manifold_vertex, o.str());
+        std::sort(fe.begin(), fe.end(), [](const Face_entry& x, const Face_entry& y) {
+          return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : (x.local != y.local ? x.local < y.local : x.opposite < y.opposite));
+        });
+        nbl.assign(4 * std::size_t(ns), NONE);
+        for(std::size_t g0 = 0; g0 < fe.size();) {
+          std::size_t g1 = g0 + 1;
+          while(g1 < fe.size() && fe[g1].a == fe[g0].a && fe[g1].b == fe[g0].b) ++g1;
+          const std::size_t cnt = g1 - g0;
+          if(cnt == 2) {
+            nbl[4 * fe[g0].local + std::uint32_t(fe[g0].opposite)] = fe[g0 + 1].local;
+            nbl[4 * fe[g0 + 1].local + std::uint32_t(fe[g0 + 1].opposite)] = fe[g0].local;
           }
-        }
-        // Edges v-w, w > v, of material m: their tets must be connected through faces containing v-w.
-        std::size_t g0 = e0;
-        while(g0 < e1) {
-          const std::uint32_t w = entries[g0].w;
-          std::size_t g1 = g0;
-          while(g1 < e1 && entries[g1].w == w) ++g1;
-          if(w > v) {
-            ++Em[m];
-            for(std::size_t g = g0; g < g1; ++g) parent[entries[g].local] = entries[g].local;
-            for(std::size_t g = g0; g < g1; ++g) {
-              const std::uint32_t l = entries[g].local, t = S[l];
-              for(int i = 0; i < 4; ++i) {
-                if(T[t][i] == v || T[t][i] == w) continue;
-                const std::uint32_t o = nb[4 * t + i];
-                if(o == NONE || tmat[o / 4] != m) continue;
-                const std::uint32_t a = find(l), b = find(local_of(o / 4));
-                if(a != b) parent[a] = b;
+          if(v < fe[g0].a) { // the face's smallest vertex: judge the face here
+            const std::uint32_t fv[3] = {v, fe[g0].a, fe[g0].b};
+            const std::uint32_t t0 = S[fe[g0].local];
+            const std::uint32_t tf0 = 4 * t0 + std::uint32_t(fe[g0].opposite);
+            Expected x;
+            if(cnt == 1) {
+              ++SF[tmat[t0]];
+              if(on_box_plane(fv, 3)) x = {tf0, TM[t0], outside_label, true};
+              else if(background)
+                out.fail(int(Check_3::boundary), "face of " + tet_str(t0) + " opposite vertex " + std::to_string(T[t0][fe[g0].opposite]) + " has no tet on its other side and is not on the box (a hole)");
+              else {
+                if(lattice && !near_label(fv, 3, index_of(0)))
+                  out.fail(int(Check_3::boundary), "face of " + tet_str(t0) + " opposite vertex " + std::to_string(T[t0][fe[g0].opposite]) + " has no tet on its other side, is not on the box, and no background grid point is near");
+                x = {tf0, TM[t0], 0, true};
+              }
+            } else if(cnt == 2) {
+              const std::uint32_t t1 = S[fe[g0 + 1].local];
+              const std::uint32_t tf1 = 4 * t1 + std::uint32_t(fe[g0 + 1].opposite);
+              ++SF[tmat[t0]];
+              if(tmat[t0] == tmat[t1]) tet_uf.unite(t0, t1);
+              if(TM[t0] != TM[t1]) {
+                ++SF[tmat[t1]];
+                if(TM[t0] < TM[t1]) x = {tf0, TM[t0], TM[t1], false};
+                else x = {tf1, TM[t1], TM[t0], false};
+              }
+            } else {
+              std::string who;
+              for(std::size_t k = g0; k < g1 && k < g0 + 6; ++k) who += " " + std::to_string(S[fe[k].local]);
+              out.fail(int(Check_3::face), "triangle [" + std::to_string(fv[0]) + " " + std::to_string(fv[1]) + " " + std::to_string(fv[2]) + "] at " + pt(fv[0]) + " is in " + std::to_string(cnt) + " tets:" + who);
+              seen.clear();
+              for(std::size_t k = g0; k < g1; ++k) {
+                const std::uint32_t m = tmat[S[fe[k].local]];
+                if(std::find(seen.begin(), seen.end(), m) == seen.end()) { seen.push_back(m); ++SF[m]; }
               }
             }
-            std::uint32_t edge_roots = 0;
-            for(std::size_t g = g0; g < g1; ++g)
-              if(find(entries[g].local) == entries[g].local) ++edge_roots;
-            if(edge_roots != 1) {
-              ++R.non_manifold_edges;
-              std::ostringstream o;
-              o << "edge " << v << "-" << w << " " << pt(v) << " " << pt(w) << ": the " << (g1 - g0)
-                << " tets of material " << lab(m < L ? labels[m] : 0) << " around it form " << edge_roots
-                << " face-connected groups";
-              R.fail(Check_3::manifold_edge, o.str());
+            if(x.side_a != NONE) {
+              const auto range = find_given(fv);
+              if(range.first == range.second)
+                out.fail(int(Check_3::interface), "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
+              for(std::size_t g = range.first; g < range.second; ++g) match[g] = x;
             }
           }
           g0 = g1;
         }
-        e0 = e1;
+        // Duplicates among the tets whose smallest vertex is v.
+        keys.clear();
+        for(std::uint32_t l = 0; l < ns; ++l) {
+          std::array<std::uint32_t, 4> s4 = T[S[l]];
+          std::sort(s4.begin(), s4.end());
+          if(s4[0] == v && (l == 0 || S[l] != S[l - 1])) keys.push_back({s4[0], s4[1], s4[2], s4[3], S[l]});
+        }
+        std::sort(keys.begin(), keys.end());
+        for(std::size_t i = 1; i < keys.size(); ++i)
+          if(std::equal(keys[i].begin(), keys[i].begin() + 4, keys[i - 1].begin()))
+            out.fail(int(Check_3::duplicate), tet_str(keys[i][4]) + " has the vertices of tet " + std::to_string(keys[i - 1][4]));
+
+        // Manifold fans per material.
+        entries.clear();
+        for(std::uint32_t l = 0; l < ns; ++l) {
+          const std::uint32_t t = S[l];
+          for(int i = 0; i < 4; ++i)
+            if(T[t][i] != v) entries.push_back({tmat[t], T[t][i], l});
+        }
+        std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
+          return a.mat != b.mat ? a.mat < b.mat : (a.w != b.w ? a.w < b.w : a.local < b.local);
+        });
+        parent.resize(ns);
+        for(std::uint32_t l = 0; l < ns; ++l) parent[l] = l;
+        // Faces of the star of v within one material: unite across the faces that contain v.
+        for(std::uint32_t l = 0; l < ns; ++l) {
+          const std::uint32_t t = S[l];
+          for(int i = 0; i < 4; ++i) {
+            if(T[t][i] == v) continue;
+            const std::uint32_t o = nbl[4 * l + std::uint32_t(i)];
+            if(o == NONE || tmat[S[o]] != tmat[t]) continue;
+            const std::uint32_t a = find(l), b = find(o);
+            if(a != b) parent[a] = b;
+          }
+        }
+        bool vertex_bad = false;
+        std::size_t e0 = 0;
+        while(e0 < entries.size()) {
+          const std::uint32_t m = entries[e0].mat;
+          std::size_t e1 = e0;
+          while(e1 < entries.size() && entries[e1].mat == m) ++e1;
+          ++SV[m];
+          // Link of v in material m: vertices = distinct w, edges = faces at v, triangles = tets.
+          std::int64_t link_v = 0, link_e2 = 0, link_f = 0;
+          bool link_boundary = false;
+          std::uint32_t roots = 0;
+          for(std::size_t e = e0; e < e1; ++e)
+            if(e == e0 || entries[e].w != entries[e - 1].w) ++link_v;
+          // Each tet appears 3 times in [e0,e1); visit it once, through its smallest other vertex.
+          for(std::size_t e = e0; e < e1; ++e) {
+            const std::uint32_t l = entries[e].local, t = S[l];
+            std::uint32_t wmin = NONE;
+            for(int i = 0; i < 4; ++i)
+              if(T[t][i] != v) wmin = std::min(wmin, T[t][i]);
+            if(entries[e].w != wmin) continue;
+            ++link_f;
+            if(find(l) == l) ++roots;
+            for(int i = 0; i < 4; ++i) {
+              if(T[t][i] == v) continue;
+              const std::uint32_t o = nbl[4 * l + std::uint32_t(i)];
+              const bool shared = o != NONE && tmat[S[o]] == m;
+              link_e2 += shared ? 1 : 2;
+              if(!shared) link_boundary = true;
+            }
+          }
+          const std::int64_t chi = link_v - link_e2 / 2 + link_f;
+          if(roots != 1 || chi != (link_boundary ? 1 : 2)) {
+            vertex_bad = true;
+            if(out.wants(int(Check_3::manifold_vertex))) {
+              std::ostringstream o;
+              o << "vertex " << v << " " << pt(v) << ": the " << link_f << " tets of material "
+                << lab(m < L ? labels[m] : 0) << " around it ";
+              if(roots != 1) o << "form " << roots << " face-connected fans";
+              else o << "have a link of Euler characteristic " << chi << " (" << (link_boundary ? "not a disk" : "not a sphere") << ")";
+              out.fail(int(Check_3::manifold_vertex), o.str());
+            } else out.count(int(Check_3::manifold_vertex));
+          }
+          // Edges v-w, w > v, of material m: their tets must be connected through faces containing v-w.
+          std::size_t g0 = e0;
+          while(g0 < e1) {
+            const std::uint32_t w = entries[g0].w;
+            std::size_t g1 = g0;
+            while(g1 < e1 && entries[g1].w == w) ++g1;
+            if(w > v) {
+              ++SE[m];
+              for(std::size_t g = g0; g < g1; ++g) parent[entries[g].local] = entries[g].local;
+              for(std::size_t g = g0; g < g1; ++g) {
+                const std::uint32_t l = entries[g].local, t = S[l];
+                for(int i = 0; i < 4; ++i) {
+                  if(T[t][i] == v || T[t][i] == w) continue;
+                  const std::uint32_t o = nbl[4 * l + std::uint32_t(i)];
+                  if(o == NONE || tmat[S[o]] != m) continue;
+                  const std::uint32_t a = find(l), b = find(o);
+                  if(a != b) parent[a] = b;
+                }
+              }
+              std::uint32_t edge_roots = 0;
+              for(std::size_t g = g0; g < g1; ++g)
+                if(find(entries[g].local) == entries[g].local) ++edge_roots;
+              if(edge_roots != 1) {
+                ++bad_edges[c];
+                if(out.wants(int(Check_3::manifold_edge))) {
+                  std::ostringstream o;
+                  o << "edge " << v << "-" << w << " " << pt(v) << " " << pt(w) << ": the " << (g1 - g0)
+                    << " tets of material " << lab(m < L ? labels[m] : 0) << " around it form " << edge_roots
+                    << " face-connected groups";
+                  out.fail(int(Check_3::manifold_edge), o.str());
+                } else out.count(int(Check_3::manifold_edge));
+              }
+            }
+            g0 = g1;
+          }
+          e0 = e1;
+        }
+        if(vertex_bad) ++bad_vertices[c];
       }
-      if(vertex_bad) ++R.non_manifold_vertices;
+    }, [&](std::size_t c) {
+      merge(parts[c]);
+      R.non_manifold_vertices += bad_vertices[c];
+      R.non_manifold_edges += bad_edges[c];
+    });
+    const std::vector<std::int64_t> s = sums.total();
+    for(std::size_t m = 0; m <= L; ++m) {
+      Vm[m] = s[m];
+      Em[m] = s[(L + 1) + m];
+      Fm[m] = s[2 * (L + 1) + m];
     }
   }
 
-  // ---- 4. Components and Euler characteristic per material.
+  stage("faces_and_manifold");
+  // ---- 4. Components per material: roots of the union of same-material face neighbours.
   std::vector<std::int64_t> comps(L + 1, 0);
-  {
-    Union_find uf(NT);
-    for(std::size_t tf = 0; tf < 4 * NT; ++tf)
-      if(nb[tf] != NONE && tmat[tf / 4] == tmat[nb[tf] / 4]) uf.unite(std::uint32_t(tf / 4), nb[tf] / 4);
-    for(std::size_t t = 0; t < NT; ++t)
-      if(uf.is_root(std::uint32_t(t))) ++comps[tmat[t]];
-  }
+  for(std::size_t t = 0; t < NT; ++t)
+    if(tet_uf.is_root(std::uint32_t(t))) ++comps[tmat[t]];
   const bool reference = (cell == 1);
   internal::Reference_topology_3 ref;
   if(reference) {
     ref = internal::reference_topology_3(n, labels, dense);
+    stage("reference");
     R.reference_computed = true;
   } else {
     R.notes.push_back("cell_size " + std::to_string(cell) + " != 1: reference topology, lost grains and exact grid points not checked");
@@ -713,26 +809,17 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     R.materials.push_back(m);
   }
 
+  stage("grains");
   // ---- 7. Locality of the tetrahedra.
   if(reference && lattice)
     for(std::size_t t = 0; t < NT; ++t)
       if(tmat[t] < L && !near_label(T[t].data(), 4, tmat[t]))
         R.fail(Check_3::locality, tet_str(t) + " is more than a cell away from every grid point of its material");
 
-  // ---- 6. Interface triangles: exactly the expected faces, right pair, right orientation.
+  stage("locality");
+  // ---- 6. Interface triangles: exactly the faces between sides, the right pair (and, lattice,
+  // the right orientation). The faces were matched to the given triangles in the face pass.
   {
-    struct Given { std::uint32_t v[3]; std::uint32_t id; };
-    std::vector<Given> given(F.size());
-    for(std::size_t f = 0; f < F.size(); ++f) {
-      given[f] = {{F[f][0], F[f][1], F[f][2]}, std::uint32_t(f)};
-      internal::sort3(given[f].v);
-    }
-    auto less3 = [](const std::uint32_t* a, const std::uint32_t* b) {
-      return a[0] != b[0] ? a[0] < b[0] : (a[1] != b[1] ? a[1] < b[1] : a[2] < b[2]);
-    };
-    std::sort(given.begin(), given.end(), [&](const Given& a, const Given& b) {
-      return less3(a.v, b.v) || (!less3(b.v, a.v) && a.id < b.id);
-    });
     auto tri_str = [&](std::uint32_t f) {
       std::ostringstream o;
       o << "interface triangle " << f << " [" << F[f][0] << " " << F[f][1] << " " << F[f][2] << "] pair ("
@@ -760,34 +847,23 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       return false;
     };
     std::vector<char> second_copy(F.size(), 0);
-    std::size_t e = 0;
     for(std::size_t g = 0; g < given.size(); ++g) {
       const std::uint32_t f = given[g].id;
       const std::uint32_t* v = given[g].v;
       if(v[0] == v[1] || v[1] == v[2]) { R.fail(Check_3::interface, tri_str(f) + " is degenerate"); continue; }
+      const Expected& x = match[g];
       if(g > 0 && !less3(given[g - 1].v, v)) {
         const std::uint32_t f0 = given[g - 1].id;
         const bool first_repeat = g < 2 || less3(given[g - 2].v, v);
-        if(lattice || !first_repeat || same_orientation(f, f0)) {
+        second_copy[f] = 1;
+        if(lattice || !first_repeat || same_orientation(f, f0))
           R.fail(Check_3::interface, tri_str(f) + " duplicates triangle " + std::to_string(f0)
                  + (lattice || !first_repeat ? "" : " in the same orientation"));
-          second_copy[f] = 1;
-          continue;
-        }
-        second_copy[f] = 1;
-        // (When the first copy was no expected face, that is reported already.)
-        if(e > 0 && !less3(faces[expected[e - 1].first].v, v) && !pair_ok(f, expected[e - 1]))
-          R.fail(Check_3::interface, tri_str(f) + " should name the materials " + lab(expected[e - 1].a) + " and " + lab(expected[e - 1].b));
+        else if(x.side_a != NONE && !pair_ok(f, x)) // (when no face, that is reported with the first copy)
+          R.fail(Check_3::interface, tri_str(f) + " should name the materials " + lab(x.a) + " and " + lab(x.b));
         continue;
       }
-      while(e < expected.size() && less3(faces[expected[e].first].v, v)) {
-        const Expected& x = expected[e];
-        R.fail(Check_3::interface, "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
-        ++e;
-      }
-      if(e < expected.size() && !less3(v, faces[expected[e].first].v)) {
-        const Expected& x = expected[e];
-        ++e;
+      if(x.side_a != NONE) {
         if(!pair_ok(f, x)) {
           if(lattice) R.fail(Check_3::interface, tri_str(f) + " should have the pair (" + lab(x.a) + "," + lab(x.b) + ")");
           else R.fail(Check_3::interface, tri_str(f) + " should name the materials " + lab(x.a) + " and " + lab(x.b) + " of the tets on either side");
@@ -804,19 +880,26 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
           R.fail(Check_3::locality, tri_str(f) + " is more than a cell away from every grid point of label " + lab(x.b));
         continue;
       }
-      // Not an expected face: say why.
-      auto it = std::lower_bound(faces.begin(), faces.end(), v, [&](const internal::Validator_face_3& a, const std::uint32_t* b) { return less3(a.v, b); });
-      if(it == faces.end() || less3(v, it->v))
+      // Not an expected face: say why (the tets around its smallest vertex that have it).
+      std::uint32_t having = 0, first = NONE;
+      for(std::uint32_t s = start[v[0]]; s < start[v[0] + 1]; ++s) {
+        const auto& tv = T[star[s]];
+        const bool h1 = std::find(tv.begin(), tv.end(), v[1]) != tv.end();
+        const bool h2 = std::find(tv.begin(), tv.end(), v[2]) != tv.end();
+        if(h1 && h2 && (s == start[v[0]] || star[s] != star[s - 1])) {
+          ++having;
+          if(first == NONE) first = star[s];
+        }
+      }
+      if(having == 0)
         R.fail(Check_3::interface, tri_str(f) + " is not a face of any tetrahedron");
-      else if(it + 1 == faces.end() || !(it + 1)->same(*it))
+      else if(having == 1)
         R.fail(Check_3::interface, tri_str(f) + " is on a hole (a face of one tet, off the box)");
       else
-        R.fail(Check_3::interface, tri_str(f) + " lies inside material " + lab(TM[it->owner / 4]));
+        R.fail(Check_3::interface, tri_str(f) + " lies inside material " + lab(TM[first]));
     }
-    for(; e < expected.size(); ++e) {
-      const Expected& x = expected[e];
-      R.fail(Check_3::interface, "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
-    }
+    std::vector<std::uint32_t>().swap(star);
+    std::vector<std::uint32_t>().swap(start);
 
     // Closure: around every edge, each side's interface triangles come in even number (the
     // boundary of a union of tetrahedra is a cycle). Unmeshed sides (background, outside) are
@@ -853,6 +936,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       i = j;
     }
   }
+  stage("interface");
   return R;
 }
 

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <charconv>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -20,6 +21,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -42,64 +44,106 @@ struct Medit_read_info_3
 
 namespace internal {
 
+// Streams the input through a fixed buffer, so that reading a file of several GB costs the mesh's
+// arrays and not a copy of the text. A token is a view into the buffer, valid until the next call.
 class Medit_tokenizer
 {
 public:
-  explicit Medit_tokenizer(const std::string& text) : s_(text) {}
+  explicit Medit_tokenizer(std::istream& in) : in_(in), buf_(std::size_t(1) << 20) {}
 
   // Next token, or empty at the end. Comment lines go through `on_comment`.
   template <class OnComment>
-  std::string next(const OnComment& on_comment)
+  std::string_view next(const OnComment& on_comment)
   {
     for(;;) {
-      while(pos_ < s_.size() && std::isspace((unsigned char)s_[pos_])) {
-        if(s_[pos_] == '\n') ++line_;
+      for(;;) {
+        if(pos_ == end_ && !refill(pos_)) return std::string_view();
+        const char c = buf_[pos_];
+        if(!std::isspace((unsigned char)c)) break;
+        if(c == '\n') ++line_;
         ++pos_;
       }
-      if(pos_ >= s_.size()) return std::string();
-      if(s_[pos_] == '#') {
-        const std::size_t e = s_.find('\n', pos_);
-        const std::size_t end = e == std::string::npos ? s_.size() : e;
-        on_comment(s_.substr(pos_ + 1, end - pos_ - 1), line_);
-        pos_ = end;
+      if(buf_[pos_] == '#') {
+        std::string comment;
+        ++pos_;
+        for(;;) {
+          if(pos_ == end_ && !refill(pos_)) break;
+          if(buf_[pos_] == '\n') break;
+          comment.push_back(buf_[pos_++]);
+        }
+        on_comment(comment, line_);
         continue;
       }
-      const std::size_t b = pos_;
-      while(pos_ < s_.size() && !std::isspace((unsigned char)s_[pos_]) && s_[pos_] != '#') ++pos_;
-      return s_.substr(b, pos_ - b);
+      // A token: keep it whole in the buffer (move it to the front when it reaches the end).
+      std::size_t b = pos_;
+      for(;;) {
+        if(pos_ == end_) {
+          const std::size_t len = pos_ - b;
+          if(!refill(b)) { b = 0; pos_ = len; break; }
+          b = 0;
+          pos_ = len;
+          continue;
+        }
+        const char c = buf_[pos_];
+        if(std::isspace((unsigned char)c) || c == '#') break;
+        ++pos_;
+      }
+      return std::string_view(buf_.data() + b, pos_ - b);
     }
   }
   std::size_t line() const { return line_; }
+  bool bad() const { return in_.bad(); }
 
 private:
-  const std::string& s_;
-  std::size_t pos_ = 0;
+  // Drops what is before `keep`, moves [keep, end) to the front and reads more after it.
+  bool refill(std::size_t keep)
+  {
+    const std::size_t len = end_ - keep;
+    if(len > 0 && keep > 0) std::memmove(buf_.data(), buf_.data() + keep, len);
+    if(len == buf_.size()) buf_.resize(2 * buf_.size()); // a token longer than the buffer
+    in_.read(buf_.data() + len, std::streamsize(buf_.size() - len));
+    const std::size_t got = std::size_t(in_.gcount());
+    pos_ = len;
+    end_ = len + got;
+    return got > 0;
+  }
+  std::istream& in_;
+  std::vector<char> buf_;
+  std::size_t pos_ = 0, end_ = 0;
   std::size_t line_ = 1;
 };
 
-inline double medit_parse_double(const std::string& t, std::size_t line)
+inline double medit_parse_double(std::string_view t, std::size_t line)
 {
-  errno = 0;
-  char* end = nullptr;
-  const double x = std::strtod(t.c_str(), &end);
-  if(t.empty() || end != t.c_str() + t.size() || !std::isfinite(x))
-    throw std::runtime_error("medit line " + std::to_string(line) + ": expected a number, got '" + t + "'");
+  double x = 0;
+  const char* b = t.data();
+  const char* e = t.data() + t.size();
+  if(!t.empty() && *b == '+') ++b; // strtod took it; from_chars does not
+  const auto r = std::from_chars(b, e, x);
+  if(t.empty() || r.ec != std::errc() || r.ptr != e || !std::isfinite(x)) {
+    // from_chars refuses what strtod accepts in corner cases (hex floats, "inf"): ask strtod.
+    const std::string s(t);
+    char* end = nullptr;
+    errno = 0;
+    x = s.empty() ? 0 : std::strtod(s.c_str(), &end);
+    if(s.empty() || end != s.c_str() + s.size() || !std::isfinite(x))
+      throw std::runtime_error("medit line " + std::to_string(line) + ": expected a number, got '" + s + "'");
+  }
   return x;
 }
 
-inline std::uint64_t medit_parse_uint(const std::string& t, std::size_t line)
+inline std::uint64_t medit_parse_uint(std::string_view t, std::size_t line)
 {
-  errno = 0;
-  char* end = nullptr;
-  if(t.empty() || t[0] == '-') throw std::runtime_error("medit line " + std::to_string(line) + ": expected a non-negative integer, got '" + t + "'");
-  const unsigned long long x = std::strtoull(t.c_str(), &end, 10);
-  if(end != t.c_str() + t.size() || errno == ERANGE)
-    throw std::runtime_error("medit line " + std::to_string(line) + ": expected a non-negative integer, got '" + t + "'");
+  std::uint64_t x = 0;
+  const auto r = std::from_chars(t.data(), t.data() + t.size(), x);
+  if(t.empty() || t[0] == '-' || r.ec != std::errc() || r.ptr != t.data() + t.size())
+    throw std::runtime_error("medit line " + std::to_string(line) + ": expected a non-negative integer, got '" + std::string(t) + "'");
   return x;
 }
 
-inline std::string medit_lower(std::string s)
+inline std::string medit_lower(std::string_view v)
 {
+  std::string s(v);
   for(char& c : s) c = char(std::tolower((unsigned char)c));
   return s;
 }
@@ -113,9 +157,7 @@ inline std::string medit_lower(std::string s)
 /// Throws `std::runtime_error` on malformed input.
 inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info = nullptr)
 {
-  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if(in.bad()) throw std::runtime_error("medit: read error");
-  internal::Medit_tokenizer tok(text);
+  internal::Medit_tokenizer tok(in);
   std::map<std::uint64_t, std::array<std::uint32_t, 2>> pairs;
   std::string generator;
   auto on_comment = [&pairs, &generator](const std::string& c, std::size_t line) {
@@ -142,7 +184,8 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   };
   auto next = [&]() { return tok.next(on_comment); };
   auto need = [&](const char* what) {
-    std::string t = next();
+    std::string_view t = next();
+    if(tok.bad()) throw std::runtime_error("medit: read error");
     if(t.empty()) throw std::runtime_error(std::string("medit: unexpected end of file, expected ") + what);
     return t;
   };
@@ -151,7 +194,7 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
 
   Tetrahedral_mesh_3 mesh;
   std::vector<std::uint32_t> tri_refs;
-  std::string t = next();
+  std::string_view t = next();
   if(internal::medit_lower(t) != "meshversionformatted") throw std::runtime_error("medit: not a .mesh file (no MeshVersionFormatted)");
   uint_("a version");
   bool seen_dimension = false;
@@ -166,7 +209,8 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
       throw std::runtime_error("medit line " + std::to_string(tok.line()) + ": vertex index " + std::to_string(i) + " out of range 1.." + std::to_string(nv));
     return std::uint32_t(i - 1);
   };
-  while(!(t = next()).empty()) {
+  while(!(t = next()).empty() || tok.bad()) {
+    if(tok.bad()) throw std::runtime_error("medit: read error");
     const std::string key = internal::medit_lower(t);
     if(key == "end") break;
     if(key == "dimension") {
@@ -204,7 +248,7 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
       }
     } else {
       auto it = skipped.find(key);
-      if(it == skipped.end()) throw std::runtime_error("medit line " + std::to_string(tok.line()) + ": unknown section '" + t + "'");
+      if(it == skipped.end()) throw std::runtime_error("medit line " + std::to_string(tok.line()) + ": unknown section '" + std::string(t) + "'");
       const std::uint64_t ne = uint_("a section size");
       for(std::uint64_t i = 0; i < ne * std::uint64_t(it->second); ++i) need("section data");
     }
