@@ -10,3 +10,8 @@ foreach(src ${LDC_BENCH_SOURCES})
     target_link_libraries(${name} PRIVATE TBB::tbbmalloc)
   endif()
 endforeach()
+# bench_check runs the command-line tool as a user would.
+if(TARGET bench_check AND TARGET ldcmesh)
+  target_compile_definitions(bench_check PRIVATE LDC_LDCMESH="$<TARGET_FILE:ldcmesh>")
+  add_dependencies(bench_check ldcmesh)
+endif()
