@@ -165,26 +165,24 @@ void put_sizes(Report& r, const LDC::Tetrahedral_mesh_3& mesh)
   r.put("materials", mats.size());
 }
 
-// Checks that hold for any conforming multi-material mesh, against checks that encode this
-// package's construction: a mesh filling the voxel box exactly (boundary, interface triangles on
-// the box, coverage) and elements no larger than a voxel cell (locality). Mesh_3's domain ends at
-// the outer voxel centres and its tetrahedra span several voxels, so it fails the second kind by
-// design; the first kind is the fair comparison.
+// Kinds that only the lattice set fails (they say nothing of a Mesh_3 mesh: its vertices are no
+// grid points and its tets span several voxels). Mesh_3 is judged by the validator's default,
+// mesher-neutral set; ours by the lattice set, a superset of it.
 bool is_lattice_check(LDC::Check_3 c)
 {
-  return c == LDC::Check_3::boundary || c == LDC::Check_3::interface || c == LDC::Check_3::locality
-         || c == LDC::Check_3::coverage;
+  return c == LDC::Check_3::locality || c == LDC::Check_3::grid_point_grain;
 }
 
 template <class Oracle>
 void put_validation(Report& r, const LDC::Tetrahedral_mesh_3& mesh, const Oracle& oracle,
-                    bool mesh_background)
+                    bool mesh_background, bool lattice)
 {
   const double t0 = now();
   const auto v = LDC::validate_tetrahedral_mesh_3(mesh, oracle,
-                                                  LDC::parameters::mesh_background(mesh_background));
+                                                  LDC::parameters::mesh_background(mesh_background).lattice_checks(lattice));
   r.put("time.validation", now() - t0);
-  r.put("v.verdict", v.ok() ? "VALID" : "INVALID (" + std::to_string(v.number_of_failures()) + ")");
+  const std::string verdict = v.ok() ? "VALID" : "INVALID (" + std::to_string(v.number_of_failures()) + ")";
+  r.put("v.verdict", lattice ? verdict : std::string("not run"));
   std::size_t wrong = 0;
   for(const LDC::Material_report_3& m : v.materials) {
     if(m.has_reference && (m.components != m.reference_components || m.euler != m.reference_euler)) ++wrong;
@@ -206,7 +204,9 @@ void put_validation(Report& r, const LDC::Tetrahedral_mesh_3& mesh, const Oracle
     r.put(std::string("check.") + LDC::check_name(LDC::Check_3(c)), v.failure_counts[c]);
     if(!is_lattice_check(LDC::Check_3(c))) core += v.failure_counts[c];
   }
-  r.put("v.verdict_core", core == 0 ? std::string("VALID") : "INVALID (" + std::to_string(core) + ")");
+  // The lattice set's verdict implies the neutral one when valid; otherwise only the neutral run says.
+  if(!lattice) r.put("v.verdict_core", verdict);
+  else r.put("v.verdict_core", v.ok() ? std::string("VALID") : (core == 0 ? std::string("VALID (lattice failures only)") : std::string("see lattice verdict")));
   for(std::size_t i = 0; i < v.failures.size() && i < 3; ++i) r.put("failure." + std::to_string(i), v.failures[i]);
   for(std::size_t i = 0; i < v.notes.size() && i < 3; ++i) r.put("note." + std::to_string(i), v.notes[i]);
 }
@@ -237,7 +237,7 @@ void run_ours(Report& r, LDC::Labeled_image_3<Label>& image, const Options& opt)
   r.put("minimizers_reset", stats.minimizers_reset);
   put_sizes(r, mesh);
   put_quality(r, mesh);
-  put_validation(r, mesh, image, false);
+  put_validation(r, mesh, image, false, true);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -378,7 +378,7 @@ void run_mesh_3(Report& r, LDC::Labeled_image_3<Label>& labeled, const Options& 
   r.put("time.conversion", now() - t);
   put_sizes(r, mesh);
   put_quality(r, mesh);
-  put_validation(r, mesh, LDC::Image_3_oracle<Label>(image), false);
+  put_validation(r, mesh, LDC::Image_3_oracle<Label>(image), false, false);
 }
 
 // Mesh_3's tet count as a function of its size s is close to a power law N = a s^-p, with p
@@ -486,7 +486,7 @@ void print_comparison(const Options& opt, const Report& ours, const Report& m3)
   row("    min volume [world units^3]", get(ours, "q.min_volume", 2), get(m3, "q.min_volume", 2));
   row("    worst triangle aspect (2r/R)", get(ours, "q.triangle_aspect", 2), get(m3, "q.triangle_aspect", 2));
   std::printf("  validator\n");
-  row("    verdict, all checks", get(ours, "v.verdict", 4), get(m3, "v.verdict", 4));
+  row("    verdict, lattice checks (ours only)", get(ours, "v.verdict", 4), get(m3, "v.verdict", 4));
   row("    verdict, mesher-neutral checks", get(ours, "v.verdict_core", 4), get(m3, "v.verdict_core", 4));
   row("    materials with wrong topology", get(ours, "v.wrong_topology", 0), get(m3, "v.wrong_topology", 0));
   row("    non-manifold vertices", get(ours, "v.nonmanifold_vertices", 0), get(m3, "v.nonmanifold_vertices", 0));
@@ -497,7 +497,7 @@ void print_comparison(const Options& opt, const Report& ours, const Report& m3)
   for(std::size_t c = 0; c < std::size_t(LDC::Check_3::number_of_checks); ++c) {
     const std::string k = std::string("check.") + LDC::check_name(LDC::Check_3(c));
     if(ours.has(k) || m3.has(k))
-      row("    failed: " + k.substr(6) + (is_lattice_check(LDC::Check_3(c)) ? " (box/lattice)" : ""),
+      row("    failed: " + k.substr(6) + (is_lattice_check(LDC::Check_3(c)) ? " (lattice)" : ""),
           ours.has(k) ? get(ours, k, 0) : "0", m3.has(k) ? get(m3, k, 0) : "0");
   }
   row("    validation time [s]", get(ours, "time.validation", 2), get(m3, "time.validation", 2));
