@@ -44,7 +44,6 @@ inline void check_usage(std::ostream& out)
          "  --no-lattice             the mesher-neutral checks only, whatever the file says\n"
          "  --adaptive               the mesh was made with --adaptive (locality grows with element size);\n"
          "                           default: when the file's generator line says adaptive\n"
-
          "  --timings                the time of reading and of each validation stage, on stderr\n";
 }
 
