@@ -6,6 +6,7 @@
 // ldcmesh check MESH IMAGE: validates a tetrahedral mesh against the label image it came from.
 
 #include "cli_common.h"
+#include "progress.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_medit_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
@@ -33,10 +34,11 @@ inline void check_usage(std::ostream& out)
          "manifoldness, topology per material against the reference, lost grains, interfaces.\n"
          "Exit status 0 if the mesh is valid, 1 if not.\n"
          "options:\n"
-         "  --json                   print the report as JSON\n"
+         "  --json                   print the report as JSON (default: text)\n"
          "  --mesh-background        label 0 is a material (default: when the mesh has tets of label 0)\n"
-         "  --no-mesh-background     label 0 is background\n"
-         "  --cell-size N            the cell size the mesh was made with (default 1)\n";
+         "  --no-mesh-background     label 0 is background (default: from the mesh, as above)\n"
+         "  --cell-size N            the cell size the mesh was made with (default 1)\n"
+         "  -h, --help               this text\n";
 }
 
 inline int cmd_check(int argc, char** argv)
@@ -65,8 +67,11 @@ inline int cmd_check(int argc, char** argv)
   }
   if(files.size() != 2) throw Usage_error("expected MESH and IMAGE (see 'ldcmesh check --help')");
 
+  Progress_display display("ldcmesh check", true);
+  display.begin("read mesh");
   LDC::IO::Medit_read_info_3 info;
   LDC::Tetrahedral_mesh_3 mesh = LDC::IO::read_medit_mesh_3(files[0], &info);
+  display.end();
   bool mesh_background = background == 1;
   if(background < 0)
     for(std::uint32_t m : mesh.tetrahedron_materials)
@@ -85,7 +90,9 @@ inline int cmd_check(int argc, char** argv)
       notes.push_back("the mesh has no '# pair ID A B' lines: interface pairs rebuilt from the adjacent tetrahedra"
                       + (orphans ? " (" + std::to_string(orphans) + " triangles bound no tetrahedron)" : std::string()));
     }
+    display.begin("validate");
     LDC::Validation_report_3 report = LDC::validate_tetrahedral_mesh_3(mesh, oracle, np);
+    display.end();
     report.notes.insert(report.notes.begin(), notes.begin(), notes.end());
     if(background < 0)
       report.notes.push_back(std::string("background ") + (mesh_background ? "meshed" : "not meshed") + " (from the mesh's materials)");
@@ -95,7 +102,9 @@ inline int cmd_check(int argc, char** argv)
   };
 
 #ifdef LDCMESH_CHECK_HAS_READ_LABEL_IMAGE
+  display.begin("read image");
   auto image = LDC::IO::read_label_image(files[1]);
+  display.end();
   return std::visit([&](const auto& img) { return run(img); }, image);
 #else
   CGAL::Image_3 image;

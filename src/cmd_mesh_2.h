@@ -6,6 +6,7 @@
 #define LDCMESH_CMD_MESH_2_H
 
 #include "cli_common.h"
+#include "progress.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/IO/write_triangle_mesh_2.h>
@@ -34,18 +35,20 @@ inline void mesh_2_usage(std::ostream& out)
          "interfaces, filling the pixel rectangle. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
          "options:\n"
-         "  -o OUT              output file, by extension: .mesh (medit, Dimension 2; triangle\n"
+         "  -o, --output OUT    output file, by extension: .mesh (medit, Dimension 2; triangle\n"
          "                      reference = label, edge reference = id of the label pair), .vtu\n"
-         "                      (VTK, label as cell data 'material'), .svg (picture); repeatable\n"
+         "                      (VTK, label as cell data 'material'), .svg (picture); repeatable;\n"
+         "                      required (no default)\n"
          "  --cell-size N       leaf cell edge in pixels (default 1: every pixel centre is a vertex)\n"
-         "  --adaptive          coarsen regions of one label in a 2:1 balanced quadtree\n"
+         "  --adaptive          coarsen regions of one label in a 2:1 balanced quadtree (default off)\n"
          "  --max-cell-size N   largest adaptive cell, in pixels (default 16 x cell size; rounded\n"
          "                      down to cell size times a power of two)\n"
-         "  --mesh-background   mesh label 0 too\n"
-         "  --no-qef            minimizers at cell centres instead of the QEF\n"
+         "  --mesh-background   mesh label 0 too (default off: label 0 is background)\n"
+         "  --no-qef            minimizers at cell centres instead of the QEF (default: QEF)\n"
          "  --validate          check the mesh (orientation, conformity, interfaces, topology per\n"
-         "                      label against the image); exit 1 if it fails\n"
-         "  --json              print the statistics as one JSON object\n";
+         "                      label against the image); exit 1 if it fails (default off)\n"
+         "  --json              print the statistics as one JSON object (default: text)\n"
+         "  -h, --help          this text\n";
 }
 
 namespace mesh_2_internal {
@@ -100,7 +103,10 @@ inline int cmd_mesh_2(int argc, char** argv)
   if(adaptive && max_cell_size < cell_size)
     throw Usage_error("--max-cell-size " + std::to_string(max_cell_size) + " is below --cell-size " + std::to_string(cell_size));
 
+  Progress_display display("ldcmesh mesh2d", true);
+  display.begin("read");
   const IO::Any_label_image_3 image = IO::read_label_image(image_path);
+  display.begin("mesh");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
   if(adaptive) np.max_cell_size(max_cell_size);
   LDC::Mesh_statistics_2 st;
@@ -118,16 +124,28 @@ inline int cmd_mesh_2(int argc, char** argv)
     dims = {d[0], d[1]};
     spacing = img.spacing();
     mesh = LDC::labeled_dual_contouring_2(img, np);
-    if(validate) report = LDC::validate_triangle_mesh_2(mesh, img, np);
+    if(validate) {
+      display.begin("validate");
+      report = LDC::validate_triangle_mesh_2(mesh, img, np);
+    }
   }, image);
   if(mesh.triangles.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
 
-  for(const std::string& out : outputs)
-    write_atomically(out, [&](std::ostream& s) {
-      if(ends_with_nocase(out, ".mesh")) IO::write_medit_2(s, mesh);
-      else if(ends_with_nocase(out, ".vtu")) IO::write_vtu_2(s, mesh);
-      else IO::write_svg_2(s, mesh);
+  display.end();
+  const std::size_t out_bytes = 40 * mesh.points.size() + 30 * mesh.triangles.size() + 20 * mesh.interface_segments.size();
+  std::size_t written = 0;
+  display.begin("write");
+  for(const std::string& out : outputs) {
+    write_atomically(out, [&](std::ostream& s0) {
+      write_with_progress(s0, display, "write", written, out_bytes * outputs.size(), [&](std::ostream& s) {
+        if(ends_with_nocase(out, ".mesh")) IO::write_medit_2(s, mesh);
+        else if(ends_with_nocase(out, ".vtu")) IO::write_vtu_2(s, mesh);
+        else IO::write_svg_2(s, mesh);
+      });
     });
+    written += out_bytes;
+  }
+  display.end();
 
   static const char* const bins[] = {"0.0", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"};
   std::ostringstream o;

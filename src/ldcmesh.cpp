@@ -15,6 +15,7 @@
 #include "cmd_info.h"
 #include "cmd_mesh.h"
 #include "cmd_mesh_2.h"
+#include "cmd_version.h"
 
 namespace {
 
@@ -27,6 +28,7 @@ void usage(std::ostream& out)
          "  mesh2d IMAGE -o OUT.{mesh,vtu,svg}  triangle mesh of a 2D label image\n"
          "  check MESH IMAGE                validate a mesh against its image\n"
          "  help                            this text\n"
+         "  --version                       versions of ldcmesh, CGAL, Eigen and TBB\n"
          "Run 'ldcmesh COMMAND --help' for the options of a command.\n";
 }
 
@@ -43,6 +45,10 @@ int main(int argc, char** argv)
   try {
     if(cmd == "help" || cmd == "--help" || cmd == "-h") {
       usage(std::cout);
+      return 0;
+    }
+    if(cmd == "--version" || cmd == "version") {
+      print_versions(std::cout);
       return 0;
     }
     if(cmd == "info") return cmd_info(argc - 1, argv + 1);

@@ -12,6 +12,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <ostream>
 #include <string>
@@ -198,11 +199,16 @@ void for_each_chunk_3(std::size_t n, const F& f)
   for(std::size_t c = 0; c < n; ++c) f(c);
 #endif
 }
+
+// The parallel chunks of compute_mesh_quality_3() for nt tetrahedra; it makes two passes over them.
+inline std::size_t quality_chunks_3(std::size_t nt) { return std::max<std::size_t>(1, std::min<std::size_t>(64, nt / 8192)); }
 } // namespace internal
 
 /// Fills the counts, per-material mesh volumes and quality measures of `s` from `mesh`
-/// (keeps `voxel_volume` of materials already listed).
-inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statistics_3& s)
+/// (keeps `voxel_volume` of materials already listed). `chunk_done`, when given, is called (from
+/// any thread) after each of the `2 * internal::quality_chunks_3(tetrahedra)` pieces of work.
+inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statistics_3& s,
+                                   const std::function<void()>& chunk_done = {})
 {
   using namespace internal;
   typedef Mesh_statistics_3::Measure Measure;
@@ -218,7 +224,7 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   init_measure_3(s.max_dihedral, "max_dihedral_deg", 90, 180, 9);
   init_measure_3(s.triangle_aspect, "triangle_aspect", 0, 1, 10);
   const std::size_t nt = mesh.tetrahedra.size(), nf = mesh.interface_triangles.size();
-  const std::size_t chunks = std::max<std::size_t>(1, std::min<std::size_t>(64, nt / 8192));
+  const std::size_t chunks = quality_chunks_3(nt);
   struct Chunk
   {
     Measure er, jl, mind, maxd, vol, ta;
@@ -256,6 +262,7 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
       const auto& tr = mesh.interface_triangles[f];
       add_to_measure_3(c.ta, triangle_aspect_ratio(mesh.points[tr[0]], mesh.points[tr[1]], mesh.points[tr[2]]));
     }
+    if(chunk_done) chunk_done();
   });
   double vmax = 0;
   for(const auto& c : ch) vmax = std::max(vmax, c.vmax);
@@ -264,6 +271,7 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   for(auto& c : ch) c.vol.hi = s.volume.hi;
   for_each_chunk_3(chunks, [&](std::size_t k) {
     for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) add_to_measure_3(ch[k].vol, volume_of(t));
+    if(chunk_done) chunk_done();
   });
   std::unordered_map<std::uint32_t, std::size_t> index;
   for(std::size_t i = 0; i < s.materials.size(); ++i) {

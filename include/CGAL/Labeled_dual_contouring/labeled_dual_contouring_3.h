@@ -585,10 +585,12 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     // Voxel volume per label present (statistics only: one pass, cached lookups).
     const auto& sp = oracle.spacing();
     const double vv = sp[0] * sp[1] * sp[2];
+    // Progress: one step per voxel slice counted, one per chunk of the quality passes.
+    Stage_progress_3 prog(np, "statistics", std::size_t(dims[2]) + 2 * quality_chunks_3(mesh.tetrahedra.size()));
     std::unordered_map<std::uint32_t, std::size_t> counts;
     std::uint32_t last = outside_label;
     std::size_t* lastc = nullptr;
-    for(std::size_t k = 0; k < std::size_t(dims[2]); ++k)
+    for(std::size_t k = 0; k < std::size_t(dims[2]); ++k, prog.step())
       for(std::size_t j = 0; j < std::size_t(dims[1]); ++j)
         for(std::size_t i = 0; i < std::size_t(dims[0]); ++i) {
           const std::uint32_t l = std::uint32_t(oracle.label(i, j, k));
@@ -603,7 +605,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
       s.materials.push_back(m);
     }
     auto t6 = now();
-    compute_mesh_quality_3(mesh, s);
+    compute_mesh_quality_3(mesh, s, [&prog] { prog.step(); });
     s.stage_seconds.emplace_back("statistics", secs(t5, now()));
     (void)t6;
   }
