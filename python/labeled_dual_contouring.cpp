@@ -140,6 +140,22 @@ py::array label_array_2(const py::handle& obj)
   return label_array(a, 2);
 }
 
+// A mesh array as C-contiguous values of T (converted when the user replaced it by another type).
+template <class T>
+py::array_t<T, py::array::c_style | py::array::forcecast> as_rows(const py::array& a)
+{
+  auto r = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(a);
+  if(!r) throw py::type_error("mesh arrays must be numeric");
+  return r;
+}
+
+template <class V, class A>
+void copy_rows(V& out, const A& in)
+{
+  out.resize(std::size_t(in.shape(0)));
+  if(!out.empty()) std::memcpy(out.data(), in.data(), out.size() * sizeof(out[0]));
+}
+
 struct Mesh_3
 {
   py::array points, tetrahedra, tetrahedron_materials, interface_triangles, triangle_materials;
@@ -153,12 +169,11 @@ struct Mesh_3
   LDC::Tetrahedral_mesh_3 to_cpp() const
   {
     LDC::Tetrahedral_mesh_3 m;
-    auto P = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(points);
-    auto T = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(tetrahedra);
-    auto TM = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(tetrahedron_materials);
-    auto F = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(interface_triangles);
-    auto FM = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(triangle_materials);
-    if(!P || !T || !TM || !F || !FM) throw py::type_error("mesh arrays must be numeric");
+    auto P = as_rows<double>(points);
+    auto T = as_rows<std::uint32_t>(tetrahedra);
+    auto TM = as_rows<std::uint32_t>(tetrahedron_materials);
+    auto F = as_rows<std::uint32_t>(interface_triangles);
+    auto FM = as_rows<std::uint32_t>(triangle_materials);
     auto shaped = [](const py::array& x, py::ssize_t cols, const char* name) {
       if(x.ndim() != (cols ? 2 : 1) || (cols && x.shape(1) != cols))
         throw py::value_error(std::string("mesh.") + name + " has the wrong shape");
@@ -172,14 +187,10 @@ struct Mesh_3
     if(FM.shape(0) != F.shape(0)) throw py::value_error("mesh.triangle_materials and mesh.interface_triangles differ in length");
     const double* p = P.data();
     for(py::ssize_t i = 0; i < P.shape(0); ++i) m.points.emplace_back(p[3 * i], p[3 * i + 1], p[3 * i + 2]);
-    auto copy = [](auto& out, const auto& in) {
-      out.resize(std::size_t(in.shape(0)));
-      if(!out.empty()) std::memcpy(out.data(), in.data(), out.size() * sizeof(out[0]));
-    };
-    copy(m.tetrahedra, T);
-    copy(m.tetrahedron_materials, TM);
-    copy(m.interface_triangles, F);
-    copy(m.triangle_materials, FM);
+    copy_rows(m.tetrahedra, T);
+    copy_rows(m.tetrahedron_materials, TM);
+    copy_rows(m.interface_triangles, F);
+    copy_rows(m.triangle_materials, FM);
     return m;
   }
 
@@ -215,26 +226,21 @@ struct Mesh_2
   LDC::Triangle_mesh_2 to_cpp() const
   {
     LDC::Triangle_mesh_2 m;
-    auto P = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(points);
-    auto T = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(triangles);
-    auto TM = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(triangle_materials);
-    auto S = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(interface_segments);
-    auto SM = py::array_t<std::uint32_t, py::array::c_style | py::array::forcecast>::ensure(segment_materials);
-    if(!P || !T || !TM || !S || !SM) throw py::type_error("mesh arrays must be numeric");
+    auto P = as_rows<double>(points);
+    auto T = as_rows<std::uint32_t>(triangles);
+    auto TM = as_rows<std::uint32_t>(triangle_materials);
+    auto S = as_rows<std::uint32_t>(interface_segments);
+    auto SM = as_rows<std::uint32_t>(segment_materials);
     if(P.ndim() != 2 || P.shape(1) != 2 || T.ndim() != 2 || T.shape(1) != 3 || TM.ndim() != 1 ||
        TM.shape(0) != T.shape(0) || S.ndim() != 2 || S.shape(1) != 2 || SM.ndim() != 2 || SM.shape(1) != 2 ||
        SM.shape(0) != S.shape(0))
       throw py::value_error("the mesh's arrays have inconsistent shapes");
     const double* p = P.data();
     for(py::ssize_t i = 0; i < P.shape(0); ++i) m.points.emplace_back(p[2 * i], p[2 * i + 1]);
-    auto copy = [](auto& out, const auto& in) {
-      out.resize(std::size_t(in.shape(0)));
-      if(!out.empty()) std::memcpy(out.data(), in.data(), out.size() * sizeof(out[0]));
-    };
-    copy(m.triangles, T);
-    copy(m.triangle_materials, TM);
-    copy(m.interface_segments, S);
-    copy(m.segment_materials, SM);
+    copy_rows(m.triangles, T);
+    copy_rows(m.triangle_materials, TM);
+    copy_rows(m.interface_segments, S);
+    copy_rows(m.segment_materials, SM);
     return m;
   }
 };
