@@ -6,6 +6,7 @@
 // ldcmesh check MESH IMAGE: validates a tetrahedral mesh against the label image it came from.
 
 #include "cli_common.h"
+#include "progress.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_medit_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
@@ -34,17 +35,18 @@ inline void check_usage(std::ostream& out)
          "manifoldness, topology per material against the reference, lost grains, interfaces.\n"
          "Exit status 0 if the mesh is valid, 1 if not.\n"
          "options:\n"
-         "  --json                   print the report as JSON\n"
+         "  --json                   print the report as JSON (default: text)\n"
          "  --mesh-background        label 0 is a material (default: when the mesh has tets of label 0)\n"
-         "  --no-mesh-background     label 0 is background\n"
+         "  --no-mesh-background     label 0 is background (default: from the mesh, as above)\n"
          "  --cell-size N            the cell size the mesh was made with (default 1)\n"
          "  --lattice                also the checks that hold for ldcmesh's own lattice meshes only\n"
          "                           (locality, grains at grid points, interface convention); default:\n"
          "                           when the file has the line '# generator ldcmesh lattice'\n"
-         "  --no-lattice             the mesher-neutral checks only, whatever the file says\n"
+         "  --no-lattice             the mesher-neutral checks only, whatever the file says (default off)\n"
          "  --adaptive               the mesh was made with --adaptive (locality grows with element size);\n"
          "                           default: when the file's generator line says adaptive\n"
-         "  --timings                the time of reading and of each validation stage, on stderr\n";
+         "  --timings                the time of reading and of each validation stage, on stderr (default off)\n"
+         "  -h, --help               this text\n";
 }
 
 inline int cmd_check(int argc, char** argv)
@@ -81,8 +83,11 @@ inline int cmd_check(int argc, char** argv)
   if(files.size() != 2) throw Usage_error("expected MESH and IMAGE (see 'ldcmesh check --help')");
 
   const auto t0 = std::chrono::steady_clock::now();
+  Progress_display display("ldcmesh check", true);
+  display.begin("read mesh");
   LDC::IO::Medit_read_info_3 info;
   LDC::Tetrahedral_mesh_3 mesh = LDC::IO::read_medit_mesh_3(files[0], &info);
+  display.end();
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   bool mesh_background = background == 1;
   if(background < 0)
@@ -105,7 +110,9 @@ inline int cmd_check(int argc, char** argv)
       notes.push_back("the mesh has no '# pair ID A B' lines: interface pairs rebuilt from the adjacent tetrahedra"
                       + (orphans ? " (" + std::to_string(orphans) + " triangles bound no tetrahedron)" : std::string()));
     }
+    display.begin("validate");
     LDC::Validation_report_3 report = LDC::validate_tetrahedral_mesh_3(mesh, oracle, np);
+    display.end();
     if(timings) {
       std::cerr << "read_mesh " << read_seconds << " s\n";
       for(const auto& st : report.stage_seconds) std::cerr << st.first << " " << st.second << " s\n";
@@ -121,7 +128,9 @@ inline int cmd_check(int argc, char** argv)
   };
 
 #ifdef LDCMESH_CHECK_HAS_READ_LABEL_IMAGE
+  display.begin("read image");
   auto image = LDC::IO::read_label_image(files[1]);
+  display.end();
   return std::visit([&](const auto& img) { return run(img); }, image);
 #else
   CGAL::Image_3 image;

@@ -16,6 +16,7 @@
 #include "cmd_info.h"
 #include "cmd_mesh.h"
 #include "cmd_mesh_2.h"
+#include "cmd_version.h"
 
 namespace {
 
@@ -29,6 +30,7 @@ void usage(std::ostream& out)
          "  check MESH IMAGE                validate a mesh against its image\n"
          "  improve IN.mesh -o OUT.mesh     improve the worst tetrahedra of a labelled mesh\n"
          "  help                            this text\n"
+         "  --version                       versions of ldcmesh, CGAL, Eigen and TBB\n"
          "Run 'ldcmesh COMMAND --help' for the options of a command.\n";
 }
 
@@ -45,6 +47,10 @@ int main(int argc, char** argv)
   try {
     if(cmd == "help" || cmd == "--help" || cmd == "-h") {
       usage(std::cout);
+      return 0;
+    }
+    if(cmd == "--version" || cmd == "version") {
+      print_versions(std::cout);
       return 0;
     }
     if(cmd == "info") return cmd_info(argc - 1, argv + 1);
