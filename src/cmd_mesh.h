@@ -6,6 +6,7 @@
 #define LDCMESH_CMD_MESH_H
 
 #include "cli_common.h"
+#include "cli_memory.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
@@ -27,7 +28,7 @@ inline void mesh_3_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
-         "                    [--json] [--quiet]\n"
+         "                    [--max-memory SIZE] [--json] [--quiet]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
          "filling the voxel box with planar box faces. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -44,6 +45,8 @@ inline void mesh_3_usage(std::ostream& out)
          "  --smooth N          N sweeps of quality-improving smoothing (vertex moves only, kept\n"
          "                      when all tets stay positive and the worst dihedral angle does not\n"
          "                      drop; grid points, box and triple-line vertices stay; default off)\n"
+         "  --max-memory SIZE   refuse, before the large allocations, when the predicted peak of the\n"
+         "                      process exceeds SIZE (512M, 4G, none; default: MemAvailable)\n"
          "  --json              print the statistics as one JSON object\n"
          "  --quiet             no progress display and no text report\n";
 }
@@ -57,6 +60,8 @@ inline int cmd_mesh(int argc, char** argv)
   std::size_t cell_size = 1;
   std::size_t smooth = 0;
   bool background = false, json = false, qef = true, quiet = false;
+  bool max_memory_given = false;
+  std::size_t max_memory = 0;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -78,6 +83,7 @@ inline int cmd_mesh(int argc, char** argv)
     }
     else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
     else if(arg == "--smooth") smooth = parse_positive_size(arg, value());
+    else if(arg == "--max-memory") { max_memory = parse_memory_size(arg, value()); max_memory_given = true; }
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(arg == "--json") json = true;
@@ -105,6 +111,9 @@ inline int cmd_mesh(int argc, char** argv)
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
   if(smooth > 0) np.smoothing_iterations(int(smooth));
   if(!quiet) np.progress(progress);
+  const std::size_t in_use = resident_memory_bytes();
+  if(!max_memory_given) max_memory = available_memory_bytes();
+  np.max_memory(mesher_memory_budget(image_path, max_memory, in_use));
   LDC::Mesh_statistics_3 st;
   const bool report = json || !quiet;
   if(report) np.statistics(&st);
@@ -113,17 +122,23 @@ inline int cmd_mesh(int argc, char** argv)
       return LDC::labeled_dual_contouring_3(im, np);
     } catch(const std::invalid_argument& e) {
       throw std::runtime_error(image_path + ": " + e.what());
+    } catch(const LDC::Memory_limit_error& e) {
+      throw memory_refusal(image_path, e, in_use);
     }
   }, image);
   if(mesh.tetrahedra.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
 
   const auto t1 = std::chrono::steady_clock::now();
-  for(const std::string& out : outputs)
-    write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
-  for(const std::string& out : surfaces)
-    write_atomically(out, [&](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
+  {
+    // All outputs or none (a full disk on the last one removes the others).
+    std::vector<std::pair<std::string, std::function<void(std::ostream&)>>> writes;
+    for(const std::string& out : outputs) writes.emplace_back(out, [&mesh, out](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
+    for(const std::string& out : surfaces) writes.emplace_back(out, [&mesh, out](std::ostream& s) { IO::write_tetrahedral_mesh_3(s, out, mesh); });
+    IO::internal::write_all_atomically(writes);
+  }
   if(report) {
     st.stage_seconds.insert(st.stage_seconds.begin(), {"read", read_seconds});
+    st.estimated_peak_bytes += in_use; // the process's peak, as --max-memory sees it
     st.stage_seconds.emplace_back("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
     if(json) LDC::write_statistics_json(std::cout, st);
     else LDC::write_statistics_text(std::cout, st);

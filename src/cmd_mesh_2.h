@@ -6,6 +6,7 @@
 #define LDCMESH_CMD_MESH_2_H
 
 #include "cli_common.h"
+#include "cli_memory.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/IO/write_triangle_mesh_2.h>
@@ -29,7 +30,7 @@ inline void mesh_2_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh2d IMAGE -o OUT.{mesh,vtu,svg} [-o more] [--cell-size N]\n"
          "                      [--adaptive [--max-cell-size N]] [--mesh-background] [--no-qef]\n"
-         "                      [--validate] [--json]\n"
+         "                      [--validate] [--max-memory SIZE] [--json]\n"
          "Triangle mesh of a 2D label image (nz = 1): one region per label, conforming across\n"
          "interfaces, filling the pixel rectangle. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -45,6 +46,8 @@ inline void mesh_2_usage(std::ostream& out)
          "  --no-qef            minimizers at cell centres instead of the QEF\n"
          "  --validate          check the mesh (orientation, conformity, interfaces, topology per\n"
          "                      label against the image); exit 1 if it fails\n"
+         "  --max-memory SIZE   refuse, before the large allocations, when the predicted peak of the\n"
+         "                      process exceeds SIZE (512M, 4G, none; default: MemAvailable)\n"
          "  --json              print the statistics as one JSON object\n";
 }
 
@@ -68,6 +71,8 @@ inline int cmd_mesh_2(int argc, char** argv)
   std::vector<std::string> outputs;
   std::size_t cell_size = 1, max_cell_size = 0;
   bool adaptive = false, background = false, json = false, qef = true, validate = false;
+  bool max_memory_given = false;
+  std::size_t max_memory = 0;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -83,6 +88,7 @@ inline int cmd_mesh_2(int argc, char** argv)
     }
     else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
     else if(arg == "--max-cell-size") max_cell_size = parse_positive_size(arg, value());
+    else if(arg == "--max-memory") { max_memory = parse_memory_size(arg, value()); max_memory_given = true; }
     else if(arg == "--adaptive") adaptive = true;
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
@@ -103,6 +109,9 @@ inline int cmd_mesh_2(int argc, char** argv)
   const IO::Any_label_image_3 image = IO::read_label_image(image_path);
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
   if(adaptive) np.max_cell_size(max_cell_size);
+  const std::size_t in_use = resident_memory_bytes();
+  if(!max_memory_given) max_memory = available_memory_bytes();
+  np.max_memory(mesher_memory_budget(image_path, max_memory, in_use));
   LDC::Mesh_statistics_2 st;
   np.statistics(&st);
   LDC::Triangle_mesh_2 mesh;
@@ -117,17 +126,28 @@ inline int cmd_mesh_2(int argc, char** argv)
     const auto img = LDC::to_labeled_image_2(im);
     dims = {d[0], d[1]};
     spacing = img.spacing();
-    mesh = LDC::labeled_dual_contouring_2(img, np);
+    try {
+      mesh = LDC::labeled_dual_contouring_2(img, np);
+    } catch(const std::invalid_argument& e) {
+      throw std::runtime_error(image_path + ": " + e.what());
+    } catch(const LDC::Memory_limit_error& e) {
+      throw memory_refusal(image_path, e, in_use);
+    }
     if(validate) report = LDC::validate_triangle_mesh_2(mesh, img, np);
   }, image);
   if(mesh.triangles.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
 
-  for(const std::string& out : outputs)
-    write_atomically(out, [&](std::ostream& s) {
-      if(ends_with_nocase(out, ".mesh")) IO::write_medit_2(s, mesh);
-      else if(ends_with_nocase(out, ".vtu")) IO::write_vtu_2(s, mesh);
-      else IO::write_svg_2(s, mesh);
-    });
+  {
+    // All outputs or none (a full disk on the last one removes the others).
+    std::vector<std::pair<std::string, std::function<void(std::ostream&)>>> writes;
+    for(const std::string& out : outputs)
+      writes.emplace_back(out, [&mesh, out](std::ostream& s) {
+        if(ends_with_nocase(out, ".mesh")) IO::write_medit_2(s, mesh);
+        else if(ends_with_nocase(out, ".vtu")) IO::write_vtu_2(s, mesh);
+        else IO::write_svg_2(s, mesh);
+      });
+    IO::internal::write_all_atomically(writes);
+  }
 
   static const char* const bins[] = {"0.0", "0.1", "0.2", "0.3", "0.4", "0.5", "0.6", "0.7", "0.8", "0.9"};
   std::ostringstream o;

@@ -6,6 +6,7 @@
 
 #include "cli_common.h"
 
+#include <csignal>
 #include <cstring>
 #include <exception>
 #include <iostream>
@@ -40,6 +41,9 @@ int main(int argc, char** argv)
     return 2;
   }
   const std::string cmd = argv[1];
+  // A file size limit (ulimit -f) must end in a write error and the temporary's removal, not in
+  // the default action of SIGXFSZ (death, leaving the partial file).
+  std::signal(SIGXFSZ, SIG_IGN);
   try {
     if(cmd == "help" || cmd == "--help" || cmd == "-h") {
       usage(std::cout);

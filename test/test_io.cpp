@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <array>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -221,7 +222,8 @@ struct Child_run
 
 const rlim_t limit_64mb = rlim_t(64) << 20;
 
-Child_run run_ldcmesh(const std::vector<std::string>& args, rlim_t address_space = limit_64mb)
+Child_run run_ldcmesh(const std::vector<std::string>& args, rlim_t address_space = limit_64mb,
+                      rlim_t file_size = RLIM_INFINITY)
 {
   const std::string out_path = tmp("ldcmesh.stdout"), err_path = tmp("ldcmesh.stderr");
   std::vector<std::string> full{LDC_LDCMESH};
@@ -237,6 +239,10 @@ Child_run run_ldcmesh(const std::vector<std::string>& args, rlim_t address_space
     ::dup2(e, 2);
     struct rlimit rl = {address_space, address_space};
     ::setrlimit(RLIMIT_AS, &rl);
+    if(file_size != RLIM_INFINITY) {
+      struct rlimit fl = {file_size, file_size};  // ulimit -f: a full disk without a small tmpfs
+      ::setrlimit(RLIMIT_FSIZE, &fl);
+    }
     ::execv(argv[0], argv.data());
     ::_exit(127);
   }
@@ -1123,4 +1129,147 @@ TEST(Write_vtu_3, BinaryAppendedDataRoundTrips)
   const std::string tail = "\n</AppendedData>\n</VTKFile>\n";
   ASSERT_GE(vtu.size(), tail.size());
   EXPECT_EQ(vtu.substr(vtu.size() - tail.size()), tail);
+}
+
+// ================================================================================================
+// Hostile and degenerate meshing inputs through `ldcmesh mesh` and `ldcmesh mesh2d` (issue 7,
+// item 4): one line on stderr, a non-zero exit, and no output (nor temporary) file left.
+
+namespace {
+
+std::string inr_image(const std::string& geometry, std::array<int, 3> dims, const std::string& voxels,
+                      int bits = 8)
+{
+  return inr_header("XDIM=" + std::to_string(dims[0]) + "\nYDIM=" + std::to_string(dims[1]) + "\nZDIM="
+                    + std::to_string(dims[2]) + "\nTYPE=unsigned fixed\nPIXSIZE=" + std::to_string(bits)
+                    + " bits\nCPU=decm\n" + geometry) + voxels;
+}
+
+// A 3x3x3 (or 3x3x1) image with one voxel of label 1 in the middle.
+std::string one_voxel(bool flat) { std::string v(flat ? 9 : 27, '\0'); v[flat ? 4 : 13] = 1; return v; }
+
+std::vector<std::string> files_in(const std::string& dir)
+{
+  std::vector<std::string> names;
+  for(const auto& e : std::filesystem::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  return names;
+}
+
+struct Hostile_mesh
+{
+  std::string name, command, image_bytes, message;
+  std::vector<std::string> extra = {};
+  rlim_t file_size = RLIM_INFINITY;
+  int exit_code = 1;
+  std::string extension = ".inr";
+};
+
+} // namespace
+
+TEST(Ldcmesh_mesh, HostileInputsRefusedInOneLineWithNoOutputLeft)
+{
+  // A 30^3 image of blocks of three labels: its .mesh (11 MB) is far above 64 kB, its meshing
+  // needs about 26 MB (the predicted 25.8 MB of the memory case below).
+  std::string layers(30 * 30 * 30, '\0');
+  for(std::size_t v = 0; v < layers.size(); ++v) layers[v] = char(1 + ((v % 30) / 8 + (v / 900) / 10) % 3);
+  const std::string geom1 = "VX=1\nVY=1\nVZ=1\n";
+  std::vector<Hostile_mesh> cases;
+  for(const char* cmd : {"mesh", "mesh2d"}) {
+    const bool flat = std::string(cmd) == "mesh2d";
+    const std::array<int, 3> d = {3, 3, flat ? 1 : 3};
+    const std::string c = cmd;
+    cases.push_back({c + "_background", c, inr_image(geom1, d, std::string(flat ? 9 : 27, '\0')), "nothing to mesh (only background)"});
+    cases.push_back({c + "_nan", c, inr_image("VX=nan\n", d, one_voxel(flat)), "invalid voxel spacing nan along x"});
+    cases.push_back({c + "_zero", c, inr_image("VY=0\n", d, one_voxel(flat)), "invalid voxel spacing 0 along y"});
+    cases.push_back({c + "_negative", c, inr_image("VX=-1\n", d, one_voxel(flat)), "invalid voxel spacing -1 along x"});
+    cases.push_back({c + "_huge_spacing", c, inr_image("VY=1e300\n", d, one_voxel(flat)),
+                     "voxel spacing 1e+300 along y is not a number in [1e-30, 1e30]"});
+    cases.push_back({c + "_tiny_spacing", c, inr_image("VX=1e-300\n", d, one_voxel(flat)),
+                     "voxel spacing 1e-300 along x is not a number in [1e-30, 1e30]"});
+    // INR cannot hold it (ImageIO reads the origin as float); NRRD can, and the mesher refuses it.
+    cases.push_back({c + "_far_origin_inr", c, inr_image("TX=1e300\n", d, one_voxel(flat)),
+                     "INR origin TX=1e+300 is beyond the 32-bit float range"});
+    cases.push_back({c + "_far_origin", c, nrrd_header(std::string("type: uint8\nencoding: raw\n") + (flat ? "dimension: 2\nsizes: 3 3\nspace dimension: 2\nspace origin: (1e300,0)\n" : "dimension: 3\nsizes: 3 3 3\nspace dimension: 3\nspace origin: (1e300,0,0)\n")) + one_voxel(flat),
+                     "the voxel box reaches 1e+300 along x", {}, RLIM_INFINITY, 1, ".nrrd"});
+    cases.push_back({c + "_inexact_origin", c, inr_image("VY=0.001\nTY=1e7\n", d, one_voxel(flat)),
+                     "at most 2^32 spacings keep the grid exact"});
+    cases.push_back({c + "_reserved", c, inr_image(geom1, d, std::string(4 * (flat ? 9 : 27), '\xff'), 32),
+                     "uses label 4294967295 (0xFFFFFFFF), which is reserved"});
+    cases.push_back({c + "_missing_folder", c, inr_image(geom1, d, one_voxel(flat)), "cannot write (No such file or directory)",
+                     {"-o", tmp("no_such_folder") + "/out.vtu"}});
+    cases.push_back({c + "_full_disk", c, inr_image(geom1, {30, 30, flat ? 1 : 30}, layers.substr(0, flat ? 900 : layers.size())),
+                     "write error (File too large)", {}, rlim_t(flat ? 8 : 64) << 10});
+  }
+  // 4 MB is less than the process holds before meshing, 12 MB more (about 7 MB) but less than
+  // the mesher's prediction.
+  cases.push_back({"mesh_memory_before", "mesh", inr_image(geom1, {30, 30, 30}, layers), "before meshing, limit 4 MB (--max-memory)",
+                   {"--max-memory", "4M"}});
+  cases.push_back({"mesh_memory", "mesh", inr_image(geom1, {30, 30, 30}, layers), "needs about ", {"--max-memory", "12M"}});
+  cases.push_back({"mesh2d_memory_before", "mesh2d", inr_image(geom1, {30, 30, 1}, layers.substr(0, 900)),
+                   "before meshing, limit 4 MB (--max-memory)", {"--max-memory", "4M"}});
+  cases.push_back({"mesh_memory_option", "mesh", inr_image(geom1, {3, 3, 3}, one_voxel(false)),
+                   "--max-memory expects a size such as 512M, 4G or none, got '12X'", {"--max-memory", "12X"}, RLIM_INFINITY, 2});
+  for(const Hostile_mesh& h : cases) {
+    SCOPED_TRACE(h.name);
+    const std::string image = tmp("hostile_" + h.name + h.extension), dir = tmp("hostile_out_" + h.name);
+    write_bytes(image, h.image_bytes);
+    std::filesystem::create_directory(dir);
+    std::vector<std::string> args{h.command, image, "-o", dir + "/out.mesh", "-o", dir + "/out.vtu", "--json"};
+    if(h.command == "mesh") args.push_back("--quiet"); // no progress lines on stderr
+    args.insert(args.end(), h.extra.begin(), h.extra.end());
+    const Child_run r = run_ldcmesh(args, RLIM_INFINITY, h.file_size);
+    EXPECT_EQ(r.exit_code, h.exit_code) << r.err;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    ASSERT_FALSE(r.err.empty());
+    EXPECT_EQ(r.err.find('\n'), r.err.size() - 1) << r.err;
+    EXPECT_EQ(r.err.rfind("ldcmesh " + h.command + ": ", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(h.message), std::string::npos) << "expected '" << h.message << "' in: " << r.err;
+    EXPECT_TRUE(files_in(dir).empty()) << files_in(dir).size() << " files left, first " << files_in(dir)[0];
+  }
+  // The memory refusal gives both figures, and the same image meshes under a sufficient limit.
+  const std::string big = tmp("hostile_mesh_memory.inr"), dir = tmp("hostile_out_mesh_memory");
+  const Child_run refused = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "12M", "--quiet"}, RLIM_INFINITY);
+  EXPECT_NE(refused.err.find(" MB, limit 12 MB (--max-memory)"), std::string::npos) << refused.err;
+  EXPECT_EQ(refused.err.find("before meshing"), std::string::npos) << refused.err;
+  const Child_run fine = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "4G", "--quiet"}, RLIM_INFINITY);
+  EXPECT_EQ(fine.exit_code, 0) << fine.err;
+  EXPECT_EQ(files_in(dir), std::vector<std::string>{"out.mesh"});
+}
+
+TEST(Ldcmesh_mesh, DegenerateButValidImagesMeshAndPassTheValidator)
+{
+  // Thin images, single voxels, and labels near 2^32 (2^32 - 2 is the largest meshable label),
+  // written as 32-bit INR: `ldcmesh mesh` and then `ldcmesh check` on the result.
+  auto u32 = [](const std::vector<std::uint32_t>& v) { return std::string(reinterpret_cast<const char*>(v.data()), 4 * v.size()); };
+  const std::uint32_t top = 0xFFFFFFFEu;
+  struct Valid { std::string name; std::array<int, 3> dims; std::vector<std::uint32_t> labels; };
+  std::vector<Valid> cases = {
+    {"single", {1, 1, 1}, {top}},
+    {"one_in_background", {3, 3, 3}, std::vector<std::uint32_t>(27, 0)},
+    {"top_next_to_zero", {2, 1, 1}, {top, 0}},
+    {"thin_1x5x6", {1, 5, 6}, {}},
+    {"thin_1x1x9", {1, 1, 9}, {}},
+  };
+  cases[1].labels[13] = top;
+  for(int k = 0; k < 30; ++k) cases[3].labels.push_back(k % 7 < 3 ? top : std::uint32_t(k % 3));
+  for(int k = 0; k < 9; ++k) cases[4].labels.push_back(k % 3 == 2 ? 0u : top - std::uint32_t(k % 3));
+  for(const Valid& v : cases) {
+    SCOPED_TRACE(v.name);
+    const std::string image = tmp("valid_" + v.name + ".inr"), mesh = tmp("valid_" + v.name + ".mesh");
+    write_bytes(image, inr_image("VX=0.5\nVY=1\nVZ=2\n", v.dims, u32(v.labels), 32));
+    const Child_run m = run_ldcmesh({"mesh", image, "-o", mesh, "-o", tmp("valid_" + v.name + ".vtu"), "--quiet"}, RLIM_INFINITY);
+    ASSERT_EQ(m.exit_code, 0) << m.err;
+    const Child_run c = run_ldcmesh({"check", mesh, image}, RLIM_INFINITY);
+    EXPECT_EQ(c.exit_code, 0) << c.out << c.err;
+  }
+  // The 2D mesher on a single row and a single pixel, validated.
+  for(const std::array<int, 3>& d : {std::array<int, 3>{1, 1, 1}, std::array<int, 3>{7, 1, 1}, std::array<int, 3>{1, 6, 1}}) {
+    std::vector<std::uint32_t> l;
+    for(int k = 0; k < d[0] * d[1]; ++k) l.push_back(k % 2 ? top : 5u);
+    const std::string image = tmp("valid2d.inr");
+    write_bytes(image, inr_image("", d, u32(l), 32));
+    const Child_run m = run_ldcmesh({"mesh2d", image, "-o", tmp("valid2d.mesh"), "--validate"}, RLIM_INFINITY);
+    EXPECT_EQ(m.exit_code, 0) << d[0] << "x" << d[1] << ": " << m.out << m.err;
+    EXPECT_NE(m.out.find("validation:   ok"), std::string::npos) << m.out;
+  }
 }

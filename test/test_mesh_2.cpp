@@ -1,5 +1,6 @@
 // Copyright (c) 2026 The Labeled_dual_contouring authors.
 // SPDX-License-Identifier: GPL-3.0-or-later
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/IO/write_triangle_mesh_2.h>
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_2.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_2.h>
@@ -11,14 +12,20 @@
 
 #include <gtest/gtest.h>
 
+#include "tbb_threads.h"
+
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
+#include <set>
 #include <sys/wait.h>
 #include <random>
 #include <sstream>
 #include <string>
+#include <variant>
 #include <vector>
 
 namespace LDC = CGAL::Labeled_dual_contouring;
@@ -755,4 +762,142 @@ TEST(Cli_2, Mesh2d)
   EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + " --frobnicate"), 2);
   EXPECT_EQ(run("mesh2d " + dir + "/no_such_image.nrrd -o " + mesh), 1);
   EXPECT_EQ(run("mesh2d --help"), 0);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Hostile and degenerate grids (issue 7, item 4) and the determinism gate (item 5).
+
+TEST(Mesh_2, GridRuleRefusesOverflowingOrInexactCoordinates)
+{
+  std::vector<int> l(12, 0);
+  l[5] = 1;
+  struct Case { std::array<double, 2> spacing, origin; const char* message; };
+  const Case cases[] = {
+    {{1e300, 1}, {0, 0}, "voxel spacing 1e+300 along x is not a number in [1e-30, 1e30]"},
+    {{1, 1e-31}, {0, 0}, "voxel spacing 1e-31 along y is not a number in [1e-30, 1e30]"},
+    {{1, 1}, {1e300, 0}, "the voxel box reaches 1e+300 along x"},
+    {{1, 1}, {0, 1e17}, "the voxel box reaches 1e+17 along y"},
+    {{1e-6, 1}, {-1e4, 0}, "at most 2^32 spacings keep the grid exact"},
+    {{1, 1}, {0, std::numeric_limits<double>::infinity()}, "origin inf along y is not a finite number"},
+  };
+  for(const Case& c : cases) {
+    SCOPED_TRACE(c.message);
+    const Image img = make_image(4, 3, l, c.spacing, c.origin);
+    try {
+      LDC::labeled_dual_contouring_2(img);
+      ADD_FAILURE() << "accepted";
+    } catch(const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+  // Just inside the rule: 2^31 spacings from 0, tiny and huge spacings.
+  for(const Case& c : {Case{{1, 1}, {2147483648.0, -2147483648.0}, ""}, Case{{1e-30, 1e-30}, {0, 0}, ""},
+                       Case{{1e30, 2e29}, {-3e30, 1e31}, ""}}) {
+    const Image img = make_image(4, 3, l, c.spacing, c.origin);
+    LDC::Triangle_mesh_2 m;
+    const auto r = mesh_and_check(img, P::default_values(), &m);
+    EXPECT_TRUE(r.ok()) << r.summary();
+    EXPECT_FALSE(m.triangles.empty());
+  }
+}
+
+TEST(Mesh_2, LabelsNearTwoToThe32AndSinglePixels)
+{
+  // 2^32 - 2 (the largest meshable label) next to 0 and to 2^32 - 3, a lone pixel in a 1x1 and in
+  // a background image, a single row: all mesh and validate.
+  LDC::Labeled_image_2<std::uint32_t> big(5, 4);
+  for(std::size_t j = 0; j < 4; ++j)
+    for(std::size_t i = 0; i < 5; ++i) big.set_label(i, j, (i + j) % 2 ? 0xFFFFFFFEu : (i < 3 ? 0u : 0xFFFFFFFDu));
+  for(bool bg : {false, true}) {
+    LDC::Triangle_mesh_2 m;
+    const auto r = mesh_and_check(big, P::mesh_background(bg), &m);
+    EXPECT_TRUE(r.ok()) << r.summary();
+    std::set<std::uint32_t> mats(m.triangle_materials.begin(), m.triangle_materials.end());
+    EXPECT_EQ(mats.count(0xFFFFFFFEu), 1u);
+    EXPECT_EQ(mats.count(0u), bg ? 1u : 0u);
+  }
+  {
+    LDC::Labeled_image_2<std::uint32_t> one(1, 1);
+    one.set_label(0, 0, 0xFFFFFFFEu);
+    LDC::Triangle_mesh_2 m;
+    const auto r = mesh_and_check(one, P::default_values(), &m);
+    EXPECT_TRUE(r.ok()) << r.summary();
+    EXPECT_NEAR(r.area, 1.0, 1e-12);
+  }
+  {
+    Image lone(5, 5);
+    lone.set_label(2, 2, 7);
+    LDC::Triangle_mesh_2 m;
+    const auto r = mesh_and_check(lone, P::default_values(), &m);
+    EXPECT_TRUE(r.ok()) << r.summary();
+    EXPECT_NEAR(r.area, 1.0, 0.5); // the pixel's diamond-to-square region
+    std::set<std::uint32_t> mats(m.triangle_materials.begin(), m.triangle_materials.end());
+    EXPECT_EQ(mats, std::set<std::uint32_t>{7});
+  }
+  // All background: nothing to mesh, an empty mesh (the CLI refuses it).
+  EXPECT_TRUE(LDC::labeled_dual_contouring_2(Image(4, 4)).triangles.empty());
+}
+
+namespace {
+
+
+template <class Oracle>
+void expect_same_bytes_for_1_2_4_threads_2(const Oracle& oracle, const char* what)
+{
+  for(std::size_t maxc : {std::size_t(1), std::size_t(8)}) {
+    SCOPED_TRACE(std::string(what) + (maxc > 1 ? " adaptive" : " uniform"));
+    std::vector<std::string> first;
+    for(int threads : {1, 2, 4}) {
+      std::vector<std::string> bytes(3);
+      with_tbb_threads(threads, [&] {
+        const LDC::Triangle_mesh_2 m = LDC::labeled_dual_contouring_2(oracle, P::max_cell_size(maxc));
+        std::ostringstream a(std::ios::binary), b(std::ios::binary), c(std::ios::binary);
+        LDC::IO::write_medit_2(a, m);
+        LDC::IO::write_vtu_2(b, m);
+        LDC::IO::write_svg_2(c, m);
+        bytes = {a.str(), b.str(), c.str()};
+      });
+      for(const std::string& s : bytes) EXPECT_GT(s.size(), 200u);
+      if(first.empty()) first = bytes;
+      else
+        for(std::size_t i = 0; i < bytes.size(); ++i)
+          EXPECT_TRUE(bytes[i] == first[i]) << "format " << i << " differs with " << threads << " threads";
+    }
+  }
+}
+
+} // namespace
+
+TEST(Mesh_2, SameBytesWithOneTwoAndFourThreads)
+{
+  // A real image (the example grains), an implicit oracle (annulus), random labels.
+  const auto grains = LDC::IO::read_label_image(LDC_SOURCE_DIR "/examples/data/grains_2d.nrrd");
+  std::visit([](const auto& im) { expect_same_bytes_for_1_2_4_threads_2(LDC::to_labeled_image_2(im), "grains_2d"); }, grains);
+  expect_same_bytes_for_1_2_4_threads_2(LDC::make_implicit_labeling_oracle_2(Shape{1}, {23, 21}, {0.7, 1.3}), "annulus");
+  std::mt19937 rng(11);
+  Image random(24, 19);
+  for(auto& l : random.data()) l = std::uint8_t(rng() % 5);
+  expect_same_bytes_for_1_2_4_threads_2(random, "random");
+}
+
+TEST(Mesh_2, MaxMemoryRefusesBeforeAllocating)
+{
+  std::mt19937 rng(5);
+  Image img(300, 200);
+  for(auto& l : img.data()) l = std::uint8_t(rng() % 3);
+  // 60000 pieces at least: above 4 MB + 60000 * 141 bytes, so 8 MB is refused, 64 MB is not.
+  try {
+    LDC::labeled_dual_contouring_2(img, P::max_memory(8u << 20));
+    ADD_FAILURE() << "accepted";
+  } catch(const LDC::Memory_limit_error& e) {
+    EXPECT_EQ(e.limit_bytes, std::size_t(8u << 20));
+    EXPECT_GT(e.needed_bytes, std::size_t(8u << 20));
+    EXPECT_LT(e.needed_bytes, std::size_t(64u << 20));
+    EXPECT_NE(std::string(e.what()).find("labeled_dual_contouring_2: needs about "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(" MB, limit 8 MB"), std::string::npos) << e.what();
+  }
+  const LDC::Triangle_mesh_2 a = LDC::labeled_dual_contouring_2(img, P::max_memory(64u << 20));
+  const LDC::Triangle_mesh_2 b = LDC::labeled_dual_contouring_2(img);
+  EXPECT_EQ(a.triangles, b.triangles);
 }

@@ -14,12 +14,15 @@
 
 #include <gtest/gtest.h>
 
+#include "tbb_threads.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
@@ -375,6 +378,68 @@ std::string file_bytes(const std::string& path)
 }
 } // namespace
 
+namespace {
+
+
+// The determinism gate (issue 7, item 5): .mesh and .vtu written after meshing with 1, 2 and 4
+// threads are the same bytes, with and without smoothing.
+template <class Oracle>
+void expect_same_files_for_1_2_4_threads_3(const Oracle& oracle, const std::string& what)
+{
+  const std::string dir = LDC_BINARY_DIR;
+  for(int smooth : {0, 2}) {
+    SCOPED_TRACE(what + (smooth ? " smooth 2" : ""));
+    std::vector<std::string> first;
+    for(int threads : {1, 2, 4}) {
+      std::vector<std::string> bytes;
+      with_tbb_threads(threads, [&] {
+        LDC::Mesh_statistics_3 st;
+        const Mesh m = LDC::labeled_dual_contouring_3(oracle, params::smoothing_iterations(smooth).statistics(&st));
+        for(const char* ext : {".mesh", ".vtu"}) {
+          const std::string path = dir + "/test_mesh_3_threads" + ext;
+          LDC::IO::write_tetrahedral_mesh_3(path, m);
+          bytes.push_back(file_bytes(path));
+          EXPECT_GT(bytes.back().size(), 1000u);
+        }
+        std::ostringstream json;
+        LDC::write_statistics_json(json, st);
+        // Timings differ from run to run; everything else in the report must not.
+        std::string j = json.str();
+        const auto a = j.find("\"stage_seconds\""), b = j.find("\"quality\"");
+        if(a != std::string::npos && b != std::string::npos) j.erase(a, b - a);
+        bytes.push_back(j);
+      });
+      if(first.empty()) first = bytes;
+      else
+        for(std::size_t i = 0; i < bytes.size(); ++i)
+          EXPECT_TRUE(bytes[i] == first[i]) << "output " << i << " (.mesh, .vtu, statistics) differs with " << threads << " threads";
+    }
+  }
+}
+
+} // namespace
+
+TEST(Mesh_3, SameFilesWithOneTwoAndFourThreads)
+{
+  // A Voronoi polycrystal, a real image (a 24^3 block of the Neper example), an implicit oracle
+  // (ball in a shell), and random labels (every cell ambiguous somewhere).
+  expect_same_files_for_1_2_4_threads_3(LDC::voronoi_polycrystal_3({18, 16, 14}, 12, 5), "voronoi");
+  {
+    const auto image = LDC::IO::read_label_image(LDC_SOURCE_DIR "/examples/data/n27_grains.nrrd");
+    std::visit([](const auto& im) {
+      auto block = make_image(24, 24, 24, [&](std::size_t i, std::size_t j, std::size_t k) { return im.label(i + 20, j + 20, k + 20); },
+                              im.spacing(), im.origin());
+      expect_same_files_for_1_2_4_threads_3(block, "n27_grains block");
+    }, image);
+  }
+  auto ball = [](const CGAL::Epick::Point_3& p) -> std::uint32_t {
+    const double r2 = p.x() * p.x() + p.y() * p.y() + p.z() * p.z();
+    return r2 < 1.7 * 1.7 ? 2 : (r2 < 3.4 * 3.4 ? 1 : 0);
+  };
+  expect_same_files_for_1_2_4_threads_3(LDC::make_implicit_labeling_oracle_3(ball, {12, 11, 13}, {0.9, 1, 1.1}, {-5, -5, -6}), "ball");
+  expect_same_files_for_1_2_4_threads_3(random_image(12, 6, 7), "random");
+}
+
 TEST(Mesh_3, RunningTwiceGivesIdenticalFiles)
 {
   auto img = random_image(12, 6, 7);
@@ -565,3 +630,135 @@ TEST(Mesh_3, SmoothingOffByDefault)
   EXPECT_EQ(params::default_values().smoothing_iterations_, 0);
 }
 #endif
+
+// ---------------------------------------------------------------------------------------------
+// Hostile and degenerate inputs (issue 7, item 4).
+
+TEST(Mesh_3, GridRuleRefusesOverflowingOrInexactCoordinates)
+{
+  auto one = [](std::size_t i, std::size_t j, std::size_t k) { return i == 1 && j == 1 && k == 1 ? 3 : 0; };
+  struct Case { std::array<double, 3> spacing, origin; const char* message; };
+  const Case refused[] = {
+    {{1e300, 1, 1}, {0, 0, 0}, "voxel spacing 1e+300 along x is not a number in [1e-30, 1e30]"},
+    {{1, 1, 1e-300}, {0, 0, 0}, "voxel spacing 1e-300 along z is not a number in [1e-30, 1e30]"},
+    {{1, std::numeric_limits<double>::quiet_NaN(), 1}, {0, 0, 0}, "voxel spacing nan along y"},
+    {{1, 1, 1}, {1e300, 0, 0}, "the voxel box reaches 1e+300 along x"},
+    {{1, 1, 1}, {0, 0, -1e17}, "the voxel box reaches -1e+17 along z"},
+    {{1e-3, 1e-3, 1e-3}, {0, 5e6, 0}, "at most 2^32 spacings keep the grid exact"},
+    {{1, 1, 1}, {0, -std::numeric_limits<double>::infinity(), 0}, "origin -inf along y is not a finite number"},
+  };
+  for(const Case& c : refused) {
+    SCOPED_TRACE(c.message);
+    // Labeled_image_3 refuses a NaN spacing itself; set_spacing lets it through to the mesher.
+    auto img = make_image(3, 3, 3, one);
+    img.set_spacing(c.spacing);
+    img.set_origin(c.origin);
+    try {
+      LDC::labeled_dual_contouring_3(img);
+      ADD_FAILURE() << "accepted";
+    } catch(const std::invalid_argument& e) {
+      EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
+      EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();
+    }
+  }
+  // Inside the rule, however far out: meshes and validates, box volume kept.
+  const Case accepted[] = {{{1, 1, 1}, {2147483648.0, -2147483648.0, 1e9}, ""},
+                           {{1e-30, 2e-30, 1e-30}, {0, 0, 0}, ""},
+                           {{1e30, 1e29, 3e29}, {-3e30, 1e31, 0}, ""}};
+  for(const Case& c : accepted) {
+    const auto img = make_image(3, 3, 3, one, c.spacing, c.origin);
+    const Mesh m = LDC::labeled_dual_contouring_3(img);
+    check_mesh(m, img);
+    EXPECT_EQ(m.tetrahedra.size(), 24u);
+  }
+}
+
+TEST(Mesh_3, ThinImagesSingleVoxelsAndLabelsNearTwoToThe32)
+{
+  // 1x1x1, 1x1xN (each axis), 1xNxM (each axis), random labels: mesh and validate, fill the box.
+  const std::array<std::size_t, 3> shapes[] = {{1, 1, 1}, {1, 1, 7}, {1, 6, 1}, {5, 1, 1},
+                                               {1, 5, 6}, {6, 1, 5}, {5, 6, 1}};
+  std::uint64_t seed = 17;
+  for(const auto& d : shapes)
+    for(bool bg : {false, true}) {
+      SCOPED_TRACE(std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) + (bg ? " bg" : ""));
+      const auto img = make_image(d[0], d[1], d[2], [&](std::size_t, std::size_t, std::size_t) { return 1 + splitmix(seed) % 3; });
+      const Mesh m = LDC::labeled_dual_contouring_3(img, params::mesh_background(bg));
+      ASSERT_FALSE(m.tetrahedra.empty());
+      const auto r = check_mesh(m, img, bg);
+      double v = 0;
+      for(const auto& kv : r.volume) v += kv.second;
+      EXPECT_NEAR(v, box_volume(img), 1e-9);
+    }
+  // A single voxel of the largest meshable label, alone (1x1x1) and inside background, next to
+  // 0 and to 2^32 - 3: uint32 labels all the way to the interface pairs.
+  const std::uint32_t top = 0xFFFFFFFEu;
+  {
+    LDC::Labeled_image_3<std::uint32_t> img(1, 1, 1);
+    img.set_label(0, 0, 0, top);
+    const Mesh m = LDC::labeled_dual_contouring_3(img);
+    check_mesh(m, img);
+    EXPECT_EQ(std::set<std::uint32_t>(m.tetrahedron_materials.begin(), m.tetrahedron_materials.end()), std::set<std::uint32_t>{top});
+  }
+  for(bool bg : {false, true}) {
+    LDC::Labeled_image_3<std::uint32_t> img(4, 3, 3);
+    img.set_label(1, 1, 1, top);
+    img.set_label(2, 1, 1, top - 1);
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::mesh_background(bg));
+    check_mesh(m, img, bg);
+    const std::set<std::uint32_t> mats(m.tetrahedron_materials.begin(), m.tetrahedron_materials.end());
+    const std::set<std::uint32_t> want = bg ? std::set<std::uint32_t>{0, top - 1, top} : std::set<std::uint32_t>{top - 1, top};
+    EXPECT_EQ(mats, want);
+    typedef std::array<std::uint32_t, 2> Pair;
+    const std::set<Pair> pairs(m.triangle_materials.begin(), m.triangle_materials.end());
+    EXPECT_EQ(pairs.count(Pair{{top - 1, top}}), 1u);
+    EXPECT_EQ(pairs.count(Pair{{top, 0u}}), bg ? 0u : 1u);
+    EXPECT_EQ(pairs.count(Pair{{0u, top}}), bg ? 1u : 0u);
+  }
+  // All background: an empty mesh (ldcmesh refuses it: "nothing to mesh").
+  const Mesh empty = LDC::labeled_dual_contouring_3(LDC::Labeled_image_3<std::uint8_t>(4, 3, 2));
+  EXPECT_TRUE(empty.tetrahedra.empty());
+  EXPECT_TRUE(empty.interface_triangles.empty());
+}
+
+TEST(Mesh_3, MaxMemoryRefusesBeforeAllocating)
+{
+  const auto img = LDC::voronoi_polycrystal_3({16, 14, 12}, 10, 7);
+  LDC::Mesh_statistics_3 st;
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st));
+  // The prediction covers at least the mesh itself and stays within 1.5x of the arrays it names
+  // (mesh, octree, one write) plus the writer's fixed 2 MB buffer allowance.
+  const std::size_t mesh_bytes = 24 * m.points.size() + 20 * m.tetrahedra.size() + 20 * m.interface_triangles.size();
+  const std::size_t ext = 18 * 16 * 14;
+  EXPECT_GT(st.estimated_peak_bytes, mesh_bytes);
+  EXPECT_LT(st.estimated_peak_bytes, (3 * (mesh_bytes + 24 * ext + 16 * m.tetrahedra.size()) + (6u << 20)) / 2);
+  // Under the prediction: refused with the figures; at it: meshed, the same mesh.
+  for(std::size_t limit : {std::size_t(1000), st.estimated_peak_bytes - 1}) {
+    try {
+      LDC::labeled_dual_contouring_3(img, params::max_memory(limit));
+      ADD_FAILURE() << "accepted under " << limit;
+    } catch(const LDC::Memory_limit_error& e) {
+      EXPECT_EQ(e.limit_bytes, limit);
+      EXPECT_GT(e.needed_bytes, limit);
+      EXPECT_NE(std::string(e.what()).find("labeled_dual_contouring_3: needs about "), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find(", limit "), std::string::npos) << e.what();
+    }
+  }
+  const Mesh again = LDC::labeled_dual_contouring_3(img, params::max_memory(st.estimated_peak_bytes));
+  EXPECT_EQ(again.tetrahedra, m.tetrahedra);
+  // Smoothing needs more (on a small mesh the writer's fixed buffer allowance can dominate).
+  LDC::Mesh_statistics_3 st2;
+  LDC::labeled_dual_contouring_3(img, params::smoothing_iterations(1).statistics(&st2));
+  EXPECT_GE(st2.estimated_peak_bytes, st.estimated_peak_bytes);
+  LDC::internal::Memory_counts_3 c;
+  c.ext_points = c.cells = 1000000;
+  c.pieces = 1100000;
+  c.vertices = 2000000;
+  c.tetrahedra = 10000000;
+  c.triangles = 1000000;
+  c.used_pieces = 1000000;
+  const std::size_t plain = LDC::internal::estimated_peak_bytes_3(c);
+  c.smoothing = true;
+  EXPECT_GT(LDC::internal::estimated_peak_bytes_3(c), plain + 100000000u);
+  EXPECT_GT(plain, 24u * 2000000 + 20u * 11000000);
+}

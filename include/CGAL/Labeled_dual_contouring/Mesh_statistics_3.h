@@ -64,6 +64,9 @@ struct Mesh_statistics_3
   std::size_t pieces = 0;
   std::size_t minimizers_reset = 0;     ///< reset to their safe position by the orientation repair
   std::size_t repair_rounds = 0;
+  /// The mesher's prediction of its peak memory (bytes; the mesh and one write of it included),
+  /// made before the large allocations; what `parameters::max_memory` is compared with.
+  std::size_t estimated_peak_bytes = 0;
 
   // Output.
   std::size_t vertices = 0;
@@ -350,7 +353,8 @@ inline void write_statistics_json(std::ostream& out, const Mesh_statistics_3& s)
       << ",\n  \"ambiguous_face_cells\": " << s.ambiguous_face_cells << ",\n  \"ambiguous_body_cells\": "
       << s.ambiguous_body_cells << ",\n  \"split_cells\": " << s.split_cells << ",\n  \"split_pad_cells\": "
       << s.split_pad_cells << ",\n  \"pieces\": " << s.pieces << ",\n  \"minimizers_reset\": " << s.minimizers_reset
-      << ",\n  \"repair_rounds\": " << s.repair_rounds << ",\n  \"vertices\": " << s.vertices
+      << ",\n  \"repair_rounds\": " << s.repair_rounds
+      << ",\n  \"estimated_peak_bytes\": " << s.estimated_peak_bytes << ",\n  \"vertices\": " << s.vertices
       << ",\n  \"tetrahedra\": " << s.tetrahedra << ",\n  \"interface_triangles\": " << s.interface_triangles
       << ",\n  \"boundary_triangles\": " << s.boundary_triangles << ",\n  \"stage_seconds\": {";
   for(std::size_t i = 0; i < s.stage_seconds.size(); ++i)

@@ -4,6 +4,7 @@
 #define CGAL_LABELED_DUAL_CONTOURING_LABELED_DUAL_CONTOURING_2_H
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Memory_limit_error.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
 #include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_2.h>
@@ -55,7 +56,9 @@ inline double triangle_aspect_ratio_2(const std::array<double, 2>& p, const std:
 /// \tparam LabeledImageOracle_2 a model of `LabeledImageOracle_2` (`dimensions()`, `spacing()`,
 ///         `origin()`, `label(i,j)`, `crossing(i,j,axis)`).
 /// \param np `cell_size`, `max_cell_size`, `mesh_background`, `use_qef`, `svd_threshold`,
-///         `statistics(Mesh_statistics_2*)`.
+///         `statistics(Mesh_statistics_2*)`, `max_memory` (throws `Memory_limit_error` before the
+///         pieces and the mesh are allocated when the predicted peak exceeds it).
+/// Throws `std::invalid_argument` for a grid outside the rule of algorithm.md section 1.
 template <class LabeledImageOracle_2>
 Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
                                           const parameters::Named_parameters& np = parameters::default_values())
@@ -94,6 +97,16 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
     }
   }
 
+  // Predicted peak, before the pieces and the mesh are allocated: grid, leaves and cell map (held),
+  // pieces, the triangle arrays reserved below, segments (a guess: one per piece), the vertex
+  // map and points; 10% and 4 MB more, as in 3D (internal/memory_estimate_3.h).
+  if(np.max_memory_ != 0) {
+    const std::size_t P = tree.leaves.size() + st.split_quads, N = grid.number_of_points();
+    const std::size_t sum = 4 * N + sizeof(Leaf_2) * tree.leaves.size() + 4 * tree.cell_leaf.size() + sizeof(Piece_2) * P
+                            + 16 * (4 * P + 16) + 16 * P + P + 20 * (N + P);
+    const std::size_t need = sum + sum / 10 + (4u << 20);
+    if(need > np.max_memory_) throw Memory_limit_error("labeled_dual_contouring_2", need, np.max_memory_);
+  }
   std::vector<Piece_2> pieces;
   place_minimizers_2(oracle, grid, tree, np.use_qef_, np.svd_threshold_, pieces);
   Raw_mesh_2 raw;

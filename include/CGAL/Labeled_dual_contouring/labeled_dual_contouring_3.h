@@ -4,11 +4,13 @@
 #define CGAL_LABELED_DUAL_CONTOURING_LABELED_DUAL_CONTOURING_3_H
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/Memory_limit_error.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/extraction_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/memory_estimate_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/smoothing_3.h>
@@ -126,7 +128,10 @@ bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
 ///
 /// Named parameters: `cell_size` (leaf edge in voxels; above 1 small grains can be lost),
 /// `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
-/// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off).
+/// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off),
+/// `max_memory` (throws `Memory_limit_error` before the large allocations when the predicted peak
+/// exceeds it). Throws `std::invalid_argument` for a grid outside the rule of algorithm.md
+/// section 1 ("Coordinates the meshers accept").
 template <class Oracle>
 Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
                                              const parameters::Named_parameters& np = parameters::default_values())
@@ -145,6 +150,11 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // --- Octree leaves and labels --------------------------------------------------------------
   auto t0 = now();
   Octree_3 tree(oracle, np.cell_size_);
+  // The octree arrays alone may be too many: refuse before allocating them.
+  if(np.max_memory_ != 0) {
+    const std::size_t need = octree_bytes_3(tree.number_of_ext_points(), tree.number_of_cells());
+    if(need > np.max_memory_) throw Memory_limit_error("labeled_dual_contouring_3", need, np.max_memory_);
+  }
   tree.load_labels(oracle, loop);
   const std::size_t ncx = tree.ext_cells(0), ncy = tree.ext_cells(1), ncz = tree.ext_cells(2);
   const std::size_t nex = tree.ext_points(0), ney = tree.ext_points(1), nez = tree.ext_points(2);
@@ -407,6 +417,22 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   if(nv >= std::size_t(no_vertex_3)) throw std::length_error("labeled_dual_contouring_3: too many vertices");
   for(std::size_t K = 0; K <= nez; ++K) layer_nodes[K] += node_base;
 
+  // Everything large is still to come (points, tets, repair, smoothing): predict the peak now.
+  Memory_counts_3 mc;
+  mc.ext_points = tree.number_of_ext_points();
+  mc.cells = ncell;
+  mc.pieces = npieces;
+  mc.split_cells = nsplit;
+  mc.pad_diagonals = pad_diagonals.size();
+  mc.vertices = nv;
+  mc.tetrahedra = layer_tets[nez];
+  mc.triangles = layer_tris[nez];
+  mc.used_pieces = n_used_pieces;
+  mc.smoothing = np.smoothing_iterations_ > 0;
+  const std::size_t estimated_peak = estimated_peak_bytes_3(mc);
+  if(np.max_memory_ != 0 && estimated_peak > np.max_memory_)
+    throw Memory_limit_error("labeled_dual_contouring_3", estimated_peak, np.max_memory_);
+
   mesh.points.resize(nv);
   loop(1, nez - 1, [&](std::size_t K) {
     for(std::size_t J = 1; J + 1 < ney; ++J)
@@ -579,6 +605,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     s.pieces = npieces;
     s.minimizers_reset = n_reset;
     s.repair_rounds = rounds;
+    s.estimated_peak_bytes = estimated_peak;
     s.stage_seconds = times;
     const double ext = secs(t3, t4);
     s.extraction_tets_per_second = ext > 0 ? double(mesh.tetrahedra.size()) / ext : 0;

@@ -38,6 +38,10 @@ struct Named_parameters
   /// 3D only: sweeps of the optional quality improvement (Zhang & Qian section 6, geometric
   /// flow): interior and interface vertices move, connectivity never changes. 0 (default): off.
   int smoothing_iterations_ = 0;
+  /// Refuse (throw `Memory_limit_error`) when the predicted peak of the memory the mesher
+  /// allocates, the returned mesh and one write of it included, exceeds this many bytes.
+  /// 0 (default): no limit.
+  std::size_t max_memory_ = 0;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
 
@@ -49,6 +53,7 @@ struct Named_parameters
   Named_parameters& progress(std::function<void(const std::string&, double)> f) { progress_ = std::move(f); return *this; }
   Named_parameters& max_cell_size(std::size_t v) { max_cell_size_ = v; return *this; }
   Named_parameters& smoothing_iterations(int v) { smoothing_iterations_ = v; return *this; }
+  Named_parameters& max_memory(std::size_t bytes) { max_memory_ = bytes; return *this; }
   Named_parameters& statistics(Mesh_statistics_3* s) { statistics_3_ = s; return *this; }
   Named_parameters& statistics(Mesh_statistics_2* s) { statistics_2_ = s; return *this; }
 };
@@ -62,6 +67,7 @@ inline Named_parameters parallel(bool v) { return Named_parameters().parallel(v)
 inline Named_parameters progress(std::function<void(const std::string&, double)> f) { return Named_parameters().progress(std::move(f)); }
 inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters().max_cell_size(v); }
 inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
+inline Named_parameters max_memory(std::size_t bytes) { return Named_parameters().max_memory(bytes); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
 

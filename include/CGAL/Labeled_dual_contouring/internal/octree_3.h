@@ -4,6 +4,7 @@
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_OCTREE_3_H
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/internal/grid_geometry.h>
 
 #include <algorithm>
 #include <array>
@@ -63,6 +64,9 @@ public:
     const auto& dims = oracle.dimensions();
     const auto& sp = oracle.spacing();
     const auto& org = oracle.origin();
+    for(int a = 0; a < 3; ++a)
+      if(dims[a] == 0) throw std::invalid_argument("labeled_dual_contouring_3: empty image");
+    check_grid_geometry("labeled_dual_contouring_3", 3, dims, sp, org);
     std::size_t levels = 0;
     for(int a = 0; a < 3; ++a) {
       const std::size_t n = dims[a];

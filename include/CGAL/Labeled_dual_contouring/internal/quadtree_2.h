@@ -4,6 +4,7 @@
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_QUADTREE_2_H
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/internal/grid_geometry.h>
 
 #include <array>
 #include <cstddef>
@@ -54,6 +55,7 @@ void sample_grid_2(const Oracle& oracle, std::size_t cell_size, Grid_2& grid)
     grid.spacing[a] = oracle.spacing()[a];
     grid.origin[a] = oracle.origin()[a];
   }
+  check_grid_geometry("labeled_dual_contouring_2", 2, dims, oracle.spacing(), oracle.origin());
   grid.labels.resize(grid.number_of_points());
   for(long j = 0; j < grid.g[1]; ++j)
     for(long i = 0; i < grid.g[0]; ++i) {

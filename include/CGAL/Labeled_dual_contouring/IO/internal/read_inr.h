@@ -9,6 +9,10 @@
 
 #include <CGAL/Labeled_dual_contouring/IO/internal/read_common.h>
 
+#include <cmath>
+#include <limits>
+#include <sstream>
+
 #include <CGAL/ImageIO.h>
 
 #include <memory>
@@ -146,6 +150,13 @@ inline Any_label_image_3 read_inr(const std::string& path, const Read_options& o
   if(big_endian < 0) fail(path, "INR header has no CPU= (byte order)");
   if(vdim != 1) fail(path, "VDIM=" + std::to_string(vdim) + ": a vector image is not a label image");
   check_geometry(path, Image_geometry{{1, 1, 1}, spacing, origin});
+  // ImageIO reads TX, TY, TZ into floats and fails beyond their range, printing its own lines.
+  for(int d = 0; d < 3; ++d)
+    if(!(std::fabs(origin[d]) <= double(std::numeric_limits<float>::max()))) {
+      std::ostringstream m;
+      m << "INR origin T" << "XYZ"[d] << "=" << origin[d] << " is beyond the 32-bit float range CGAL ImageIO reads it into";
+      fail(path, m.str());
+    }
 
   const std::uint64_t n = checked_voxel_count(path, dims, options);
   info.file_voxel_type = type_name(type);
