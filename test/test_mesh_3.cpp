@@ -727,11 +727,11 @@ TEST(Mesh_3, MaxMemoryRefusesBeforeAllocating)
   LDC::Mesh_statistics_3 st;
   const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st));
   // The prediction covers at least the mesh itself and stays within 1.5x of the arrays it names
-  // (mesh, octree, one write) plus the writer's fixed 2 MB buffer allowance.
+  // (mesh, octree, one write) plus its fixed allowances (2 MB for the writer, 4 MB for TBB).
   const std::size_t mesh_bytes = 24 * m.points.size() + 20 * m.tetrahedra.size() + 20 * m.interface_triangles.size();
   const std::size_t ext = 18 * 16 * 14;
   EXPECT_GT(st.estimated_peak_bytes, mesh_bytes);
-  EXPECT_LT(st.estimated_peak_bytes, (3 * (mesh_bytes + 24 * ext + 16 * m.tetrahedra.size()) + (6u << 20)) / 2);
+  EXPECT_LT(st.estimated_peak_bytes, 3 * (mesh_bytes + 24 * ext + 16 * m.tetrahedra.size()) / 2 + (7u << 20));
   // Under the prediction: refused with the figures; at it: meshed, the same mesh.
   for(std::size_t limit : {std::size_t(1000), st.estimated_peak_bytes - 1}) {
     try {
