@@ -7,6 +7,7 @@
 
 #include "cli_common.h"
 #include "progress.h"
+#include "cli_memory.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/IO/write_html_report_3.h>
@@ -64,7 +65,7 @@ inline void mesh_3_usage(std::ostream& out)
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu,msh,inp,xdmf} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
          "                    [--adaptive [--tolerance E] [--max-cell-size N]]\n"
-         "                    [--improve | --no-improve] [--json] [--quiet] [--no-check] [--keep-invalid]\n"
+         "                    [--improve | --no-improve] [--max-memory SIZE] [--json] [--quiet] [--no-check] [--keep-invalid]\n"
          "                    [--report OUT.html]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
          "filling the voxel box with planar box faces. Label 0 is background and left out unless\n"
@@ -98,12 +99,13 @@ inline void mesh_3_usage(std::ostream& out)
          "  --improve, --no-improve\n"
          "                      quality improvement (vertex groups, smoothing, flips, edge removal:\n"
          "                      improve_tetrahedral_mesh_3) on or off (default off)\n"
+         "  --max-memory SIZE   refuse, before the large allocations, when the predicted peak of the\n"
+         "                      process exceeds SIZE (512M, 4G, none; default: MemAvailable)\n"
          "  --json              print the statistics as one JSON object (default: text)\n"
          "  --no-check          do not validate the mesh before writing it (by default it is\n"
          "                      validated, see 'ldcmesh check', and the verdict is reported)\n"
          "  --keep-invalid      write the mesh even when it is invalid (exit status 3 all the same;\n"
          "                      without it, the default, an invalid mesh is not written)\n"
-         
          "  -q, --quiet         no progress display and no text report (default off; progress is\n"
          "                      shown on a terminal only)\n"
          "  --report OUT.html   a self-contained visual report: mid-plane slices of the image and\n"
@@ -159,6 +161,8 @@ inline int cmd_mesh(int argc, char** argv)
   bool improve = false;
   bool validate = true, keep_invalid = false;
   std::string html_report;
+  bool max_memory_given = false;
+  std::size_t max_memory = 0;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
     auto value = [&]() -> const char* {
@@ -185,6 +189,7 @@ inline int cmd_mesh(int argc, char** argv)
     else if(arg == "--smooth") smooth = parse_positive_size(arg, value());
     else if(arg == "--msh-ascii") write_options.msh_binary = false;
     else if(arg == "--array") read_options.array_path = value();
+    else if(arg == "--max-memory") { max_memory = parse_memory_size(arg, value()); max_memory_given = true; }
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(parse_adaptive_option_3(arg, value, adaptive)) {}
@@ -225,6 +230,9 @@ inline int cmd_mesh(int argc, char** argv)
               << cell_size << " voxels can be lost (--adaptive coarsens without losing any)\n";
   np.improve_quality(improve);
   if(display.enabled()) np.progress(display.callback());
+  const std::size_t in_use = resident_memory_bytes();
+  if(!max_memory_given) max_memory = available_memory_bytes();
+  np.max_memory(mesher_memory_budget(image_path, max_memory, in_use));
   LDC::Mesh_statistics_3 st;
   const bool report = json || !quiet || !html_report.empty();
   if(report) np.statistics(&st);
@@ -233,6 +241,8 @@ inline int cmd_mesh(int argc, char** argv)
       return LDC::labeled_dual_contouring_3(im, np);
     } catch(const std::invalid_argument& e) {
       throw std::runtime_error(image_path + ": " + e.what());
+    } catch(const LDC::Memory_limit_error& e) {
+      throw memory_refusal(image_path, e, in_use);
     }
   }, image);
   if(mesh.tetrahedra.empty()) throw std::runtime_error(image_path + ": nothing to mesh (only background)");
@@ -275,23 +285,31 @@ inline int cmd_mesh(int argc, char** argv)
     std::size_t total = 0, done = 0;
     for(const std::string& out : outputs) total += estimated_output_bytes(out, mesh);
     for(const std::string& out : surfaces) total += estimated_output_bytes(out, mesh);
-    auto write = [&](const std::string& out) {
-      if(ends_with_nocase(out, ".xdmf")) // two files (.xdmf + .h5), each written atomically
-        IO::write_tetrahedral_mesh_3(out, mesh, write_options);
-      else
-        write_atomically(out, [&](std::ostream& s) {
-          write_with_progress(s, display, "write", done, total,
-                              [&](std::ostream& o) { IO::write_tetrahedral_mesh_3(o, out, mesh, write_options); });
-        });
-      done += estimated_output_bytes(out, mesh);
-    };
     display.begin("write");
-    for(const std::string& out : outputs) write(out);
-    for(const std::string& out : surfaces) write(out);
+    // XDMF is two files (.xdmf + .h5), each written atomically, first: if it fails nothing else is written.
+    for(const std::string& out : outputs)
+      if(ends_with_nocase(out, ".xdmf")) {
+        IO::write_tetrahedral_mesh_3(out, mesh, write_options);
+        done += estimated_output_bytes(out, mesh);
+      }
+    // The others all or none (a full disk on the last one removes the others).
+    std::vector<std::pair<std::string, std::function<void(std::ostream&)>>> writes;
+    auto add = [&](const std::string& out) {
+      writes.emplace_back(out, [&, out](std::ostream& s) {
+        write_with_progress(s, display, "write", done, total,
+                            [&](std::ostream& o) { IO::write_tetrahedral_mesh_3(o, out, mesh, write_options); });
+        done += estimated_output_bytes(out, mesh);
+      });
+    };
+    for(const std::string& out : outputs)
+      if(!ends_with_nocase(out, ".xdmf")) add(out);
+    for(const std::string& out : surfaces) add(out);
+    IO::internal::write_all_atomically(writes);
     display.end();
   }
   if(report) {
     st.stage_seconds.insert(st.stage_seconds.begin(), {"read", read_seconds});
+    st.estimated_peak_bytes += in_use; // the process's peak, as --max-memory sees it
     st.stage_seconds.emplace_back("write", std::chrono::duration<double>(std::chrono::steady_clock::now() - t1).count());
     if(json) {
       std::ostringstream js;

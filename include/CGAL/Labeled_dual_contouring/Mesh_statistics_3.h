@@ -67,6 +67,9 @@ struct Mesh_statistics_3
   int max_leaf_level = 0;               ///< adaptive octree: largest leaf is 2^level cells wide
   std::size_t minimizers_reset = 0;     ///< reset to their safe position by the orientation repair
   std::size_t repair_rounds = 0;
+  /// The mesher's prediction of its peak memory (bytes; the mesh and one write of it included),
+  /// made before the large allocations; what `parameters::max_memory` is compared with.
+  std::size_t estimated_peak_bytes = 0;
 
   // Output.
   std::size_t vertices = 0;
@@ -364,7 +367,8 @@ inline void write_statistics_json(std::ostream& out, const Mesh_statistics_3& s)
       << s.ambiguous_body_cells << ",\n  \"split_cells\": " << s.split_cells << ",\n  \"split_pad_cells\": "
       << s.split_pad_cells << ",\n  \"pieces\": " << s.pieces << ",\n  \"coarse_leaves\": " << s.coarse_leaves
       << ",\n  \"max_leaf_level\": " << s.max_leaf_level << ",\n  \"minimizers_reset\": " << s.minimizers_reset
-      << ",\n  \"repair_rounds\": " << s.repair_rounds << ",\n  \"vertices\": " << s.vertices
+      << ",\n  \"repair_rounds\": " << s.repair_rounds
+      << ",\n  \"estimated_peak_bytes\": " << s.estimated_peak_bytes << ",\n  \"vertices\": " << s.vertices
       << ",\n  \"tetrahedra\": " << s.tetrahedra << ",\n  \"interface_triangles\": " << s.interface_triangles
       << ",\n  \"boundary_triangles\": " << s.boundary_triangles << ",\n  \"stage_seconds\": {";
   for(std::size_t i = 0; i < s.stage_seconds.size(); ++i)

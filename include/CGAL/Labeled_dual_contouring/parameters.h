@@ -46,6 +46,10 @@ struct Named_parameters
   /// 3D adaptive: largest RMS distance, in voxels, from a merged leaf's minimizer to the
   /// interface planes (Hermite data) inside it.
   double approximation_error_ = 0.5;
+  /// Refuse (throw `Memory_limit_error`) when the predicted peak of the memory the mesher
+  /// allocates, the returned mesh and one write of it included, exceeds this many bytes.
+  /// 0 (default): no limit.
+  std::size_t max_memory_ = 0;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
   // --- Quality improvement (improve_tetrahedral_mesh_3.h) ---
@@ -77,6 +81,7 @@ struct Named_parameters
   Named_parameters& smoothing_iterations(int v) { smoothing_iterations_ = v; return *this; }
   Named_parameters& adaptive(bool v) { adaptive_ = v; return *this; }
   Named_parameters& approximation_error(double v) { approximation_error_ = v; return *this; }
+  Named_parameters& max_memory(std::size_t bytes) { max_memory_ = bytes; return *this; }
   Named_parameters& statistics(Mesh_statistics_3* s) { statistics_3_ = s; return *this; }
   Named_parameters& statistics(Mesh_statistics_2* s) { statistics_2_ = s; return *this; }
 };
@@ -92,6 +97,7 @@ inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters()
 inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
 inline Named_parameters adaptive(bool v) { return Named_parameters().adaptive(v); }
 inline Named_parameters approximation_error(double v) { return Named_parameters().approximation_error(v); }
+inline Named_parameters max_memory(std::size_t bytes) { return Named_parameters().max_memory(bytes); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }
 inline Named_parameters improve_quality(bool v) { return Named_parameters().improve_quality(v); }
