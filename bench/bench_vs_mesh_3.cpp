@@ -12,6 +12,7 @@
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/to_image_3.h>
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -243,21 +244,6 @@ void run_ours(Report& r, LDC::Labeled_image_3<Label>& image, const Options& opt)
 // ---------------------------------------------------------------------------------------------
 // CGAL Mesh_3 side.
 
-template <class Label>
-CGAL::Image_3 to_image_3(const LDC::Labeled_image_3<Label>& image)
-{
-  const auto& d = image.dimensions();
-  const auto& s = image.spacing();
-  _image* im = _createImage(d[0], d[1], d[2], 1, s[0], s[1], s[2], sizeof(Label), WK_FIXED, SGN_UNSIGNED);
-  if(im == nullptr) throw std::runtime_error("_createImage failed");
-  // Image_3 places voxel (i,j,k) at t + (i,j,k) * v, the same convention as Labeled_image_3.
-  im->tx = float(image.origin()[0]);
-  im->ty = float(image.origin()[1]);
-  im->tz = float(image.origin()[2]);
-  std::memcpy(im->data, image.data().data(), image.data().size() * sizeof(Label));
-  return CGAL::Image_3(im);
-}
-
 struct Mesh_3_sizing
 {
   double cell_size;      // world units
@@ -347,7 +333,7 @@ void run_mesh_3(Report& r, LDC::Labeled_image_3<Label>& labeled, const Options& 
   const auto& sp = labeled.spacing();
   const double min_spacing = std::min({sp[0], sp[1], sp[2]});
   double t = now();
-  const CGAL::Image_3 image = to_image_3(labeled);
+  const CGAL::Image_3 image = LDC::to_image_3(labeled);
   r.put("time.to_image_3", now() - t);
   // The validator reads the Image_3 through the adaptor, so the copy is not needed beside it.
   labeled = LDC::Labeled_image_3<Label>();

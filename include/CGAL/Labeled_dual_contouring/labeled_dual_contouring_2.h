@@ -54,6 +54,7 @@ inline double triangle_aspect_ratio_2(const std::array<double, 2>& p, const std:
 ///
 /// \tparam LabeledImageOracle_2 a model of `LabeledImageOracle_2` (`dimensions()`, `spacing()`,
 ///         `origin()`, `label(i,j)`, `crossing(i,j,axis)`).
+/// \param oracle the labeled image.
 /// \param np `cell_size`, `max_cell_size`, `mesh_background`, `use_qef`, `svd_threshold`,
 ///         `statistics(Mesh_statistics_2*)`.
 template <class LabeledImageOracle_2>
