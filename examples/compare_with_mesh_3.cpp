@@ -1,0 +1,215 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// One label image, four meshes: (a) CGAL Mesh_3 on the image, (b) Mesh_3 with this package's
+// domain, (c) this package, (d) this package then CGAL's tetrahedral remeshing with fixed
+// interfaces. One table: tets, time, dihedral angles, the validator's verdict.
+// Usage: compare_with_mesh_3 [IMAGE | --voronoi N GRAINS] [--size S] [--remesh-length L]
+//                            [--no-optimisers] [--manifold] [--skip-remesh]
+//   S: Mesh_3 edge, facet and cell size in voxels (default 2); L: remeshing target edge length
+//   in voxels (default 2); --manifold: Mesh_3's manifold() option for (a) and (b); --voronoi: an
+//   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file.
+//   Exit status 1 when (c) or (d) fails the validator.
+
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/Labeled_dual_contouring_mesh_domain_3.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
+#include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
+#include <CGAL/Labeled_dual_contouring/c3t3_conversion.h>
+#include <CGAL/Labeled_dual_contouring/internal/located_grains_3.h>
+#include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
+#include <CGAL/Labeled_dual_contouring/to_image_3.h>
+#include <CGAL/Labeled_dual_contouring/validate_mesh_complex_3.h>
+
+#include <CGAL/Labeled_mesh_domain_3.h>
+#include <CGAL/Mesh_complex_3_in_triangulation_3.h>
+#include <CGAL/Mesh_criteria_3.h>
+#include <CGAL/Mesh_domain_with_polyline_features_3.h>
+#include <CGAL/Mesh_triangulation_3.h>
+#include <CGAL/Tetrahedral_remeshing/Remeshing_triangulation_3.h>
+#include <CGAL/make_mesh_3.h>
+#include <CGAL/tetrahedral_remeshing.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <string>
+#include <variant>
+
+namespace LDC = CGAL::Labeled_dual_contouring;
+typedef CGAL::Exact_predicates_inexact_constructions_kernel K;
+// (a) and (b) share one Mesh_3 instantiation: our domain is used through its CGAL base class.
+typedef CGAL::Mesh_domain_with_polyline_features_3<CGAL::Labeled_mesh_domain_3<K>> Mesh_domain;
+typedef CGAL::Mesh_triangulation_3<Mesh_domain>::type Tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Tr, Mesh_domain::Corner_index, Mesh_domain::Curve_index> C3t3;
+typedef CGAL::Mesh_criteria_3<Tr> Mesh_criteria;
+typedef CGAL::Tetrahedral_remeshing::Remeshing_triangulation_3<K> Remeshing_tr;
+typedef CGAL::Mesh_complex_3_in_triangulation_3<Remeshing_tr, int, int> Remeshing_c3t3;
+
+namespace {
+
+double now() { return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count(); }
+
+// The checks that encode this package's lattice construction (the mesh fills the voxel box,
+// elements within a voxel cell, grains found at mesh vertices on grid points); Mesh_3 and
+// remeshed meshes fail them by design. Lost grains are counted by point location instead.
+bool is_lattice_check(LDC::Check_3 c)
+{
+  return c == LDC::Check_3::boundary || c == LDC::Check_3::interface || c == LDC::Check_3::locality
+         || c == LDC::Check_3::coverage || c == LDC::Check_3::lost_grain;
+}
+
+struct Row
+{
+  std::string name;
+  std::size_t tets = 0;
+  double seconds = 0, min_dihedral = 0, max_dihedral = 0;
+  std::size_t lost_grains = 0; // by point location
+  LDC::Validation_report_3 report;
+};
+
+std::size_t neutral_failures(const LDC::Validation_report_3& r)
+{
+  std::size_t n = 0;
+  for(std::size_t c = 0; c < std::size_t(LDC::Check_3::number_of_checks); ++c)
+    if(!is_lattice_check(LDC::Check_3(c))) n += r.failure_counts[c];
+  return n;
+}
+
+template <class Image>
+Row make_row(const std::string& name, const Image& image, const LDC::Tetrahedral_mesh_3& mesh, double seconds,
+             const LDC::Validation_report_3& report)
+{
+  Row r;
+  r.name = name;
+  r.tets = mesh.tetrahedra.size();
+  r.seconds = seconds;
+  LDC::Mesh_statistics_3 q;
+  LDC::compute_mesh_quality_3(mesh, q);
+  r.min_dihedral = q.min_dihedral.min;
+  r.max_dihedral = q.max_dihedral.max;
+  r.report = report;
+  r.lost_grains = LDC::internal::lost_grains_by_location_3(mesh, image, false);
+  return r;
+}
+
+void print(const std::vector<Row>& rows)
+{
+  std::printf("| mesher | tets | time [s] | min dihedral | max dihedral | verdict (all checks) | mesher-neutral checks | lost grains (located) | non-manifold vertices / edges | materials with wrong topology |\n");
+  std::printf("|---|---:|---:|---:|---:|---|---|---:|---:|---:|\n");
+  for(const Row& r : rows) {
+    std::size_t wrong = 0;
+    for(const auto& m : r.report.materials)
+      if(m.has_reference && (m.components != m.reference_components || m.euler != m.reference_euler)) ++wrong;
+    const std::size_t neutral = neutral_failures(r.report);
+    std::printf("| %s | %zu | %.2f | %.2f | %.2f | %s | %s | %zu | %zu / %zu | %zu |\n", r.name.c_str(), r.tets,
+                r.seconds, r.min_dihedral, r.max_dihedral,
+                r.report.ok() ? "VALID" : ("INVALID (" + std::to_string(r.report.number_of_failures()) + ")").c_str(),
+                neutral == 0 ? "VALID" : ("INVALID (" + std::to_string(neutral) + ")").c_str(), r.lost_grains,
+                r.report.non_manifold_vertices, r.report.non_manifold_edges, wrong);
+  }
+}
+
+template <class Image>
+int compare(const Image& image, double size, double remesh_length, bool optimisers, bool manifold, bool remesh)
+{
+  bool has_zero = false;
+  for(auto l : image.data()) has_zero |= (l == 0);
+  const double h = std::min({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
+  namespace p = CGAL::parameters;
+  const Mesh_criteria criteria(p::edge_size = size * h, p::facet_angle = 25, p::facet_size = size * h,
+                               p::facet_distance = 0.25 * size * h, p::cell_radius_edge_ratio = 3,
+                               p::cell_size = size * h);
+  // One make_mesh_3 instantiation for every option set (the options are values of one type).
+  auto mesh_3 = [&](const Mesh_domain& domain) {
+    return CGAL::make_mesh_3<C3t3>(domain, criteria, manifold ? p::manifold() : p::non_manifold(),
+                                   optimisers ? p::perturb() : p::no_perturb(),
+                                   optimisers ? p::exude() : p::no_exude());
+  };
+  std::vector<Row> rows;
+
+  { // (a) Mesh_3 on the image
+    const CGAL::Image_3 image_3 = LDC::to_image_3(image);
+    CGAL::Random rng(1);
+    const double t0 = now();
+    const Mesh_domain domain(CGAL::Labeled_mesh_domain_3<K>::create_labeled_image_mesh_domain(image_3, p::p_rng = &rng));
+    const C3t3 c3t3 = mesh_3(domain);
+    const double t1 = now();
+    rows.push_back(make_row("(a) Mesh_3 on the image", image, LDC::from_c3t3(c3t3), t1 - t0,
+                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
+  }
+  { // (b) Mesh_3 with our domain; the time includes our meshing and the domain's set-up
+    const double t0 = now();
+    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain = LDC::make_labeled_dual_contouring_mesh_domain_3(image);
+    const C3t3 c3t3 = mesh_3(domain);
+    const double t1 = now();
+    rows.push_back(make_row("(b) Mesh_3, our domain", image, LDC::from_c3t3(c3t3), t1 - t0,
+                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
+  }
+  { // (c) this package
+    const double t0 = now();
+    const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(image);
+    const double t1 = now();
+    rows.push_back(make_row("(c) this package", image, mesh, t1 - t0, LDC::validate_tetrahedral_mesh_3(mesh, image)));
+  }
+  if(remesh) { // (d) this package, then CGAL's remeshing with the interfaces fixed. to_c3t3 needs the whole
+    // box, so label 0 is meshed and then left out of the complex (the remesher skips it).
+    const double t0 = now();
+    const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(image, LDC::parameters::mesh_background(has_zero));
+    Remeshing_c3t3 c3t3;
+    LDC::to_c3t3(mesh, c3t3);
+    CGAL::tetrahedral_isotropic_remeshing(c3t3, remesh_length * h,
+                                          p::remesh_boundaries(false).number_of_iterations(2));
+    const double t1 = now();
+    const LDC::Tetrahedral_mesh_3 after = LDC::from_c3t3(c3t3);
+    rows.push_back(make_row("(d) this package + remeshing", image, after, t1 - t0,
+                                   LDC::validate_tetrahedral_mesh_3(after, image)));
+  }
+  print(rows);
+  const bool ours_ok = rows[2].report.ok()
+                       && (!remesh || (neutral_failures(rows[3].report) == 0 && rows[3].lost_grains == 0
+                                       && rows[3].report.count(LDC::Check_3::interface) == 0));
+  if(!ours_ok) {
+    std::cerr << "compare_with_mesh_3: this package's meshes fail the validator\n"
+              << rows[2].report.text() << (remesh ? rows[3].report.text() : std::string());
+    return 1;
+  }
+  return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  std::string in = LDC_EXAMPLE_DATA_DIR "/n27_crop20.nrrd";
+  double size = 2, remesh_length = 2;
+  bool optimisers = true, manifold = false, remesh = true;
+  std::size_t voronoi_n = 0, voronoi_grains = 0;
+  for(int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if(a == "--size" && i + 1 < argc) size = std::stod(argv[++i]);
+    else if(a == "--remesh-length" && i + 1 < argc) remesh_length = std::stod(argv[++i]);
+    else if(a == "--no-optimisers") optimisers = false;
+    else if(a == "--manifold") manifold = true;
+    else if(a == "--skip-remesh") remesh = false;
+    else if(a == "--voronoi" && i + 2 < argc) { voronoi_n = std::stoul(argv[++i]); voronoi_grains = std::stoul(argv[++i]); }
+    else if(!a.empty() && a[0] == '-') {
+      std::cerr << "usage: compare_with_mesh_3 [IMAGE] [--size S] [--remesh-length L] [--no-optimisers] [--manifold] [--skip-remesh] [--voronoi N GRAINS]\n";
+      return 2;
+    } else in = a;
+  }
+  try {
+    const LDC::IO::Any_label_image_3 image =
+      voronoi_n ? LDC::IO::Any_label_image_3(LDC::voronoi_polycrystal_3({voronoi_n, voronoi_n, voronoi_n}, voronoi_grains, 1))
+                : LDC::IO::read_label_image(in);
+    if(voronoi_n) in = "Voronoi polycrystal " + std::to_string(voronoi_n) + "^3, " + std::to_string(voronoi_grains) + " grains, seed 1";
+    std::printf("%s; Mesh_3: edge/facet/cell size %g voxels, facet distance %g, optimisers %s%s; remeshing: %s\n\n",
+                in.c_str(), size, 0.25 * size, optimisers ? "perturb + exude" : "off", manifold ? ", manifold()" : "",
+                remesh ? ("target " + std::to_string(remesh_length) + " voxels, remesh_boundaries(false)").c_str() : "skipped");
+    return std::visit([&](const auto& img) { return compare(img, size, remesh_length, optimisers, manifold, remesh); }, image);
+  } catch(const std::exception& e) {
+    std::cerr << "compare_with_mesh_3: " << e.what() << "\n";
+    return 1;
+  }
+}
