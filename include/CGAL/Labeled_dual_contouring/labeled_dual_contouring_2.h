@@ -55,6 +55,7 @@ inline double triangle_aspect_ratio_2(const std::array<double, 2>& p, const std:
 ///
 /// \tparam LabeledImageOracle_2 a model of `LabeledImageOracle_2` (`dimensions()`, `spacing()`,
 ///         `origin()`, `label(i,j)`, `crossing(i,j,axis)`).
+/// \param oracle the labeled image.
 /// \param np `cell_size`, `max_cell_size`, `mesh_background`, `use_qef`, `svd_threshold`,
 ///         `statistics(Mesh_statistics_2*)`, `max_memory` (throws `Memory_limit_error` before the
 ///         pieces and the mesh are allocated when the predicted peak exceeds it).
