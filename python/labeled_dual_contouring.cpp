@@ -164,7 +164,7 @@ struct Mesh_3
   std::array<std::size_t, 3> dimensions{};
   std::array<double, 3> spacing{}, origin{};
   std::size_t cell_size = 1;
-  bool mesh_background = false;
+  bool mesh_background = false, adaptive = false;
 
   LDC::Tetrahedral_mesh_3 to_cpp() const
   {
@@ -336,15 +336,19 @@ py::dict report_2_dict(const LDC::Triangle_mesh_2_report& r)
 
 Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, const std::vector<double>& origin,
               std::size_t cell_size, bool mesh_background, bool use_qef, double svd_threshold, bool parallel,
-              int smoothing_iterations)
+              int smoothing_iterations, bool adaptive, double tolerance, std::size_t max_cell_size, bool improve)
 {
   const py::array a = label_array(labels, 3);
   const auto sp = triple<3>(spacing, "spacing");
   const auto org = triple<3>(origin, "origin");
   if(cell_size == 0) throw py::value_error("cell_size must be positive");
   if(smoothing_iterations < 0) throw py::value_error("smoothing_iterations must not be negative");
+  if(!(tolerance > 0)) throw py::value_error("tolerance must be positive (voxels)");
+  if(!adaptive && max_cell_size != 0) throw py::value_error("max_cell_size needs adaptive=True");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(mesh_background).use_qef(use_qef)
-              .svd_threshold(svd_threshold).parallel(parallel).smoothing_iterations(smoothing_iterations);
+              .svd_threshold(svd_threshold).parallel(parallel).smoothing_iterations(smoothing_iterations)
+              .improve_quality(improve);
+  if(adaptive) np.adaptive(true).approximation_error(tolerance).max_cell_size(max_cell_size);
   LDC::Mesh_statistics_3 st;
   np.statistics(&st);
   LDC::Tetrahedral_mesh_3 m = visit_labels_3(a, sp, org, [&](const auto& image) {
@@ -361,6 +365,7 @@ Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, cons
   out.origin = org;
   out.cell_size = cell_size;
   out.mesh_background = mesh_background;
+  out.adaptive = adaptive;
   return out;
 }
 
@@ -407,7 +412,7 @@ py::object check_3(const Mesh_3& mesh, const py::object& labels)
                           std::to_string(mesh.dimensions[2]) + ", " + std::to_string(mesh.dimensions[1]) + ", " +
                           std::to_string(mesh.dimensions[0]) + ")");
   const LDC::Tetrahedral_mesh_3 m = mesh.to_cpp();
-  const auto np = LDC::parameters::mesh_background(mesh.mesh_background).cell_size(mesh.cell_size);
+  const auto np = LDC::parameters::mesh_background(mesh.mesh_background).cell_size(mesh.cell_size).adaptive(mesh.adaptive);
   const std::string js = visit_labels_3(a, mesh.spacing, mesh.origin, [&](const auto& image) {
     py::gil_scoped_release release;
     return LDC::validate_tetrahedral_mesh_3(m, image, np).json();
@@ -508,9 +513,12 @@ PYBIND11_MODULE(labeled_dual_contouring, m)
   m.def("mesh", &mesh_3, py::arg("labels"), py::arg("spacing") = std::vector<double>{1, 1, 1},
         py::arg("origin") = std::vector<double>{0, 0, 0}, py::kw_only(), py::arg("cell_size") = 1,
         py::arg("mesh_background") = false, py::arg("use_qef") = true, py::arg("svd_threshold") = 0.1,
-        py::arg("parallel") = true, py::arg("smoothing_iterations") = 0,
+        py::arg("parallel") = true, py::arg("smoothing_iterations") = 0, py::arg("adaptive") = false,
+        py::arg("tolerance") = 0.5, py::arg("max_cell_size") = 0, py::arg("improve") = false,
         "Tetrahedral mesh of labels[z, y, x] (any non-negative integer array; label 0 is background unless\n"
-        "mesh_background). spacing and origin are (x, y, z). The GIL is released while meshing.");
+        "mesh_background). spacing and origin are (x, y, z). adaptive: the topology-safe adaptive octree\n"
+        "(tolerance in voxels, max_cell_size 0 = no limit); improve: quality improvement\n"
+        "(improve_tetrahedral_mesh_3). The GIL is released while meshing.");
 
   m.def("mesh_2d", &mesh_2, py::arg("labels"), py::arg("spacing") = std::vector<double>{1, 1},
         py::arg("origin") = std::vector<double>{0, 0}, py::kw_only(), py::arg("cell_size") = 1,

@@ -205,6 +205,33 @@ class Check(unittest.TestCase):
             self.assertEqual(x["euler"], x["reference_euler"])
 
 
+class AdaptiveAndImprove(unittest.TestCase):
+    def test_adaptive_is_coarser_with_the_same_topology(self):
+        # Large blocks around a thin plate and a shell with a cavity: coarsening is frequent.
+        labels = np.ones((24, 24, 24), np.uint8)
+        labels[4:20, 4:20, 4:20] = 2
+        labels[8:16, 8:16, 8:16] = 3  # cavity of 2
+        labels[:, 11, :] = 4          # a plate one voxel thick through everything
+        u = ldc.mesh(labels)
+        a = ldc.mesh(labels, adaptive=True)
+        self.assertLess(len(a.tetrahedra), len(u.tetrahedra) // 2)
+        ru, ra = ldc.check(u, labels), ldc.check(a, labels)
+        self.assertTrue(ru["valid"])
+        self.assertTrue(ra["valid"])
+        topo = lambda r: sorted((x["label"], x["components"], x["euler"]) for x in r["materials"])
+        self.assertEqual(topo(ra), topo(ru))
+        with self.assertRaises(ValueError):
+            ldc.mesh(labels, max_cell_size=4)  # needs adaptive=True
+
+    def test_improve_raises_the_worst_angle(self):
+        labels = asymmetric_image()
+        m0 = ldc.mesh(labels)
+        m1 = ldc.mesh(labels, improve=True)
+        self.assertTrue(ldc.check(m1, labels)["valid"])
+        worst = lambda m: m.statistics["quality"]["min_dihedral_deg"]["min"]
+        self.assertGreater(worst(m1), worst(m0))
+
+
 class Mesh2D(unittest.TestCase):
     def test_asymmetric_2d(self):
         labels = np.zeros((5, 9), np.uint16)  # [y, x]: nx = 9, ny = 5
