@@ -117,6 +117,11 @@ const Target targets[] = {
   {"metaimage", [](const Input& in) { image(in, ".mha"); }},
   {"raw", [](const Input& in) { image(in, ".raw", raw_options()); }},
   {"medit", medit},
+  {"tesr", [](const Input& in) { image(in, ".tesr"); }},
+  {"mgz", [](const Input& in) { image(in, ".mgz"); }},
+#ifdef LDC_HAS_HDF5
+  {"dream3d", [](const Input& in) { image(in, ".dream3d"); }},
+#endif
 };
 
 const Target* find_target(const std::string& name)
