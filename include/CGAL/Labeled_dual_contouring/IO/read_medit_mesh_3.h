@@ -191,10 +191,11 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   };
   auto uint_ = [&](const char* what) { return internal::medit_parse_uint(need(what), tok.line()); };
   auto dbl = [&](const char* what) { return internal::medit_parse_double(need(what), tok.line()); };
-  // A count is only a claim: reserve no more entries than the text can hold (each takes at least
-  // `tokens` tokens of two bytes), so that "Vertices 4000000000" costs nothing before it fails.
+  // A count is only a claim, and the streamed input's size is unknown: reserve at most what 16 MB
+  // of text could hold (each entry takes at least `tokens` tokens of two bytes) and let the vectors
+  // grow with what is really read, so that "Vertices 4000000000" costs nothing before it fails.
   auto plausible = [&](std::uint64_t count, std::uint64_t tokens) {
-    return std::size_t(std::min<std::uint64_t>(count, text.size() / (2 * tokens)));
+    return std::size_t(std::min<std::uint64_t>(count, (std::uint64_t(16) << 20) / (2 * tokens)));
   };
 
   Tetrahedral_mesh_3 mesh;
