@@ -33,7 +33,9 @@ else()
   set(image ${LDC_SOURCE_DIR}/test/data/labdct_al1050/al1050_grainid.nrrd)
   set(stem ${LDC_WORK_DIR}/al1050)
   foreach(run "-o;${stem}.mesh;-o;${stem}.msh;-o;${stem}.inp;-o;${stem}.xdmf" "-o;${stem}_ascii.msh;--msh-ascii")
-    execute_process(COMMAND ${LDC_LDCMESH} mesh ${image} --cell-size 8 --quiet ${run}
+    # --cell-size 8 keeps the files small for the consumers; it loses thin grains (so the mesh is
+    # not valid against the full image, and --no-check): this test is about the formats.
+    execute_process(COMMAND ${LDC_LDCMESH} mesh ${image} --cell-size 8 --no-check --quiet ${run}
                     RESULT_VARIABLE rc ERROR_VARIABLE err)
     if(NOT rc EQUAL 0)
       message(FATAL_ERROR "mesh_formats: ldcmesh mesh failed (${rc}): ${err}")

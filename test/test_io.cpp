@@ -1621,7 +1621,7 @@ TEST(Ldcmesh_mesh, HostileInputsRefusedInOneLineWithNoOutputLeft)
   // the mesher's prediction.
   cases.push_back({"mesh_memory_before", "mesh", inr_image(geom1, {30, 30, 30}, layers), "before meshing, limit 4 MB (--max-memory)",
                    {"--max-memory", "4M"}});
-  cases.push_back({"mesh_memory", "mesh", inr_image(geom1, {30, 30, 30}, layers), "needs about ", {"--max-memory", "12M"}});
+  cases.push_back({"mesh_memory", "mesh", inr_image(geom1, {30, 30, 30}, layers), "needs about ", {"--max-memory", "24M"}});
   cases.push_back({"mesh2d_memory_before", "mesh2d", inr_image(geom1, {30, 30, 1}, layers.substr(0, 900)),
                    "before meshing, limit 4 MB (--max-memory)", {"--max-memory", "4M"}});
   cases.push_back({"mesh_memory_option", "mesh", inr_image(geom1, {3, 3, 3}, one_voxel(false)),
@@ -1645,8 +1645,9 @@ TEST(Ldcmesh_mesh, HostileInputsRefusedInOneLineWithNoOutputLeft)
   }
   // The memory refusal gives both figures, and the same image meshes under a sufficient limit.
   const std::string big = tmp("hostile_mesh_memory.inr"), dir = tmp("hostile_out_mesh_memory");
-  const Child_run refused = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "12M", "--quiet"}, RLIM_INFINITY);
-  EXPECT_NE(refused.err.find(" MB, limit 12 MB (--max-memory)"), std::string::npos) << refused.err;
+  // 24M: above what ldcmesh holds before meshing (about 12 MB), below the 35 MB this image needs.
+  const Child_run refused = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "24M", "--quiet"}, RLIM_INFINITY);
+  EXPECT_NE(refused.err.find(" MB, limit 24 MB (--max-memory)"), std::string::npos) << refused.err;
   EXPECT_EQ(refused.err.find("before meshing"), std::string::npos) << refused.err;
   const Child_run fine = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "4G", "--quiet"}, RLIM_INFINITY);
   EXPECT_EQ(fine.exit_code, 0) << fine.err;
