@@ -3,7 +3,7 @@
 //
 // The large 3D sweeps (CTest label "slow"): 100,000 random 2x2x2 labelings with 3 to 8 materials,
 // thousands of random 4^3 / 6^3 / 8^3 grids, one-voxel-thick images, Voronoi polycrystals of 20
-// to 300 grains, and the real label volumes of shared/data, each with the background meshed and
+// to 300 grains, and the real label volumes of test/data, each with the background meshed and
 // not. A failure prints the seed, the labeling, and a shrunk labeling failing the same checks.
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
