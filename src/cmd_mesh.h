@@ -123,24 +123,21 @@ inline std::size_t estimated_output_bytes(const std::string& path, const CGAL::L
   return 45 * m.points.size() + 38 * m.tetrahedra.size() + 32 * m.interface_triangles.size();
 }
 
-/// --report: validates the mesh (the per-material topology against the reference) and writes the page.
+/// --report: the page, from the validation `ldcmesh mesh` ran (the per-material topology against the
+/// reference), which took `validate_seconds`.
 inline void write_mesh_report(const std::string& path, const std::string& image_path,
                               const CGAL::Labeled_dual_contouring::IO::Any_label_image_3& image,
                               const CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3& mesh,
                               const CGAL::Labeled_dual_contouring::Mesh_statistics_3& st,
-                              const CGAL::Labeled_dual_contouring::parameters::Named_parameters& np,
-                              Progress_display& display)
+                              const CGAL::Labeled_dual_contouring::Validation_report_3& validation,
+                              double validate_seconds, Progress_display& display)
 {
   namespace LDC = CGAL::Labeled_dual_contouring;
   std::visit([&](const auto& im) {
-    const auto t0 = std::chrono::steady_clock::now();
-    display.begin("validate");
-    const LDC::Validation_report_3 validation = LDC::validate_tetrahedral_mesh_3(mesh, im, np);
-    const double validate_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     display.begin("report");
     write_atomically(path, [&](std::ostream& s) {
       LDC::IO::write_html_report_3(s, im, mesh, st, validation, "ldcmesh mesh " + image_path,
-                                   {{"validation (for this report)", validate_seconds}});
+                                   {{"validation", validate_seconds}});
     });
     display.end();
   }, image);
@@ -251,19 +248,25 @@ inline int cmd_mesh(int argc, char** argv)
   if(const char* fault = std::getenv("LDCMESH_INJECT_FAULT"))
     if(std::string(fault) == "flip-tet") std::swap(mesh.tetrahedra[0][0], mesh.tetrahedra[0][1]);
   // Validate before writing: the topology promise is checked on every mesh that leaves.
-  bool valid = true;
-  std::string verdict_text, verdict_json;
-  if(validate) {
+  // One validation serves the verdict and the --report page.
+  LDC::Validation_report_3 vr;
+  double vs = 0;
+  auto run_validation = [&] {
     const auto tv = std::chrono::steady_clock::now();
     display.begin("validate");
-    const LDC::Validation_report_3 vr = std::visit([&](const auto& im) {
+    vr = std::visit([&](const auto& im) {
       // Our own lattice mesh (smoothing keeps grid points and locality): all checks, as the
       // file's generator line promises; an improved mesh has its vertices moved off the lattice.
       return LDC::validate_tetrahedral_mesh_3(mesh, im, LDC::parameters::cell_size(cell_size).mesh_background(background)
                                                           .lattice_checks(!improve).adaptive(adaptive.on));
     }, image);
     display.end();
-    const double vs = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
+    vs = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
+  };
+  bool valid = true;
+  std::string verdict_text, verdict_json;
+  if(validate) {
+    run_validation();
     valid = vr.ok();
     verdict_text = "validation: " + std::string(valid ? "VALID" : "INVALID") + " (" + std::to_string(vs) + " s)\n";
     if(!valid) verdict_text += vr.text();
@@ -323,10 +326,10 @@ inline int cmd_mesh(int argc, char** argv)
       std::cout << verdict_text;
     }
   }
-  if(!html_report.empty())
-    write_mesh_report(html_report, image_path, image, mesh, st,
-                      LDC::parameters::cell_size(cell_size).mesh_background(background).lattice_checks(!improve).adaptive(adaptive.on),
-                      display);
+  if(!html_report.empty()) {
+    if(!validate) run_validation(); // --no-check: the page still shows the topology per material
+    write_mesh_report(html_report, image_path, image, mesh, st, vr, vs, display);
+  }
   return valid ? 0 : 3;
 }
 
