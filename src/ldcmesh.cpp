@@ -6,6 +6,10 @@
 
 #include "cli_common.h"
 
+#ifdef LDC_HAS_HDF5
+#include <hdf5.h>
+#endif
+
 #include <csignal>
 #include <cstring>
 #include <exception>
@@ -48,6 +52,12 @@ int main(int argc, char** argv)
   // A file size limit (ulimit -f) must end in a write error and the temporary's removal, not in
   // the default action of SIGXFSZ (death, leaving the partial file).
   std::signal(SIGXFSZ, SIG_IGN);
+#ifdef LDC_HAS_HDF5
+  // HDF5 closes itself at exit and, after a corrupt file it could not close, prints "HDF5:
+  // infinite loop closing library" below the one-line error. ldcmesh closes every HDF5 file it
+  // opens before it exits, so that clean-up has nothing to do.
+  H5dont_atexit();
+#endif
   try {
     if(cmd == "help" || cmd == "--help" || cmd == "-h") {
       usage(std::cout);

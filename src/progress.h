@@ -66,18 +66,19 @@ public:
     finish_line();
     stage_.clear();
   }
-  /// For `parameters::progress()`: the library reports a stage once it has run a second, and
-  /// fraction 1 when it ends.
+  /// For `parameters::progress()`: the library reports a stage once it has run a second (so it is
+  /// shown at once), and fraction 1 when it ends.
   std::function<void(const std::string&, double)> callback()
   {
     return [this](const std::string& s, double f) {
-      set(s, f);
+      set(s, f, true);
       if(f >= 1) end();
     };
   }
 
 private:
-  void set(const std::string& stage, double f)
+  // `waited`: the caller only reports stages that already ran a second.
+  void set(const std::string& stage, double f, bool waited = false)
   {
     if(!enabled_) return;
     std::lock_guard<std::mutex> lock(m_);
@@ -85,13 +86,14 @@ private:
     if(stage != stage_) {
       finish_line();
       stage_ = stage;
-      start_ = now;
+      start_ = waited ? now - std::chrono::seconds(1) : now;
       f0_ = f;
       t0_ = now;
+      waited_ = waited;
     }
     if(f >= 0 && f0_ < 0) { f0_ = f; t0_ = now; }
     f_ = f;
-    if(!shown_ && after_ <= 0) draw(false);  // no threshold: shown at once, however short
+    if(!shown_ && (after_ <= 0 || waited_)) draw(false);  // shown at once
   }
 
   // Under m_: redraws the line once the stage has run `after_` seconds.
@@ -100,7 +102,7 @@ private:
     if(stage_.empty()) return;
     const Clock::time_point now = Clock::now();
     const double elapsed = std::chrono::duration<double>(now - start_).count();
-    if(!shown_ && elapsed < after_) return;
+    if(!shown_ && !waited_ && elapsed < after_) return;
     char buf[160];
     if(f_ >= 0) {
       const double f = final_line || f_ > 1 ? 1.0 : f_;
@@ -151,7 +153,7 @@ private:
   std::mutex m_;
   std::condition_variable cv_;
   std::thread ticker_;
-  bool stop_ = false, shown_ = false;
+  bool stop_ = false, shown_ = false, waited_ = false;
   std::string stage_;
   Clock::time_point start_, t0_;
   double f_ = -1, f0_ = -1;

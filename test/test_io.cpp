@@ -20,6 +20,7 @@
 #include <gtest/gtest.h>
 #include <zlib.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <cstdio>
@@ -976,6 +977,19 @@ TEST(Round_trip, Dream3dFeatureIdsAndNamedArrays)
   const Child_run bad = run_ldcmesh({"info", tmp("in100.dream3d"), "--array", "/nowhere"});
   EXPECT_EQ(bad.exit_code, 1);
   EXPECT_NE(bad.err.find("no dataset '/nowhere'"), std::string::npos) << bad.err;
+}
+
+TEST(Hostile_headers, CorruptHdf5GetsOneLine)
+{
+  // Found by scripts/fuzz (dream3d): an object header claiming 200 GB of metadata. HDF5 fails to
+  // allocate it, cannot close the file afterwards and used to print "HDF5: infinite loop closing
+  // library" at exit, below ldcmesh's own error line.
+  const std::string path = std::string(LDC_SOURCE_DIR) + "/test/fuzz/regressions/dream3d/h5-huge-metadata.dream3d";
+  const Child_run r = run_ldcmesh({"info", path});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  EXPECT_EQ(r.err.rfind("ldcmesh info: " + path + ": ", 0), 0u) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
 }
 
 TEST(Real_files, Dream3dSampleWhenPresent)

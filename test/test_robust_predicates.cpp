@@ -173,6 +173,28 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
         if(m.points[v][d] == plane) EXPECT_EQ(im.points[v][d], plane);
 }
 
+TEST(Improvement, VolumeBudgetBoundsEveryMaterialsChange)
+{
+  // Unbounded, interface moves change some material's volume by more than 1e-4 of it; with
+  // improvement_volume_tolerance(1e-4) none does, and the quality still rises.
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 1);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  const auto v0 = volumes(m);
+  auto worst_change = [&](const Mesh& im) {
+    const auto v1 = volumes(im);
+    double w = 0;
+    for(const auto& e : v0) w = std::max(w, std::abs(v1.at(e.first) - e.second) / e.second);
+    return w;
+  };
+  const Mesh loose = LDC::improve_tetrahedral_mesh_3(m, params::improvement_volume_tolerance(1.0));
+  EXPECT_GT(worst_change(loose), 1e-4);
+  const Mesh tight = LDC::improve_tetrahedral_mesh_3(m, params::improvement_volume_tolerance(1e-4));
+  EXPECT_LE(worst_change(tight), 1e-4 * (1 + 1e-9));
+  EXPECT_GT(worst_min_dihedral(tight), worst_min_dihedral(m) + 5);
+  EXPECT_EQ(count_not_positive_epeck(tight), 0u);
+  EXPECT_EQ(neutral_failures(tight, img), 0u);
+}
+
 TEST(Improvement, BackgroundAndDeterminism)
 {
   const auto o = ball_oracle();

@@ -100,13 +100,17 @@ def check_progress_on_a_terminal(d):
     assert re.search(r"ldcmesh mesh: read\s+done in \d+ s", tty), tty[:600]
     with open(out) as f:
         stats = json.load(f)  # stdout kept clean of progress
-    # The library reports its stages (statistics among them) once they have run a second.
-    seconds = stats["stage_seconds"]["statistics"]
-    shown = re.search(r"ldcmesh mesh: statistics\s+100%  done in \d+ s", tty)
-    if seconds > 1.1:
-        assert shown, tty[:600]
-    elif seconds < 0.9:
-        assert not shown, tty[:600]
+    # The library reports each of its stages (octree, vertex ids, minimizers, extraction, repair,
+    # statistics) with a fraction, hence a time left, once it has run a second.
+    assert "statistics" in stats["stage_seconds"] and "repair" in stats["stage_seconds"]
+    for stage, seconds in stats["stage_seconds"].items():
+        if stage in ("read", "write"):  # the command's own stages, checked above
+            continue
+        shown = re.search(r"ldcmesh mesh: %s\s+100%%  done in \d+ s" % stage.replace("_", " "), tty)
+        if seconds > 1.1:
+            assert shown, (stage, tty[:600])
+        elif seconds < 0.9:
+            assert not shown, (stage, tty[:600])
 
 
 def main():

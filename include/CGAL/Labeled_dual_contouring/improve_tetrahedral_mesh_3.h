@@ -49,7 +49,8 @@ struct Improvement_statistics_3
 /// has the materials, interfaces and topology of the input.
 ///
 /// Named parameters: `improvement_rounds` (default 6), `improvement_threshold` (tetrahedra of a
-/// lower quality are worked on; default 20 degrees), `improvement_statistics`.
+/// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
+/// volume changes by more than this fraction of it; default 0.004), `improvement_statistics`.
 /// The result does not depend on `parallel` (the schedule is sequential, hence deterministic).
 inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
                                                     const parameters::Named_parameters& np = parameters::default_values())
@@ -71,7 +72,8 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   }
 
   Cell_flipper_3 flipper(C);
-  Vertex_smoother_3 smoother(C, strata, reference);
+  Material_volume_budget_3 volume_budget(C, np.improvement_volume_tolerance_);
+  Vertex_smoother_3 smoother(C, strata, reference, &volume_budget);
   Edge_splitter_3 splitter(C, strata, reference);
   // Tetrahedra below this quality are worked on (the target is 15).
   const double threshold = np.improvement_threshold_;

@@ -15,6 +15,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/smoothing_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/improve_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
@@ -31,6 +32,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -64,38 +66,6 @@ public:
 
 private:
   bool parallel_;
-};
-
-// Progress of a stage: reported only once the stage has run for a second.
-class Stage_progress_3
-{
-public:
-  Stage_progress_3(const parameters::Named_parameters& np, const char* name, std::size_t total)
-    : cb_(np.progress_), name_(name), total_(total), start_(std::chrono::steady_clock::now()) {}
-  void step()
-  {
-    const std::size_t d = ++done_;
-    if(!cb_) return;
-    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if(el < 1.0) return;
-    std::lock_guard<std::mutex> lock(m_);
-    reported_ = true;
-    cb_(name_, total_ ? double(d) / double(total_) : 1.0);
-  }
-  ~Stage_progress_3()
-  {
-    if(cb_ && reported_) cb_(name_, 1.0);
-  }
-  double seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count(); }
-
-private:
-  std::function<void(const std::string&, double)> cb_;
-  std::string name_;
-  std::size_t total_;
-  std::atomic<std::size_t> done_{0};
-  std::mutex m_;
-  bool reported_ = false;
-  std::chrono::steady_clock::time_point start_;
 };
 
 // A positive tetrahedron this flat (6 V / l_max^3, 0.7 for the regular one; at safe positions the
@@ -154,12 +124,16 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // --- Octree leaves and labels --------------------------------------------------------------
   auto t0 = now();
   Octree_3 tree(oracle, np.cell_size_);
+  // Labels, ambiguity and pad splits: three passes over the layers.
+  std::unique_ptr<Stage_progress_3> octree_progress(
+      new Stage_progress_3(np, "octree", tree.ext_points(2) - 2 + 2 * tree.ext_cells(2)));
+  const Stepping_loop_3<Layer_loop_3> octree_loop{loop, *octree_progress};
   // The octree arrays alone may be too many: refuse before allocating them.
   if(np.max_memory_ != 0) {
     const std::size_t need = octree_bytes_3(tree.number_of_ext_points(), tree.number_of_cells());
     if(need > np.max_memory_) throw Memory_limit_error("labeled_dual_contouring_3", need, np.max_memory_);
   }
-  tree.load_labels(oracle, loop);
+  tree.load_labels(oracle, octree_loop);
   const std::size_t ncx = tree.ext_cells(0), ncy = tree.ext_cells(1), ncz = tree.ext_cells(2);
   const std::size_t nex = tree.ext_points(0), ney = tree.ext_points(1), nez = tree.ext_points(2);
   const std::size_t ncell = tree.number_of_cells();
@@ -168,7 +142,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // --- Ambiguity: which cells are split ------------------------------------------------------
   tree.kind.assign(ncell, Octree_3::single_piece);
   std::vector<std::size_t> face_amb(ncz, 0), body_amb(ncz, 0);
-  loop(0, ncz, [&](std::size_t K) {
+  octree_loop(0, ncz, [&](std::size_t K) {
     if(tree.cell_padded(2, K)) return;
     std::uint32_t c[8];
     for(std::size_t J = 1; J + 1 < ncy; ++J)
@@ -183,7 +157,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // A face-pad cell takes two pieces when its image neighbour is split (its face is then split).
   std::vector<std::size_t> pad_split(ncz, 0);
   const std::uint32_t* lab0 = tree.labels();
-  loop(0, ncz, [&](std::size_t K) {
+  octree_loop(0, ncz, [&](std::size_t K) {
     for(std::size_t J = 0; J < ncy; ++J)
       for(std::size_t I = 0; I < ncx; ++I) {
         const std::size_t CC[3] = {I, J, K};
@@ -208,6 +182,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
         }
       }
   });
+  octree_progress.reset();
   // --- Adaptive octree (algorithm.md section 8): leaves above one cell, one piece each -----------
   const Minimizers_3<Oracle> tree_mins(oracle, tree, np.svd_threshold_);
   Adaptive_octree_3<Oracle> adapt(oracle, tree, tree_mins);
@@ -245,7 +220,10 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // that vertex as an end puts it in a tet).
   std::vector<std::uint32_t> piece_vid(npieces, 0);
   std::vector<std::uint32_t> centre_label(nsplit, 0);
-  loop(0, ncz, [&](std::size_t K) {
+  // Pieces, the count pass and the grid points: three passes over the layers.
+  std::unique_ptr<Stage_progress_3> ids_progress(new Stage_progress_3(np, "vertex ids", ncz + nez + nez - 2 + nez));
+  const Stepping_loop_3<Layer_loop_3> ids_loop{loop, *ids_progress};
+  ids_loop(0, ncz, [&](std::size_t K) {
     std::uint32_t c[8];
     for(std::size_t J = 0; J < ncy; ++J)
       for(std::size_t I = 0; I < ncx; ++I) {
@@ -432,7 +410,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   };
   // Count pass: nodes, tets and triangles per layer.
   std::vector<std::size_t> layer_nodes(nez + 1, 0), layer_tets(nez + 1, 0), layer_tris(nez + 1, 0);
-  loop(0, nez, [&](std::size_t K) {
+  ids_loop(0, nez, [&](std::size_t K) {
     Edge_sink_3 cnt;
     walk_layer(K, cnt);
     layer_nodes[K + 1] = cnt.node;
@@ -465,14 +443,15 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   if(np.max_memory_ != 0 && estimated_peak > np.max_memory_)
     throw Memory_limit_error("labeled_dual_contouring_3", estimated_peak, np.max_memory_);
 
-  mesh.points.resize(nv);
-  loop(1, nez - 1, [&](std::size_t K) {
+  resize_with_progress_3(mesh.points, nv, nez, *ids_progress);
+  ids_loop(1, nez - 1, [&](std::size_t K) {
     for(std::size_t J = 1; J + 1 < ney; ++J)
       for(std::size_t I = 1; I + 1 < nex; ++I) {
         const std::uint32_t v = gp_vid[tree.point_index(I, J, K)];
         if(v != no_vertex_3) mesh.points[v] = Point_3(tree.coord(0, I), tree.coord(1, J), tree.coord(2, K));
       }
   });
+  ids_progress.reset();
   auto t2 = now();
   times.emplace_back("vertex_ids", secs(t1, t2));
 
@@ -510,12 +489,16 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   times.emplace_back("minimizers", secs(t2, t3));
 
   // --- Extraction by edges, each layer into its own range -------------------------------------
-  mesh.tetrahedra.resize(layer_tets[nez]);
-  mesh.tetrahedron_materials.resize(layer_tets[nez]);
-  mesh.interface_triangles.resize(layer_tris[nez]);
-  mesh.triangle_materials.resize(layer_tris[nez]);
   {
-    Stage_progress_3 prog(np, "extraction", nez);
+    // Allocating the output counts as half the stage: on some machines it is most of it.
+    const std::size_t nt = layer_tets[nez], nr = layer_tris[nez];
+    const double bytes = 20.0 * double(nt) + 20.0 * double(nr) + 1;
+    auto steps = [&](double b) { return std::size_t(double(nez) * b / bytes) + 1; };
+    Stage_progress_3 prog(np, "extraction", nez + steps(16.0 * nt) + steps(4.0 * nt) + steps(12.0 * nr) + steps(8.0 * nr));
+    resize_with_progress_3(mesh.tetrahedra, nt, steps(16.0 * nt), prog);
+    resize_with_progress_3(mesh.tetrahedron_materials, nt, steps(4.0 * nt), prog);
+    resize_with_progress_3(mesh.interface_triangles, nr, steps(12.0 * nr), prog);
+    resize_with_progress_3(mesh.triangle_materials, nr, steps(8.0 * nr), prog);
     loop(0, nez, [&](std::size_t K) {
       Edge_sink_3 out;
       out.mesh = &mesh;
@@ -541,6 +524,9 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   const std::size_t nchunks = std::max<std::size_t>(1, std::min<std::size_t>(256, ntet / 4096));
   std::vector<std::vector<std::uint32_t>> bad(nchunks), sliver(nchunks);
   bool first_round = true;
+  // The first round looks at every tet and counts as half the stage; each later round only looks
+  // at the tets of moved minimizers and counts as half of what is left.
+  std::unique_ptr<Stage_progress_3> repair_progress(new Stage_progress_3(np, "repair", 2 * nchunks));
   for(;;) {
     loop(0, nchunks, [&](std::size_t ch) {
       bad[ch].clear();
@@ -553,6 +539,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
         if(CGAL::orientation(a, b, c, d) != CGAL::POSITIVE) { bad[ch].push_back(std::uint32_t(t)); continue; }
         if(is_sliver_3(a, b, c, d)) sliver[ch].push_back(std::uint32_t(t));
       }
+      if(first_round) repair_progress->step();
     });
     first_round = false;
     for(auto& s : state)
@@ -583,9 +570,11 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
       }
     if(newly == 0) break;
     ++rounds;
+    repair_progress->reach(1.0 - std::pow(0.5, double(rounds)));
     n_reset += newly;
     loop(0, ncz, [&](std::size_t K) { place_pieces(K, false, &state); });
   }
+  repair_progress.reset();
   auto t5 = now();
   times.emplace_back("repair", secs(t4, t5));
 

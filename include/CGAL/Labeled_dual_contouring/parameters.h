@@ -59,10 +59,12 @@ struct Named_parameters
   int improvement_rounds_ = 6;
   /// Tetrahedra of a lower quality min(min dihedral, 0.6 (180 - max dihedral)), in degrees, are worked on.
   double improvement_threshold_ = 20;
+  double improvement_volume_tolerance_ = 0.004;
   Improvement_statistics_3* improvement_statistics_ = nullptr;
   Named_parameters& improve_quality(bool v) { improve_quality_ = v; return *this; }
   Named_parameters& improvement_rounds(int v) { improvement_rounds_ = v; return *this; }
   Named_parameters& improvement_threshold(double v) { improvement_threshold_ = v; return *this; }
+  Named_parameters& improvement_volume_tolerance(double v) { improvement_volume_tolerance_ = v; return *this; }
   Named_parameters& improvement_statistics(Improvement_statistics_3* s) { improvement_statistics_ = s; return *this; }
   // ---
   /// validate_tetrahedral_mesh_3() only: also run the checks that hold for this package's lattice
@@ -103,6 +105,7 @@ inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_paramete
 inline Named_parameters improve_quality(bool v) { return Named_parameters().improve_quality(v); }
 inline Named_parameters improvement_rounds(int v) { return Named_parameters().improvement_rounds(v); }
 inline Named_parameters improvement_threshold(double v) { return Named_parameters().improvement_threshold(v); }
+inline Named_parameters improvement_volume_tolerance(double v) { return Named_parameters().improvement_volume_tolerance(v); }
 inline Named_parameters improvement_statistics(Improvement_statistics_3* s) { return Named_parameters().improvement_statistics(s); }
 inline Named_parameters lattice_checks(bool v) { return Named_parameters().lattice_checks(v); }
 

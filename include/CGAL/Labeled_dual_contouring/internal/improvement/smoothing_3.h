@@ -15,6 +15,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/volume_budget_3.h>
 
 #include <algorithm>
 #include <array>
@@ -108,8 +109,10 @@ public:
   typedef Improvement_complex_3::Vertex_handle Vertex_handle;
   typedef Improvement_kernel::Point_3 Point_3;
 
-  Vertex_smoother_3(Improvement_complex_3& C, const std::vector<Vertex_stratum_3>& S, const Improvement_reference_3& R)
-    : m_c(C), m_s(S), m_r(R)
+  /// `budget` (may be null: no limit) is charged with every accepted move's volume changes.
+  Vertex_smoother_3(Improvement_complex_3& C, const std::vector<Vertex_stratum_3>& S, const Improvement_reference_3& R,
+                    Material_volume_budget_3* budget = nullptr)
+    : m_c(C), m_s(S), m_r(R), m_budget(budget)
   {}
 
   /// Tries to raise the worst quality of v's star; true if v moved.
@@ -131,6 +134,8 @@ public:
     if(!(lmin > 0)) return false;
     double best = star_quality();
     const double start = best;
+    const Material_volume_budget_3::Volumes before =
+        m_budget ? m_budget->star_volumes(m_finite) : Material_volume_budget_3::Volumes();
     for(int it = 0; it < max_iterations; ++it) {
       const Improvement_vector_3 x = vec(vh->point());
       // Directions: gradient of the worst, summed unit gradients of the near-worst, centroid.
@@ -176,6 +181,7 @@ public:
               break;
             }
           double q = ok ? star_quality() : -1;
+          if(ok && q > best && m_budget && !m_budget->allows(before, m_budget->star_volumes(m_finite))) ok = false;
           if(ok && q > best) {
             best = q;
             moved = true;
@@ -185,6 +191,7 @@ public:
       }
       if(!moved) break;
     }
+    if(best > start && m_budget) m_budget->charge(before, m_budget->star_volumes(m_finite));
     return best > start;
   }
 
@@ -332,6 +339,7 @@ private:
   Improvement_complex_3& m_c;
   const std::vector<Vertex_stratum_3>& m_s;
   const Improvement_reference_3& m_r;
+  Material_volume_budget_3* m_budget;
   std::vector<Cell_handle> m_star, m_finite;
 };
 

@@ -1,0 +1,87 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_VOLUME_BUDGET_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_VOLUME_BUDGET_3_H
+
+// What each material's volume may still change. An interface vertex projected back onto the
+// unimproved interface keeps the interface in place but not the volumes on its sides: the new
+// triangles are chords of the old ones. Many small moves on a small grain add up (17% for one
+// IN100 grain before this budget), so every move is charged to the materials around the vertex,
+// and refused once a material's net change would pass `tolerance` of its volume. Flips, edge
+// removals and splits inside one material change no material's volume and are not charged.
+
+#include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
+
+#include <CGAL/Kernel/global_functions.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+class Material_volume_budget_3
+{
+public:
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  typedef std::vector<std::pair<std::uint32_t, double>> Volumes;
+
+  Material_volume_budget_3(const Improvement_complex_3& C, double tolerance) : m_c(C), m_tolerance(tolerance)
+  {
+    for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it)
+      if(!C.is_infinite(it)) m_material[it->info()].first += volume(Cell_handle(it));
+  }
+
+  /// The volume of each material among `cells` (finite ones), sorted by material.
+  Volumes star_volumes(const std::vector<Cell_handle>& cells) const
+  {
+    Volumes v;
+    for(Cell_handle c : cells) {
+      if(m_c.is_infinite(c)) continue;
+      auto it = std::find_if(v.begin(), v.end(), [&](const std::pair<std::uint32_t, double>& e) { return e.first == c->info(); });
+      if(it == v.end()) v.emplace_back(c->info(), volume(c));
+      else it->second += volume(c);
+    }
+    std::sort(v.begin(), v.end());
+    return v;
+  }
+
+  /// Whether the change from `before` to `after` (same materials: a move never changes a
+  /// tetrahedron's material) keeps every material within its budget.
+  bool allows(const Volumes& before, const Volumes& after) const
+  {
+    if(before.size() < 2) return true; // inside one material: its volume is the star's, unchanged
+    for(std::size_t i = 0; i < before.size(); ++i) {
+      const auto& m = m_material.at(before[i].first);
+      if(std::abs(m.second + after[i].second - before[i].second) > m_tolerance * m.first) return false;
+    }
+    return true;
+  }
+
+  void charge(const Volumes& before, const Volumes& after)
+  {
+    if(before.size() < 2) return;
+    for(std::size_t i = 0; i < before.size(); ++i) m_material[before[i].first].second += after[i].second - before[i].second;
+  }
+
+private:
+  static double volume(Cell_handle c)
+  {
+    return CGAL::volume(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+  }
+
+  const Improvement_complex_3& m_c;
+  double m_tolerance;
+  std::unordered_map<std::uint32_t, std::pair<double, double>> m_material; // volume at the start, net change
+};
+
+} // namespace internal
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif // CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_VOLUME_BUDGET_3_H

@@ -1,0 +1,102 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_STAGE_PROGRESS_3_H
+#define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_STAGE_PROGRESS_3_H
+
+#include <CGAL/Labeled_dual_contouring/parameters.h>
+
+#include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <cstddef>
+#include <functional>
+#include <mutex>
+#include <string>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+// Progress of a stage through `parameters::progress()`: a fraction of `total` steps, reported
+// only once the stage has run for a second (short stages stay silent), and 1 exactly once, when
+// the stage is over, so that a display can tell the end from the last step.
+class Stage_progress_3
+{
+public:
+  Stage_progress_3(const parameters::Named_parameters& np, const char* name, std::size_t total)
+    : cb_(np.progress_), name_(name), total_(total), start_(std::chrono::steady_clock::now()) {}
+  Stage_progress_3(const Stage_progress_3&) = delete;
+  Stage_progress_3& operator=(const Stage_progress_3&) = delete;
+
+  void step(std::size_t n = 1)
+  {
+    const std::size_t d = done_ += n;
+    if(cb_) report(total_ ? double(d) / double(total_) : 0.0);
+  }
+  // For stages whose work is not a count of equal steps: at least `f` of it is done.
+  void reach(double f)
+  {
+    if(cb_) report(f);
+  }
+  ~Stage_progress_3()
+  {
+    if(cb_ && reported_) cb_(name_, 1.0);
+  }
+
+private:
+  void report(double f)
+  {
+    const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    if(el < 1.0) return;
+    std::lock_guard<std::mutex> lock(m_);
+    best_ = std::max(best_, std::min(f, 0.999));
+    reported_ = true;
+    cb_(name_, best_);
+  }
+
+  std::function<void(const std::string&, double)> cb_;
+  std::string name_;
+  std::size_t total_;
+  std::atomic<std::size_t> done_{0};
+  std::mutex m_;
+  double best_ = 0;
+  bool reported_ = false;
+  std::chrono::steady_clock::time_point start_;
+};
+
+// A layer loop that counts every finished layer into a stage's progress, so that a stage made of
+// several loops reports one fraction over all of them.
+template <class Loop>
+struct Stepping_loop_3
+{
+  const Loop& loop;
+  Stage_progress_3& progress;
+  template <class F>
+  void operator()(std::size_t b, std::size_t e, const F& f) const
+  {
+    loop(b, e, [&](std::size_t i) {
+      f(i);
+      progress.step();
+    });
+  }
+};
+
+// Grows `v` to `n` value-initialised elements in `steps` steps counted into `progress`: the first
+// touch of a few hundred MB of fresh memory takes seconds on some machines (page faults; 4 s for
+// 600 MB on the 2-core VMs of bench/README.md), which a single resize would spend silently.
+template <class Vector>
+void resize_with_progress_3(Vector& v, std::size_t n, std::size_t steps, Stage_progress_3& progress)
+{
+  steps = std::max<std::size_t>(1, steps);
+  v.reserve(n);
+  for(std::size_t s = 1; s <= steps; ++s) {
+    v.resize(n / steps * s + (s == steps ? n % steps : 0));
+    progress.step();
+  }
+}
+
+} // namespace internal
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif
