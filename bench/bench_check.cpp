@@ -31,6 +31,7 @@ struct Run
 {
   int status = -1;
   double seconds = 0;
+  double cpu_seconds = 0; // user + system, of the child: what a loaded machine does not inflate
   double peak_mb = 0;
 };
 
@@ -57,6 +58,7 @@ Run run(const std::vector<std::string>& args, const std::string& log)
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   r.peak_mb = double(ru.ru_maxrss) / 1024.0; // kB on Linux
+  r.cpu_seconds = double(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) + 1e-6 * double(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec);
   return r;
 }
 
@@ -115,6 +117,8 @@ int main(int argc, char** argv)
                 c.status == 0 && mc.status == 0 ? "valid" : ("check exit " + std::to_string(c.status) + ", mesh exit " + std::to_string(mc.status)).c_str());
     std::printf("%-58s %9s %8s | %9s %8s %6.2fx | %9s %8s %6.2fx |\n", "  (peak ratios)", "", "", "", "", c.peak_mb / m.peak_mb, "", "",
                 mc.peak_mb / m.peak_mb);
+    std::printf("%-58s %9.2f %8s | %9.2f %8s %6.2fx | %9.2f %8s %6.2fx |\n", "  (cpu user+sys [s] and ratios)", m.cpu_seconds, "",
+                c.cpu_seconds, "", c.cpu_seconds / m.cpu_seconds, mc.cpu_seconds, "", mc.cpu_seconds / m.cpu_seconds);
     std::remove(out.c_str());
     std::remove(log.c_str());
   }

@@ -383,9 +383,9 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   auto less3 = [](const std::uint32_t* a, const std::uint32_t* b) {
     return a[0] != b[0] ? a[0] < b[0] : (a[1] != b[1] ? a[1] < b[1] : a[2] < b[2]);
   };
-  std::sort(given.begin(), given.end(), [&](const Given& a, const Given& b) {
+  internal::sort_values(given.begin(), given.end(), [&](const Given& a, const Given& b) {
     return less3(a.v, b.v) || (!less3(b.v, a.v) && a.id < b.id);
-  });
+  }, par);
   // side_a: tet-face of the tet of material a (the lower one), b: the other side's label
   // (outside_label or 0 for a face of one tet: `single`).
   struct Expected { std::uint32_t side_a = std::numeric_limits<std::uint32_t>::max(); std::uint32_t a = 0, b = 0; bool single = false; };
@@ -404,6 +404,13 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       for(int i = 0; i < 4; ++i) star[fill[T[t][i]]++] = std::uint32_t(t);
   }
 
+  // The star pass packs a tet's place in a star with its slot in 32 bits.
+  for(std::size_t v = 0; v < NV; ++v)
+    if(start[v + 1] - start[v] >= (std::uint32_t(1) << 30)) {
+      R.fail(Check_3::input, "vertex " + std::to_string(v) + " is in " + std::to_string(start[v + 1] - start[v]) + " tetrahedra, more than 2^30");
+      return R;
+    }
+
   stage("stars");
   // ---- 3. One pass over the vertex stars. Every face is judged at its smallest vertex: how
   // many tets share it (conformity), whether it is on the box, a hole, or an interface (matched
@@ -420,111 +427,223 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     const std::size_t nvch = (NV + vchunk - 1) / vchunk;
     std::vector<Chunk> parts(nvch);
     std::vector<std::size_t> bad_vertices(nvch, 0), bad_edges(nvch, 0);
-    auto find_given = [&](const std::uint32_t* key) {
-      auto it = std::lower_bound(given.begin(), given.end(), key, [&](const Given& g, const std::uint32_t* k) { return less3(g.v, k); });
-      std::size_t g0 = std::size_t(it - given.begin()), g1 = g0;
-      while(g1 < given.size() && !less3(key, given[g1].v)) ++g1;
-      return std::make_pair(g0, g1);
-    };
     internal::for_chunks(NV, vchunk, par, [&](std::size_t vb, std::size_t ve, std::size_t c) {
       Chunk& out = parts[c];
       std::vector<std::int64_t>& S3 = sums.local();
       std::int64_t* SV = S3.data();
       std::int64_t* SE = S3.data() + (L + 1);
       std::int64_t* SF = S3.data() + 2 * (L + 1);
-      struct Face_entry { std::uint32_t a, b, local; int opposite; };
-      struct Entry { std::uint32_t mat, w, local; };
-      std::vector<Face_entry> fe;
-      std::vector<Entry> entries;
-      std::vector<std::uint32_t> nbl, parent;
+      // One sort per vertex: the star's (other vertex w, local tet, slot) as packed integers.
+      // Its runs are the edges v-w; the faces at v are met in the run of their smaller other
+      // vertex, in increasing (a, b) order, and every face containing v-w is paired before the
+      // run of w checks the edge's fan.
+      std::vector<std::uint64_t> ek, fl;
+      std::vector<std::uint32_t> nbl, fan, edg, lm, lmr, wmin, mats, gcnt, groots, touched;
+      std::vector<std::array<std::uint32_t, 4>> lt;
+      std::vector<std::array<std::uint32_t, 8>> fo;
       std::vector<std::array<std::uint32_t, 5>> keys;
       std::vector<std::uint32_t> seen;
-      auto find = [&parent](std::uint32_t x) {
-        while(parent[x] != x) { parent[x] = parent[parent[x]]; x = parent[x]; }
+      struct Material_link { std::int64_t v = 0, e2 = 0, f = 0; std::uint32_t roots = 0; bool boundary = false; };
+      std::vector<Material_link> acc;
+      auto find = [](std::vector<std::uint32_t>& p, std::uint32_t x) {
+        while(p[x] != x) { p[x] = p[p[x]]; x = p[x]; }
         return x;
+      };
+      // The faces are judged in increasing (v, a, b) order within a chunk, so one cursor walks
+      // the sorted given triangles once instead of a binary search per face.
+      std::size_t gcur = 0;
+      {
+        const std::uint32_t first[3] = {std::uint32_t(vb), 0, 0};
+        gcur = std::size_t(std::lower_bound(given.begin(), given.end(), first, [&](const Given& g, const std::uint32_t* k) { return less3(g.v, k); }) - given.begin());
+      }
+      auto find_given = [&](const std::uint32_t* key) {
+        while(gcur < given.size() && less3(given[gcur].v, key)) ++gcur;
+        std::size_t g1 = gcur;
+        while(g1 < given.size() && !less3(key, given[g1].v)) ++g1;
+        return std::make_pair(gcur, g1);
       };
       for(std::uint32_t v = std::uint32_t(vb); v < ve; ++v) {
         const std::uint32_t* S = star.data() + start[v];
         const std::uint32_t ns = start[v + 1] - start[v];
         if(ns == 0) continue;
-        // Faces at v: the two other vertices (a < b), sorted, give the local neighbours.
-        fe.clear();
+        // Local copies of the star's tets, their materials (and ranks among the star's), and
+        // their faces at v: the two other vertices (a <= b) of the face opposite each slot.
+        lt.resize(ns);
+        lm.resize(ns);
+        wmin.resize(ns);
+        fo.resize(ns);
         for(std::uint32_t l = 0; l < ns; ++l) {
-          const std::uint32_t t = S[l];
+          lt[l] = T[S[l]];
+          lm[l] = tmat[S[l]];
+          const std::array<std::uint32_t, 4>& tv = lt[l];
+          std::uint32_t w = NONE;
+          for(int i = 0; i < 4; ++i)
+            if(tv[i] != v) w = std::min(w, tv[i]);
+          wmin[l] = w;
           for(int i = 0; i < 4; ++i) {
-            if(T[t][i] == v) continue;
-            std::uint32_t o[3];
+            fo[l][2 * i] = fo[l][2 * i + 1] = NONE;
+            if(tv[i] == v) continue;
+            std::uint32_t o[2];
             int k = 0;
             bool skipped_v = false;
             for(int j = 0; j < 4; ++j) {
               if(j == i) continue;
-              if(T[t][j] == v && !skipped_v) { skipped_v = true; continue; }
-              if(k < 2) o[k++] = T[t][j];
+              if(tv[j] == v && !skipped_v) { skipped_v = true; continue; }
+              if(k < 2) o[k++] = tv[j];
             }
             if(k < 2) continue; // v absent from this face: a tet with a repeated vertex
-            fe.push_back({std::min(o[0], o[1]), std::max(o[0], o[1]), l, i});
+            fo[l][2 * i] = std::min(o[0], o[1]);
+            fo[l][2 * i + 1] = std::max(o[0], o[1]);
           }
         }
-        std::sort(fe.begin(), fe.end(), [](const Face_entry& x, const Face_entry& y) {
-          return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : (x.local != y.local ? x.local < y.local : x.opposite < y.opposite));
-        });
+        mats.assign(lm.begin(), lm.begin() + std::ptrdiff_t(ns));
+        std::sort(mats.begin(), mats.end());
+        mats.erase(std::unique(mats.begin(), mats.end()), mats.end());
+        const std::size_t nm = mats.size();
+        lmr.resize(ns);
+        for(std::uint32_t l = 0; l < ns; ++l)
+          lmr[l] = nm == 1 ? 0u : std::uint32_t(std::lower_bound(mats.begin(), mats.end(), lm[l]) - mats.begin());
+        acc.assign(nm, Material_link());
+        gcnt.assign(nm, 0);
+        groots.assign(nm, 0);
+        ek.clear();
+        for(std::uint32_t l = 0; l < ns; ++l)
+          for(int s = 0; s < 4; ++s)
+            if(lt[l][s] != v) ek.push_back((std::uint64_t(lt[l][s]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(s));
+        std::sort(ek.begin(), ek.end());
         nbl.assign(4 * std::size_t(ns), NONE);
-        for(std::size_t g0 = 0; g0 < fe.size();) {
-          std::size_t g1 = g0 + 1;
-          while(g1 < fe.size() && fe[g1].a == fe[g0].a && fe[g1].b == fe[g0].b) ++g1;
-          const std::size_t cnt = g1 - g0;
-          if(cnt == 2) {
-            nbl[4 * fe[g0].local + std::uint32_t(fe[g0].opposite)] = fe[g0 + 1].local;
-            nbl[4 * fe[g0 + 1].local + std::uint32_t(fe[g0 + 1].opposite)] = fe[g0].local;
+        fan.resize(ns);
+        edg.resize(ns);
+        for(std::uint32_t l = 0; l < ns; ++l) fan[l] = l;
+        auto local_of = [](std::uint64_t k) { return std::uint32_t((k & 0xFFFFFFFFu) >> 2); };
+        for(std::size_t r0 = 0; r0 < ek.size();) {
+          const std::uint32_t w = std::uint32_t(ek[r0] >> 32);
+          std::size_t r1 = r0 + 1;
+          while(r1 < ek.size() && std::uint32_t(ek[r1] >> 32) == w) ++r1;
+          // The faces at v whose smaller other vertex is w, by their third vertex x.
+          fl.clear();
+          for(std::size_t e = r0; e < r1; ++e) {
+            const std::uint32_t l = local_of(ek[e]);
+            if(e > r0 && local_of(ek[e - 1]) == l) continue;
+            for(int i = 0; i < 4; ++i)
+              if(fo[l][2 * i] == w) fl.push_back((std::uint64_t(fo[l][2 * i + 1]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(i));
           }
-          if(v < fe[g0].a) { // the face's smallest vertex: judge the face here
-            const std::uint32_t fv[3] = {v, fe[g0].a, fe[g0].b};
-            const std::uint32_t t0 = S[fe[g0].local];
-            const std::uint32_t tf0 = 4 * t0 + std::uint32_t(fe[g0].opposite);
-            Expected x;
-            if(cnt == 1) {
-              ++SF[tmat[t0]];
-              if(on_box_plane(fv, 3)) x = {tf0, TM[t0], outside_label, true};
-              else if(background)
-                out.fail(int(Check_3::boundary), "face of " + tet_str(t0) + " opposite vertex " + std::to_string(T[t0][fe[g0].opposite]) + " has no tet on its other side and is not on the box (a hole)");
-              else {
-                if(lattice && !near_label(fv, 3, index_of(0)))
-                  out.fail(int(Check_3::boundary), "face of " + tet_str(t0) + " opposite vertex " + std::to_string(T[t0][fe[g0].opposite]) + " has no tet on its other side, is not on the box, and no background grid point is near");
-                x = {tf0, TM[t0], 0, true};
-              }
-            } else if(cnt == 2) {
-              const std::uint32_t t1 = S[fe[g0 + 1].local];
-              const std::uint32_t tf1 = 4 * t1 + std::uint32_t(fe[g0 + 1].opposite);
-              ++SF[tmat[t0]];
-              if(tmat[t0] == tmat[t1]) tet_uf.unite(t0, t1);
-              if(TM[t0] != TM[t1]) {
-                ++SF[tmat[t1]];
-                if(TM[t0] < TM[t1]) x = {tf0, TM[t0], TM[t1], false};
-                else x = {tf1, TM[t1], TM[t0], false};
-              }
-            } else {
-              std::string who;
-              for(std::size_t k = g0; k < g1 && k < g0 + 6; ++k) who += " " + std::to_string(S[fe[k].local]);
-              out.fail(int(Check_3::face), "triangle [" + std::to_string(fv[0]) + " " + std::to_string(fv[1]) + " " + std::to_string(fv[2]) + "] at " + pt(fv[0]) + " is in " + std::to_string(cnt) + " tets:" + who);
-              seen.clear();
-              for(std::size_t k = g0; k < g1; ++k) {
-                const std::uint32_t m = tmat[S[fe[k].local]];
-                if(std::find(seen.begin(), seen.end(), m) == seen.end()) { seen.push_back(m); ++SF[m]; }
+          std::sort(fl.begin(), fl.end());
+          for(std::size_t g0 = 0; g0 < fl.size();) {
+            const std::uint32_t fb = std::uint32_t(fl[g0] >> 32);
+            std::size_t g1 = g0 + 1;
+            while(g1 < fl.size() && std::uint32_t(fl[g1] >> 32) == fb) ++g1;
+            const std::size_t cnt = g1 - g0;
+            const std::uint32_t l0 = local_of(fl[g0]), i0 = std::uint32_t(fl[g0] & 3);
+            if(cnt == 2) {
+              const std::uint32_t l1 = local_of(fl[g0 + 1]), i1 = std::uint32_t(fl[g0 + 1] & 3);
+              nbl[4 * l0 + i0] = l1;
+              nbl[4 * l1 + i1] = l0;
+              if(lm[l0] == lm[l1]) {
+                const std::uint32_t a = find(fan, l0), b = find(fan, l1);
+                if(a != b) fan[a] = b;
               }
             }
-            if(x.side_a != NONE) {
-              const auto range = find_given(fv);
-              if(range.first == range.second)
-                out.fail(int(Check_3::interface), "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
-              for(std::size_t g = range.first; g < range.second; ++g) match[g] = x;
+            if(v < w) { // the face's smallest vertex: judge the face here
+              const std::uint32_t fv[3] = {v, w, fb};
+              const std::uint32_t t0 = S[l0];
+              const std::uint32_t tf0 = 4 * t0 + i0;
+              Expected x;
+              if(cnt == 1) {
+                ++SF[lm[l0]];
+                if(on_box_plane(fv, 3)) x = {tf0, TM[t0], outside_label, true};
+                else if(background)
+                  out.fail(int(Check_3::boundary), "face of " + tet_str(t0) + " opposite vertex " + std::to_string(lt[l0][i0]) + " has no tet on its other side and is not on the box (a hole)");
+                else {
+                  if(lattice && !near_label(fv, 3, index_of(0)))
+                    out.fail(int(Check_3::boundary), "face of " + tet_str(t0) + " opposite vertex " + std::to_string(lt[l0][i0]) + " has no tet on its other side, is not on the box, and no background grid point is near");
+                  x = {tf0, TM[t0], 0, true};
+                }
+              } else if(cnt == 2) {
+                const std::uint32_t l1 = local_of(fl[g0 + 1]), i1 = std::uint32_t(fl[g0 + 1] & 3);
+                const std::uint32_t t1 = S[l1];
+                const std::uint32_t tf1 = 4 * t1 + i1;
+                ++SF[lm[l0]];
+                if(lm[l0] == lm[l1]) tet_uf.unite(t0, t1);
+                if(TM[t0] != TM[t1]) {
+                  ++SF[lm[l1]];
+                  if(TM[t0] < TM[t1]) x = {tf0, TM[t0], TM[t1], false};
+                  else x = {tf1, TM[t1], TM[t0], false};
+                }
+              } else {
+                std::string who;
+                for(std::size_t k = g0; k < g1 && k < g0 + 6; ++k) who += " " + std::to_string(S[local_of(fl[k])]);
+                out.fail(int(Check_3::face), "triangle [" + std::to_string(fv[0]) + " " + std::to_string(fv[1]) + " " + std::to_string(fv[2]) + "] at " + pt(fv[0]) + " is in " + std::to_string(cnt) + " tets:" + who);
+                seen.clear();
+                for(std::size_t k = g0; k < g1; ++k) {
+                  const std::uint32_t m = lm[local_of(fl[k])];
+                  if(std::find(seen.begin(), seen.end(), m) == seen.end()) { seen.push_back(m); ++SF[m]; }
+                }
+              }
+              if(x.side_a != NONE) {
+                const auto range = find_given(fv);
+                if(range.first == range.second)
+                  out.fail(int(Check_3::interface), "missing interface triangle between " + lab(x.a) + " and " + lab(x.b) + " at face of " + tet_str(x.side_a / 4));
+                for(std::size_t g = range.first; g < range.second; ++g) match[g] = x;
+              }
+            }
+            g0 = g1;
+          }
+          // The materials around the edge v-w (each a vertex of that material's link of v), and
+          // for w > v each material's tets around the edge, connected through the faces
+          // containing v-w (all paired by now: they are met in the runs of w and of smaller x).
+          touched.clear();
+          for(std::size_t e = r0; e < r1; ++e) {
+            const std::uint32_t l = local_of(ek[e]);
+            if(e > r0 && local_of(ek[e - 1]) == l) continue;
+            if(gcnt[lmr[l]]++ == 0) touched.push_back(lmr[l]);
+            edg[l] = l;
+          }
+          if(w > v) {
+            for(std::size_t e = r0; e < r1; ++e) {
+              const std::uint32_t l = local_of(ek[e]);
+              if(e > r0 && local_of(ek[e - 1]) == l) continue;
+              for(int i = 0; i < 4; ++i) {
+                if(lt[l][i] == v || lt[l][i] == w) continue;
+                const std::uint32_t o = nbl[4 * l + std::uint32_t(i)];
+                if(o == NONE || lm[o] != lm[l]) continue;
+                const std::uint32_t a = find(edg, l), b = find(edg, o);
+                if(a != b) edg[a] = b;
+              }
+            }
+            for(std::size_t e = r0; e < r1; ++e) {
+              const std::uint32_t l = local_of(ek[e]);
+              if(e > r0 && local_of(ek[e - 1]) == l) continue;
+              if(find(edg, l) == l) ++groots[lmr[l]];
             }
           }
-          g0 = g1;
+          std::sort(touched.begin(), touched.end());
+          for(std::uint32_t r : touched) {
+            ++acc[r].v;
+            if(w > v) {
+              const std::uint32_t m = mats[r];
+              ++SE[m];
+              if(groots[r] != 1) {
+                ++bad_edges[c];
+                if(out.wants(int(Check_3::manifold_edge))) {
+                  std::ostringstream o;
+                  o << "edge " << v << "-" << w << " " << pt(v) << " " << pt(w) << ": the " << gcnt[r]
+                    << " tets of material " << lab(m < L ? labels[m] : 0) << " around it form " << groots[r]
+                    << " face-connected groups";
+                  out.fail(int(Check_3::manifold_edge), o.str());
+                } else out.count(int(Check_3::manifold_edge));
+              }
+            }
+            gcnt[r] = 0;
+            groots[r] = 0;
+          }
+          r0 = r1;
         }
         // Duplicates among the tets whose smallest vertex is v.
         keys.clear();
         for(std::uint32_t l = 0; l < ns; ++l) {
-          std::array<std::uint32_t, 4> s4 = T[S[l]];
+          if(wmin[l] < v) continue; // v is not the smallest vertex
+          std::array<std::uint32_t, 4> s4 = lt[l];
           std::sort(s4.begin(), s4.end());
           if(s4[0] == v && (l == 0 || S[l] != S[l - 1])) keys.push_back({s4[0], s4[1], s4[2], s4[3], S[l]});
         }
@@ -533,107 +652,37 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
           if(std::equal(keys[i].begin(), keys[i].begin() + 4, keys[i - 1].begin()))
             out.fail(int(Check_3::duplicate), tet_str(keys[i][4]) + " has the vertices of tet " + std::to_string(keys[i - 1][4]));
 
-        // Manifold fans per material.
-        entries.clear();
+        // Per material, the link of v: vertices (the edges above), edges = faces at v (each
+        // counted twice when shared within the material), triangles = tets; and its fans.
         for(std::uint32_t l = 0; l < ns; ++l) {
-          const std::uint32_t t = S[l];
-          for(int i = 0; i < 4; ++i)
-            if(T[t][i] != v) entries.push_back({tmat[t], T[t][i], l});
-        }
-        std::sort(entries.begin(), entries.end(), [](const Entry& a, const Entry& b) {
-          return a.mat != b.mat ? a.mat < b.mat : (a.w != b.w ? a.w < b.w : a.local < b.local);
-        });
-        parent.resize(ns);
-        for(std::uint32_t l = 0; l < ns; ++l) parent[l] = l;
-        // Faces of the star of v within one material: unite across the faces that contain v.
-        for(std::uint32_t l = 0; l < ns; ++l) {
-          const std::uint32_t t = S[l];
+          Material_link& a = acc[lmr[l]];
+          ++a.f;
+          if(find(fan, l) == l) ++a.roots;
           for(int i = 0; i < 4; ++i) {
-            if(T[t][i] == v) continue;
+            if(lt[l][i] == v) continue;
             const std::uint32_t o = nbl[4 * l + std::uint32_t(i)];
-            if(o == NONE || tmat[S[o]] != tmat[t]) continue;
-            const std::uint32_t a = find(l), b = find(o);
-            if(a != b) parent[a] = b;
+            const bool shared = o != NONE && lm[o] == lm[l];
+            a.e2 += shared ? 1 : 2;
+            if(!shared) a.boundary = true;
           }
         }
         bool vertex_bad = false;
-        std::size_t e0 = 0;
-        while(e0 < entries.size()) {
-          const std::uint32_t m = entries[e0].mat;
-          std::size_t e1 = e0;
-          while(e1 < entries.size() && entries[e1].mat == m) ++e1;
+        for(std::size_t r = 0; r < nm; ++r) {
+          const std::uint32_t m = mats[r];
+          const Material_link& a = acc[r];
           ++SV[m];
-          // Link of v in material m: vertices = distinct w, edges = faces at v, triangles = tets.
-          std::int64_t link_v = 0, link_e2 = 0, link_f = 0;
-          bool link_boundary = false;
-          std::uint32_t roots = 0;
-          for(std::size_t e = e0; e < e1; ++e)
-            if(e == e0 || entries[e].w != entries[e - 1].w) ++link_v;
-          // Each tet appears 3 times in [e0,e1); visit it once, through its smallest other vertex.
-          for(std::size_t e = e0; e < e1; ++e) {
-            const std::uint32_t l = entries[e].local, t = S[l];
-            std::uint32_t wmin = NONE;
-            for(int i = 0; i < 4; ++i)
-              if(T[t][i] != v) wmin = std::min(wmin, T[t][i]);
-            if(entries[e].w != wmin) continue;
-            ++link_f;
-            if(find(l) == l) ++roots;
-            for(int i = 0; i < 4; ++i) {
-              if(T[t][i] == v) continue;
-              const std::uint32_t o = nbl[4 * l + std::uint32_t(i)];
-              const bool shared = o != NONE && tmat[S[o]] == m;
-              link_e2 += shared ? 1 : 2;
-              if(!shared) link_boundary = true;
-            }
-          }
-          const std::int64_t chi = link_v - link_e2 / 2 + link_f;
-          if(roots != 1 || chi != (link_boundary ? 1 : 2)) {
+          const std::int64_t chi = a.v - a.e2 / 2 + a.f;
+          if(a.roots != 1 || chi != (a.boundary ? 1 : 2)) {
             vertex_bad = true;
             if(out.wants(int(Check_3::manifold_vertex))) {
               std::ostringstream o;
-              o << "vertex " << v << " " << pt(v) << ": the " << link_f << " tets of material "
+              o << "vertex " << v << " " << pt(v) << ": the " << a.f << " tets of material "
                 << lab(m < L ? labels[m] : 0) << " around it ";
-              if(roots != 1) o << "form " << roots << " face-connected fans";
-              else o << "have a link of Euler characteristic " << chi << " (" << (link_boundary ? "not a disk" : "not a sphere") << ")";
+              if(a.roots != 1) o << "form " << a.roots << " face-connected fans";
+              else o << "have a link of Euler characteristic " << chi << " (" << (a.boundary ? "not a disk" : "not a sphere") << ")";
               out.fail(int(Check_3::manifold_vertex), o.str());
             } else out.count(int(Check_3::manifold_vertex));
           }
-          // Edges v-w, w > v, of material m: their tets must be connected through faces containing v-w.
-          std::size_t g0 = e0;
-          while(g0 < e1) {
-            const std::uint32_t w = entries[g0].w;
-            std::size_t g1 = g0;
-            while(g1 < e1 && entries[g1].w == w) ++g1;
-            if(w > v) {
-              ++SE[m];
-              for(std::size_t g = g0; g < g1; ++g) parent[entries[g].local] = entries[g].local;
-              for(std::size_t g = g0; g < g1; ++g) {
-                const std::uint32_t l = entries[g].local, t = S[l];
-                for(int i = 0; i < 4; ++i) {
-                  if(T[t][i] == v || T[t][i] == w) continue;
-                  const std::uint32_t o = nbl[4 * l + std::uint32_t(i)];
-                  if(o == NONE || tmat[S[o]] != m) continue;
-                  const std::uint32_t a = find(l), b = find(o);
-                  if(a != b) parent[a] = b;
-                }
-              }
-              std::uint32_t edge_roots = 0;
-              for(std::size_t g = g0; g < g1; ++g)
-                if(find(entries[g].local) == entries[g].local) ++edge_roots;
-              if(edge_roots != 1) {
-                ++bad_edges[c];
-                if(out.wants(int(Check_3::manifold_edge))) {
-                  std::ostringstream o;
-                  o << "edge " << v << "-" << w << " " << pt(v) << " " << pt(w) << ": the " << (g1 - g0)
-                    << " tets of material " << lab(m < L ? labels[m] : 0) << " around it form " << edge_roots
-                    << " face-connected groups";
-                  out.fail(int(Check_3::manifold_edge), o.str());
-                } else out.count(int(Check_3::manifold_edge));
-              }
-            }
-            g0 = g1;
-          }
-          e0 = e1;
         }
         if(vertex_bad) ++bad_vertices[c];
       }
@@ -814,10 +863,14 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
 
   stage("grains");
   // ---- 7. Locality of the tetrahedra.
-  if(reference && lattice)
-    for(std::size_t t = 0; t < NT; ++t)
-      if(tmat[t] < L && !near_label(T[t].data(), 4, tmat[t]))
-        R.fail(Check_3::locality, tet_str(t) + " is more than a cell away from every grid point of its material");
+  if(reference && lattice) {
+    std::vector<Chunk> parts(tet_chunks);
+    internal::for_chunks(NT, tet_chunk, par, [&](std::size_t b, std::size_t e, std::size_t c) {
+      for(std::size_t t = b; t < e; ++t)
+        if(tmat[t] < L && !near_label(T[t].data(), 4, tmat[t]))
+          parts[c].fail(int(Check_3::locality), tet_str(t) + " is more than a cell away from every grid point of its material");
+    }, [&](std::size_t c) { merge(parts[c]); });
+  }
 
   stage("locality");
   // ---- 6. Interface triangles: exactly the faces between sides, the right pair (and, lattice,
@@ -921,9 +974,9 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
         es.push_back({a, b, s0, std::uint32_t(f)});
         if(s1 != s0) es.push_back({a, b, s1, std::uint32_t(f)});
       }
-    std::sort(es.begin(), es.end(), [](const Edge_side& x, const Edge_side& y) {
+    internal::sort_values(es.begin(), es.end(), [](const Edge_side& x, const Edge_side& y) {
       return x.a != y.a ? x.a < y.a : (x.b != y.b ? x.b < y.b : (x.side != y.side ? x.side < y.side : x.tri < y.tri));
-    });
+    }, par);
     for(std::size_t i = 0; i < es.size();) {
       std::size_t j = i + 1;
       while(j < es.size() && es[j].a == es[i].a && es[j].b == es[i].b && es[j].side == es[i].side) ++j;

@@ -44,6 +44,9 @@ struct Medit_read_info_3
 
 namespace internal {
 
+// std::isspace of the "C" locale, inlined: the tokenizer calls it for every byte of the file.
+inline bool medit_is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
 // Streams the input through a fixed buffer, so that reading a file of several GB costs the mesh's
 // arrays and not a copy of the text. A token is a view into the buffer, valid until the next call.
 class Medit_tokenizer
@@ -59,7 +62,7 @@ public:
       for(;;) {
         if(pos_ == end_ && !refill(pos_)) return std::string_view();
         const char c = buf_[pos_];
-        if(!std::isspace((unsigned char)c)) break;
+        if(!medit_is_space(c)) break;
         if(c == '\n') ++line_;
         ++pos_;
       }
@@ -85,7 +88,7 @@ public:
           continue;
         }
         const char c = buf_[pos_];
-        if(std::isspace((unsigned char)c) || c == '#') break;
+        if(medit_is_space(c) || c == '#') break;
         ++pos_;
       }
       return std::string_view(buf_.data() + b, pos_ - b);
@@ -148,14 +151,10 @@ inline std::string medit_lower(std::string_view v)
   return s;
 }
 
-} // namespace internal
-
-/// Reads a medit `.mesh` file with `Vertices`, `Triangles` and `Tetrahedra` (other known
-/// sections are skipped). The tetrahedron reference is its material. A triangle reference is a
-/// pair id, mapped to its two materials by the comment lines `# pair ID A B` (`A`, `B` numbers, or
-/// `outside`) that the package's writer puts before `Triangles`; see `Medit_read_info_3`.
-/// Throws `std::runtime_error` on malformed input.
-inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info = nullptr)
+// `bytes`: the size of the input when known (0: unknown), which bounds what a count can claim so
+// that the arrays are reserved once instead of growing by copies (a copy of the tetrahedra at
+// the last doubling was the reader's peak).
+inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info, std::uint64_t bytes)
 {
   internal::Medit_tokenizer tok(in);
   std::map<std::uint64_t, std::array<std::uint32_t, 2>> pairs;
@@ -195,7 +194,8 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   // of text could hold (each entry takes at least `tokens` tokens of two bytes) and let the vectors
   // grow with what is really read, so that "Vertices 4000000000" costs nothing before it fails.
   auto plausible = [&](std::uint64_t count, std::uint64_t tokens) {
-    return std::size_t(std::min<std::uint64_t>(count, (std::uint64_t(16) << 20) / (2 * tokens)));
+    const std::uint64_t text = std::max<std::uint64_t>(std::uint64_t(16) << 20, bytes);
+    return std::size_t(std::min<std::uint64_t>(count, text / (2 * tokens)));
   };
 
   Tetrahedral_mesh_3 mesh;
@@ -282,11 +282,29 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   return mesh;
 }
 
+} // namespace internal
+
+/// Reads a medit `.mesh` file with `Vertices`, `Triangles` and `Tetrahedra` (other known
+/// sections are skipped). The tetrahedron reference is its material. A triangle reference is a
+/// pair id, mapped to its two materials by the comment lines `# pair ID A B` (`A`, `B` numbers, or
+/// `outside`) that the package's writer puts before `Triangles`; see `Medit_read_info_3`.
+/// Throws `std::runtime_error` on malformed input.
+inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info = nullptr)
+{
+  return internal::read_medit_mesh_3(in, info, 0);
+}
+
 inline Tetrahedral_mesh_3 read_medit_mesh_3(const std::string& path, Medit_read_info_3* info = nullptr)
 {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw std::runtime_error("cannot open '" + path + "'");
-  return read_medit_mesh_3(in, info);
+  std::uint64_t bytes = 0;
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  if(end > 0) bytes = std::uint64_t(end);
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  return internal::read_medit_mesh_3(in, info, bytes);
 }
 
 /// For files without a pair map: each interface triangle gets the pair of the tetrahedra it bounds,

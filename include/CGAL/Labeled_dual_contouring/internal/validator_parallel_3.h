@@ -10,6 +10,7 @@
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/parallel_for.h>
+#include <tbb/parallel_sort.h>
 #endif
 
 #include <algorithm>
@@ -57,6 +58,21 @@ void for_chunks(std::size_t n, std::size_t chunk_size, bool parallel, const F& f
     for(std::size_t c = 0; c < chunks; ++c) one(c);
   }
   for(std::size_t c = 0; c < chunks; ++c) merge(c);
+}
+
+/// Sorts [b, e) by `less`, in parallel when asked and TBB is there. `less` must be a total order
+/// on the values (equal values indistinguishable), so the result does not depend on the threads.
+template <class It, class Less>
+void sort_values(It b, It e, const Less& less, bool parallel)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel && e - b > (1 << 16)) {
+    tbb::parallel_sort(b, e, less);
+    return;
+  }
+#endif
+  (void)parallel;
+  std::sort(b, e, less);
 }
 
 /// Per-thread accumulators of integer sums (order does not matter for them).
