@@ -9,6 +9,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
 #include <CGAL/Labeled_dual_contouring/internal/reference_topology_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/validator_parallel_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
@@ -290,9 +291,13 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     R.fail(Check_3::input, "the image uses the reserved outside label " + std::to_string(outside_label));
 
   // Material of each tet as an index into `labels` (L: not an image label).
-  std::vector<std::uint32_t> tmat(T.size());
+  std::vector<std::uint32_t> tmat;
+  internal::reserve_huge(tmat, T.size());
+  tmat.resize(T.size());
+  std::uint32_t last_material = 0, last_index = std::uint32_t(index_of(0)); // runs of one material are common
   for(std::size_t t = 0; t < T.size(); ++t) {
-    tmat[t] = std::uint32_t(index_of(TM[t]));
+    if(TM[t] != last_material) { last_material = TM[t]; last_index = std::uint32_t(index_of(TM[t])); }
+    tmat[t] = last_index;
     if(!meshed_label(TM[t]) || tmat[t] == L)
       R.fail(Check_3::input, tet_str(t) + ": material " + lab(TM[t]) + (tmat[t] == L ? " is not in the image" : " is not meshed"));
   }
@@ -394,7 +399,9 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   stage("orientation");
   // ---- 2. Vertex stars (tets around each vertex, increasing), the only big array besides the mesh.
   const std::size_t NV = P.size();
-  std::vector<std::uint32_t> start(NV + 1, 0), star(4 * NT);
+  std::vector<std::uint32_t> start(NV + 1, 0), star;
+  internal::reserve_huge(star, 4 * NT);
+  star.resize(4 * NT);
   for(std::size_t t = 0; t < NT; ++t)
     for(int i = 0; i < 4; ++i) ++start[T[t][i] + 1];
   for(std::size_t v = 0; v < NV; ++v) start[v + 1] += start[v];
@@ -506,10 +513,12 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
         acc.assign(nm, Material_link());
         gcnt.assign(nm, 0);
         groots.assign(nm, 0);
-        ek.clear();
+        ek.resize(4 * std::size_t(ns));
+        std::size_t nek = 0;
         for(std::uint32_t l = 0; l < ns; ++l)
           for(int s = 0; s < 4; ++s)
-            if(lt[l][s] != v) ek.push_back((std::uint64_t(lt[l][s]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(s));
+            if(lt[l][s] != v) ek[nek++] = (std::uint64_t(lt[l][s]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(s);
+        ek.resize(nek);
         std::sort(ek.begin(), ek.end());
         nbl.assign(4 * std::size_t(ns), NONE);
         fan.resize(ns);
@@ -521,14 +530,17 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
           std::size_t r1 = r0 + 1;
           while(r1 < ek.size() && std::uint32_t(ek[r1] >> 32) == w) ++r1;
           // The faces at v whose smaller other vertex is w, by their third vertex x.
-          fl.clear();
+          fl.resize(4 * (r1 - r0));
+          std::size_t nfl = 0;
           for(std::size_t e = r0; e < r1; ++e) {
             const std::uint32_t l = local_of(ek[e]);
             if(e > r0 && local_of(ek[e - 1]) == l) continue;
             for(int i = 0; i < 4; ++i)
-              if(fo[l][2 * i] == w) fl.push_back((std::uint64_t(fo[l][2 * i + 1]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(i));
+              if(fo[l][2 * i] == w) fl[nfl++] = (std::uint64_t(fo[l][2 * i + 1]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(i);
           }
-          std::sort(fl.begin(), fl.end());
+          fl.resize(nfl);
+          if(nfl == 2) { if(fl[1] < fl[0]) std::swap(fl[0], fl[1]); }
+          else std::sort(fl.begin(), fl.end());
           for(std::size_t g0 = 0; g0 < fl.size();) {
             const std::uint32_t fb = std::uint32_t(fl[g0] >> 32);
             std::size_t g1 = g0 + 1;

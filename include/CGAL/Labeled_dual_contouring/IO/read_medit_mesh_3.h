@@ -5,6 +5,7 @@
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
 
 #include <algorithm>
 #include <array>
@@ -95,6 +96,22 @@ public:
     }
   }
   std::size_t line() const { return line_; }
+  // The common case of `next()` followed by a non-negative integer: up to 19 digits followed by a
+  // space, all inside the buffer. False, with nothing consumed, for anything else (the caller
+  // then takes the general path, which refills, reads comments and reports errors).
+  bool next_uint_fast(std::uint64_t& x)
+  {
+    std::size_t p = pos_, lines = 0;
+    while(p < end_ && medit_is_space(buf_[p])) lines += (buf_[p++] == '\n');
+    const std::size_t b = p;
+    std::uint64_t r = 0;
+    while(p < end_ && p - b < 19 && buf_[p] >= '0' && buf_[p] <= '9') r = 10 * r + std::uint64_t(buf_[p++] - '0');
+    if(p == b || p == end_ || !medit_is_space(buf_[p])) return false;
+    x = r;
+    pos_ = p;
+    line_ += lines;
+    return true;
+  }
   bool bad() const { return in_.bad(); }
 
 private:
@@ -188,7 +205,11 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
     if(t.empty()) throw std::runtime_error(std::string("medit: unexpected end of file, expected ") + what);
     return t;
   };
-  auto uint_ = [&](const char* what) { return internal::medit_parse_uint(need(what), tok.line()); };
+  auto uint_ = [&](const char* what) {
+    std::uint64_t x;
+    if(tok.next_uint_fast(x)) return x;
+    return internal::medit_parse_uint(need(what), tok.line());
+  };
   auto dbl = [&](const char* what) { return internal::medit_parse_double(need(what), tok.line()); };
   // A count is only a claim, and the streamed input's size is unknown: reserve at most what 16 MB
   // of text could hold (each entry takes at least `tokens` tokens of two bytes) and let the vectors
@@ -225,7 +246,7 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
     } else if(key == "vertices") {
       const std::uint64_t nv = uint_("the number of vertices");
       if(nv >= 0xFFFFFFFFull) throw std::runtime_error("medit: too many vertices");
-      mesh.points.reserve(plausible(nv, 4));
+      CGAL::Labeled_dual_contouring::internal::reserve_huge(mesh.points, plausible(nv, 4));
       for(std::uint64_t i = 0; i < nv; ++i) {
         const double x = dbl("x"), y = dbl("y"), z = dbl("z");
         internal::medit_parse_double(need("a vertex reference"), tok.line());
@@ -244,8 +265,8 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
       }
     } else if(key == "tetrahedra") {
       const std::uint64_t nt = uint_("the number of tetrahedra");
-      mesh.tetrahedra.reserve(plausible(nt, 5));
-      mesh.tetrahedron_materials.reserve(plausible(nt, 5));
+      CGAL::Labeled_dual_contouring::internal::reserve_huge(mesh.tetrahedra, plausible(nt, 5));
+      CGAL::Labeled_dual_contouring::internal::reserve_huge(mesh.tetrahedron_materials, plausible(nt, 5));
       for(std::uint64_t i = 0; i < nt; ++i) {
         std::array<std::uint32_t, 4> v;
         for(auto& x : v) x = index(mesh.points.size());
