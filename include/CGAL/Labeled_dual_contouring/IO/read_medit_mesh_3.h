@@ -5,6 +5,7 @@
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
 
 #include <algorithm>
 #include <array>
@@ -44,6 +45,9 @@ struct Medit_read_info_3
 
 namespace internal {
 
+// std::isspace of the "C" locale, inlined: the tokenizer calls it for every byte of the file.
+inline bool medit_is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r'); }
+
 // Streams the input through a fixed buffer, so that reading a file of several GB costs the mesh's
 // arrays and not a copy of the text. A token is a view into the buffer, valid until the next call.
 class Medit_tokenizer
@@ -59,7 +63,7 @@ public:
       for(;;) {
         if(pos_ == end_ && !refill(pos_)) return std::string_view();
         const char c = buf_[pos_];
-        if(!std::isspace((unsigned char)c)) break;
+        if(!medit_is_space(c)) break;
         if(c == '\n') ++line_;
         ++pos_;
       }
@@ -85,13 +89,29 @@ public:
           continue;
         }
         const char c = buf_[pos_];
-        if(std::isspace((unsigned char)c) || c == '#') break;
+        if(medit_is_space(c) || c == '#') break;
         ++pos_;
       }
       return std::string_view(buf_.data() + b, pos_ - b);
     }
   }
   std::size_t line() const { return line_; }
+  // The common case of `next()` followed by a non-negative integer: up to 19 digits followed by a
+  // space, all inside the buffer. False, with nothing consumed, for anything else (the caller
+  // then takes the general path, which refills, reads comments and reports errors).
+  bool next_uint_fast(std::uint64_t& x)
+  {
+    std::size_t p = pos_, lines = 0;
+    while(p < end_ && medit_is_space(buf_[p])) lines += (buf_[p++] == '\n');
+    const std::size_t b = p;
+    std::uint64_t r = 0;
+    while(p < end_ && p - b < 19 && buf_[p] >= '0' && buf_[p] <= '9') r = 10 * r + std::uint64_t(buf_[p++] - '0');
+    if(p == b || p == end_ || !medit_is_space(buf_[p])) return false;
+    x = r;
+    pos_ = p;
+    line_ += lines;
+    return true;
+  }
   bool bad() const { return in_.bad(); }
 
 private:
@@ -148,14 +168,10 @@ inline std::string medit_lower(std::string_view v)
   return s;
 }
 
-} // namespace internal
-
-/// Reads a medit `.mesh` file with `Vertices`, `Triangles` and `Tetrahedra` (other known
-/// sections are skipped). The tetrahedron reference is its material. A triangle reference is a
-/// pair id, mapped to its two materials by the comment lines `# pair ID A B` (`A`, `B` numbers, or
-/// `outside`) that the package's writer puts before `Triangles`; see `Medit_read_info_3`.
-/// Throws `std::runtime_error` on malformed input.
-inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info = nullptr)
+// `bytes`: the size of the input when known (0: unknown), which bounds what a count can claim so
+// that the arrays are reserved once instead of growing by copies (a copy of the tetrahedra at
+// the last doubling was the reader's peak).
+inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info, std::uint64_t bytes)
 {
   internal::Medit_tokenizer tok(in);
   std::map<std::uint64_t, std::array<std::uint32_t, 2>> pairs;
@@ -189,13 +205,18 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
     if(t.empty()) throw std::runtime_error(std::string("medit: unexpected end of file, expected ") + what);
     return t;
   };
-  auto uint_ = [&](const char* what) { return internal::medit_parse_uint(need(what), tok.line()); };
+  auto uint_ = [&](const char* what) {
+    std::uint64_t x;
+    if(tok.next_uint_fast(x)) return x;
+    return internal::medit_parse_uint(need(what), tok.line());
+  };
   auto dbl = [&](const char* what) { return internal::medit_parse_double(need(what), tok.line()); };
   // A count is only a claim, and the streamed input's size is unknown: reserve at most what 16 MB
   // of text could hold (each entry takes at least `tokens` tokens of two bytes) and let the vectors
   // grow with what is really read, so that "Vertices 4000000000" costs nothing before it fails.
   auto plausible = [&](std::uint64_t count, std::uint64_t tokens) {
-    return std::size_t(std::min<std::uint64_t>(count, (std::uint64_t(16) << 20) / (2 * tokens)));
+    const std::uint64_t text = std::max<std::uint64_t>(std::uint64_t(16) << 20, bytes);
+    return std::size_t(std::min<std::uint64_t>(count, text / (2 * tokens)));
   };
 
   Tetrahedral_mesh_3 mesh;
@@ -225,7 +246,7 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
     } else if(key == "vertices") {
       const std::uint64_t nv = uint_("the number of vertices");
       if(nv >= 0xFFFFFFFFull) throw std::runtime_error("medit: too many vertices");
-      mesh.points.reserve(plausible(nv, 4));
+      CGAL::Labeled_dual_contouring::internal::reserve_huge(mesh.points, plausible(nv, 4));
       for(std::uint64_t i = 0; i < nv; ++i) {
         const double x = dbl("x"), y = dbl("y"), z = dbl("z");
         internal::medit_parse_double(need("a vertex reference"), tok.line());
@@ -244,8 +265,8 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
       }
     } else if(key == "tetrahedra") {
       const std::uint64_t nt = uint_("the number of tetrahedra");
-      mesh.tetrahedra.reserve(plausible(nt, 5));
-      mesh.tetrahedron_materials.reserve(plausible(nt, 5));
+      CGAL::Labeled_dual_contouring::internal::reserve_huge(mesh.tetrahedra, plausible(nt, 5));
+      CGAL::Labeled_dual_contouring::internal::reserve_huge(mesh.tetrahedron_materials, plausible(nt, 5));
       for(std::uint64_t i = 0; i < nt; ++i) {
         std::array<std::uint32_t, 4> v;
         for(auto& x : v) x = index(mesh.points.size());
@@ -282,11 +303,29 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   return mesh;
 }
 
+} // namespace internal
+
+/// Reads a medit `.mesh` file with `Vertices`, `Triangles` and `Tetrahedra` (other known
+/// sections are skipped). The tetrahedron reference is its material. A triangle reference is a
+/// pair id, mapped to its two materials by the comment lines `# pair ID A B` (`A`, `B` numbers, or
+/// `outside`) that the package's writer puts before `Triangles`; see `Medit_read_info_3`.
+/// Throws `std::runtime_error` on malformed input.
+inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info = nullptr)
+{
+  return internal::read_medit_mesh_3(in, info, 0);
+}
+
 inline Tetrahedral_mesh_3 read_medit_mesh_3(const std::string& path, Medit_read_info_3* info = nullptr)
 {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw std::runtime_error("cannot open '" + path + "'");
-  return read_medit_mesh_3(in, info);
+  std::uint64_t bytes = 0;
+  in.seekg(0, std::ios::end);
+  const std::streamoff end = in.tellg();
+  if(end > 0) bytes = std::uint64_t(end);
+  in.clear();
+  in.seekg(0, std::ios::beg);
+  return internal::read_medit_mesh_3(in, info, bytes);
 }
 
 /// For files without a pair map: each interface triangle gets the pair of the tetrahedra it bounds,
