@@ -4,7 +4,7 @@
 // Uniform against adaptive meshing (algorithm.md section 8) on the same images, side by side:
 // tets, tets per voxel, interface triangles, time, peak memory, worst/mean quality and the
 // validator's verdict against the finest reference. Each run is a forked child (its own peak).
-// usage: bench_adaptive_3 [--tolerances a,b,...] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE...]
+// usage: bench_adaptive_3 [--tolerances a,b,...] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE|voronoi:N:G...]
 // Without images: the bundled 64^3 example, a 128^3 Voronoi of 92 grains, the IN100 crop and
 // mickey (repository copies), each present one. See bench/README.md.
 
@@ -38,6 +38,7 @@ double now()
 struct Input
 {
   std::string name, path; // path empty: the Voronoi polycrystal
+  std::size_t n = 0, grains = 0; // Voronoi size and grains (0: --voronoi-n / --grains)
 };
 
 struct Setting
@@ -74,6 +75,11 @@ void mesh_one(const Image& image, const Setting& s, bool validate, Report& r)
     if(m.voxel_volume >= 1000 * image.spacing()[0] * image.spacing()[1] * image.spacing()[2])
       worst_volume_error = std::max(worst_volume_error, std::fabs(m.mesh_volume - m.voxel_volume) / m.voxel_volume);
   r.put("volume_error", worst_volume_error);
+  // Why the adaptive octree stopped where it did (refused merges, balance and clipped splits).
+  std::string why;
+  for(const auto& c : st.adaptive_counts)
+    if(c.first.rfind("level_", 0) != 0 && c.first.rfind("cells_", 0) != 0) why += " " + c.first + " " + std::to_string(c.second);
+  r.put("why", why);
   if(validate) {
     auto vp = LDC::parameters::adaptive(s.adaptive);
     const LDC::Validation_report_3 v = LDC::validate_tetrahedral_mesh_3(mesh, image, vp);
@@ -106,8 +112,14 @@ int main(int argc, char** argv)
     } else if(arg == "--voronoi-n" && a + 1 < argc) voronoi_n = std::size_t(std::atol(argv[++a]));
     else if(arg == "--grains" && a + 1 < argc) grains = std::size_t(std::atol(argv[++a]));
     else if(arg == "--no-validate") validate = false;
+    else if(arg.rfind("voronoi:", 0) == 0) { // voronoi:N:G, an N^3 Voronoi of G grains
+      const std::size_t n = std::size_t(std::atol(arg.c_str() + 8));
+      const std::size_t c = arg.find(':', 8);
+      const std::size_t g = c == std::string::npos ? grains : std::size_t(std::atol(arg.c_str() + c + 1));
+      inputs.push_back({"Voronoi " + std::to_string(n) + "^3 " + std::to_string(g) + " grains", "", n, g});
+    }
     else if(arg == "--help") {
-      std::printf("usage: bench_adaptive_3 [--tolerances a,b] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE...]\n");
+      std::printf("usage: bench_adaptive_3 [--tolerances a,b] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE|voronoi:N:G...]\n");
       return 0;
     } else inputs.push_back({arg, arg});
   }
@@ -135,7 +147,8 @@ int main(int argc, char** argv)
     for(const Setting& s : settings) {
       const Report r = ldc_bench::run_in_child([&](Report& rep) {
         if(in.path.empty()) {
-          const auto image = LDC::voronoi_polycrystal_3({voronoi_n, voronoi_n, voronoi_n}, grains, 2026);
+          const std::size_t n = in.n ? in.n : voronoi_n, g = in.grains ? in.grains : grains;
+          const auto image = LDC::voronoi_polycrystal_3({n, n, n}, g, 2026);
           mesh_one(image, s, validate, rep);
         } else {
           const auto image = LDC::IO::read_label_image(in.path);
@@ -150,6 +163,7 @@ int main(int argc, char** argv)
                   s.name.c_str(), r.num("tets"), r.num("tets_per_voxel"), r.num("triangles"), r.num("time"),
                   r.num("peak_kb") / 1024, r.num("min_dihedral"), r.num("mean_min_dihedral"),
                   100 * r.num("volume_error"), r.str("bad_topology").c_str(), r.str("valid", "not run").c_str());
+      if(s.adaptive) std::printf("%-28s %-13s  %s\n", "", "", r.str("why").c_str());
       std::fflush(stdout);
     }
   }

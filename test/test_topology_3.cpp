@@ -349,3 +349,40 @@ TEST(Topology_3, AdaptiveVoronoiWithSmallGrains)
     EXPECT_GT(st.coarse_leaves, 0u);
   }
 }
+
+// Leaves that stick out of the image are clipped to it (algorithm.md section 8): odd and prime
+// sizes, the far faces coarsen like the near ones, every mesh judged against the finest reference.
+TEST(Topology_3, AdaptiveClippedLeavesAtTheFarFaces)
+{
+  // 13^3 voxels, 12 image cells per axis: the level-4 block (16 cells) clipped to the image is the
+  // one image leaf (whole blocks only: 8 cells at most, a staircase of finer leaves beyond).
+  const Image one(13, 13, 13, {1, 1, 1}, {0, 0, 0}, 1);
+  LDC::Mesh_statistics_3 st;
+  const LDC::Tetrahedral_mesh_3 m1 = LDC::labeled_dual_contouring_3(one, params(false).adaptive(true).statistics(&st));
+  EXPECT_EQ(st.max_leaf_level, 4);
+  const LDC::Validation_report_3 r1 = LDC::validate_tetrahedral_mesh_3(m1, one, params(false).adaptive(true));
+  EXPECT_TRUE(r1.ok()) << r1.text();
+  // One box leaf and its pad leaves: 4 tets around each of the box's 12 edges and 3 x 4 around
+  // the three edges from each box corner to the outside layer.
+  EXPECT_LE(m1.tetrahedra.size(), 12u * 4u + 8u * 3u * 4u);
+  double vol = 0;
+  for(const auto& t : m1.tetrahedra) vol += CGAL::volume(m1.points[t[0]], m1.points[t[1]], m1.points[t[2]], m1.points[t[3]]);
+  EXPECT_NEAR(vol, 13.0 * 13.0 * 13.0, 1e-9);
+
+  const std::array<std::size_t, 3> dims[] = {{13, 13, 13}, {17, 31, 7}, {11, 5, 19}, {3, 7, 2}};
+  std::uint64_t seed = 5;
+  for(const auto& d : dims) {
+    Image img = LDC::voronoi_polycrystal_3(d, 6, seed++);
+    // One-voxel grains in the far corner and on a far face, where clipped leaves are.
+    img.set_label(d[0] - 1, d[1] - 1, d[2] - 1, 50);
+    img.set_label(d[0] / 2, d[1] - 1, d[2] / 2, 51);
+    for(double tol : {0.5, 1e9})
+      for(bool bg : {false, true}) {
+        LDC::Mesh_statistics_3 s;
+        const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(img, params(bg).adaptive(true).approximation_error(tol).statistics(&s));
+        const LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, img, params(bg).adaptive(true));
+        EXPECT_TRUE(r.ok()) << d[0] << "x" << d[1] << "x" << d[2] << " tolerance " << tol << " background " << bg << "\n" << r.text();
+        if(d[2] > 2) EXPECT_GT(s.coarse_leaves, 0u) << d[0] << "x" << d[1] << "x" << d[2];
+      }
+  }
+}

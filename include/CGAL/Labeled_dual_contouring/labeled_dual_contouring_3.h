@@ -645,6 +645,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     s.pieces = npieces;
     s.coarse_leaves = adapt.coarse_leaves();
     s.max_leaf_level = adapt.max_level();
+    if(adaptive) s.adaptive_counts = adapt.counts();
     s.minimizers_reset = n_reset;
     s.repair_rounds = rounds;
     s.estimated_peak_bytes = estimated_peak;

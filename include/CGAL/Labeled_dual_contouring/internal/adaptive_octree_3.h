@@ -19,6 +19,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <stdexcept>
+#include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -87,8 +89,9 @@ struct Qef_sum_3
 
 // Leaves of the adaptive octree over the cells of an Octree_3 (algorithm.md section 8).
 // A dense level per extended cell: the leaf holding cell C at level L has its origin at C rounded
-// down to a multiple of 2^L (counted from the first image cell) along the unpadded axes; along a
-// padded axis a pad leaf is one cell thick. Pad leaves are the projections of the image leaves
+// down to a multiple of 2^L (counted from the first image cell) along the unpadded axes and ends
+// 2^L cells further or at the image's last grid point (clipped); along a padded axis a pad leaf is
+// one cell thick. Pad leaves are the projections of the image leaves
 // behind them. A leaf is named by its origin cell. Level 0 everywhere is the uniform mesher.
 template <class Oracle>
 class Adaptive_octree_3
@@ -102,6 +105,28 @@ public:
   std::size_t coarse_leaves() const { return coarse_leaves_; }
   int max_level() const { return max_level_; }
   std::size_t merges_refused_by_topology() const { return refused_topology_; }
+  // Why merges were refused, leaves split by balance, cells per level (bench_adaptive_3).
+  std::vector<std::pair<std::string, std::size_t>> counts() const
+  {
+    std::vector<std::pair<std::string, std::size_t>> c = {
+      {"refused_child", count_[0]}, {"refused_protection", count_[1]}, {"refused_ambiguous", count_[2]},
+      {"refused_samples", count_[3]}, {"refused_tolerance", count_[4]}, {"balance_splits", count_[5]},
+      {"clipped_splits", count_[6]}};
+    static const char* why[5] = {"child", "protection", "ambiguous", "samples", "tolerance"};
+    for(std::size_t L = 0; L < level_counts_.size(); ++L)
+      for(int i = 0; i < 5; ++i)
+        if(level_counts_[L][i]) c.emplace_back("level_" + std::to_string(L + 1) + "_refused_" + why[i], level_counts_[L][i]);
+    std::vector<std::size_t> h;
+    for(std::size_t K = 1; K + 1 < t_.ext_cells(2); ++K)
+      for(std::size_t J = 1; J + 1 < t_.ext_cells(1); ++J)
+        for(std::size_t I = 1; I + 1 < t_.ext_cells(0); ++I) {
+          const int L = level(t_.cell_index(I, J, K));
+          if(h.size() <= std::size_t(L)) h.resize(L + 1, 0);
+          ++h[L];
+        }
+    for(std::size_t L = 0; L < h.size(); ++L) c.emplace_back("cells_level_" + std::to_string(L), h[L]);
+    return c;
+  }
 
   // Builds the leaves. t_.kind must hold the uniform split decisions. `tolerance` is in world
   // units, `max_cells` the largest leaf edge in cells (0: no limit).
@@ -112,8 +137,9 @@ public:
     const std::size_t ncell = t_.number_of_cells();
     thr_ = svd_threshold;
     level_.assign(ncell, 0);
-    std::array<std::size_t, 3> M; // image cells per axis
+    std::array<std::size_t, 3>& M = M_; // image cells per axis
     for(int a = 0; a < 3; ++a) M[a] = t_.grid_points(a) >= 2 ? t_.grid_points(a) - 1 : 0;
+    if(M[0] == 0 || M[1] == 0 || M[2] == 0) { level_.clear(); return; }
     // Cells near a split cell (image or pad) stay at the finest level, so that every ring
     // holding a split piece is a uniform ring.
     std::vector<std::uint8_t> prot(ncell, 0);
@@ -134,53 +160,80 @@ public:
     for(int L = 1; L < 30; ++L) {
       const std::size_t h = std::size_t(1) << (L - 1), H = 2 * h;
       if(max_cells != 0 && H > max_cells) break;
+      // The children already span the image along every axis: nothing above them.
+      if(h >= M[0] && h >= M[1] && h >= M[2]) break;
+      // Blocks that stick out of the image are clipped to it (algorithm.md section 8).
       std::array<std::size_t, 3> nb;
-      for(int a = 0; a < 3; ++a) nb[a] = M[a] / H;
-      if(nb[0] == 0 || nb[1] == 0 || nb[2] == 0) break;
+      for(int a = 0; a < 3; ++a) nb[a] = (M[a] + H - 1) / H;
       const std::size_t nblocks = nb[0] * nb[1] * nb[2];
       cur.assign(nblocks, Qef_sum_3());
       std::vector<Vec_3> mn(nblocks);
       std::vector<std::uint8_t> ok(nblocks, 0);
-      std::vector<std::size_t> refused(nb[2], 0);
+      std::vector<std::array<std::size_t, 5>> refused(nb[2], {{0, 0, 0, 0, 0}});
       loop(0, nb[2], [&](std::size_t bk) {
         for(std::size_t bj = 0; bj < nb[1]; ++bj)
           for(std::size_t bi = 0; bi < nb[0]; ++bi) {
             const std::size_t B = bi + nb[0] * (bj + nb[1] * bk);
             const std::size_t O[3] = {1 + bi * H, 1 + bj * H, 1 + bk * H}; // origin cell = lowest point
-            // The eight children are leaves of level L - 1 (not split, not near a split cell).
-            bool children = true;
-            for(int c = 0; c < 8 && children; ++c) {
-              const std::size_t cid = t_.cell_index(O[0] + (c & 1) * h, O[1] + ((c >> 1) & 1) * h, O[2] + ((c >> 2) & 1) * h);
-              if(level_[cid] != L - 1 || (L == 1 && prot[cid])) children = false;
+            // Width in cells (clipped to the image) and whether the block has two children along
+            // each axis (a clipped block may have one).
+            std::size_t w[3];
+            bool two[3];
+            for(int a = 0; a < 3; ++a) {
+              w[a] = std::min(H, M[a] + 1 - O[a]);
+              two[a] = w[a] > h;
             }
-            if(!children) continue;
+            // The children are leaves of level L - 1 (not split, not near a split cell).
+            int children = 0;
+            for(int c = 0; c < 8 && children == 0; ++c) {
+              if(((c & 1) && !two[0]) || ((c & 2) && !two[1]) || ((c & 4) && !two[2])) continue;
+              const std::size_t cid = t_.cell_index(O[0] + (c & 1) * h, O[1] + ((c >> 1) & 1) * h, O[2] + ((c >> 2) & 1) * h);
+              if(level_[cid] != L - 1) children = 1;
+              else if(L == 1 && prot[cid]) children = 2;
+            }
+            if(children) { ++refused[bk][children - 1]; continue; }
+            // The 27 points; along an axis with one child the midpoint is the low end, which
+            // makes every test on it hold trivially (nothing is merged along that axis).
+            std::size_t X[3][3];
+            for(int a = 0; a < 3; ++a) {
+              X[a][0] = O[a];
+              X[a][1] = two[a] ? O[a] + h : O[a];
+              X[a][2] = O[a] + w[a];
+            }
             std::uint32_t l27[27];
             for(int k = 0; k < 3; ++k)
               for(int j = 0; j < 3; ++j)
-                for(int i = 0; i < 3; ++i) l27[i + 3 * j + 9 * k] = lab[t_.point_index(O[0] + i * h, O[1] + j * h, O[2] + k * h)];
-            if(!topology_safe(l27)) { ++refused[bk]; continue; }
+                for(int i = 0; i < 3; ++i) l27[i + 3 * j + 9 * k] = lab[t_.point_index(X[0][i], X[1][j], X[2][k])];
+            const int ts = topology_safe(l27);
+            if(ts) { ++refused[bk][1 + ts]; continue; }
             Qef_sum_3& q = cur[B];
             if(L == 1)
-              add_block_planes(O, ref, q);
+              add_block_planes(O, w, ref, q);
             else
               for(int c = 0; c < 8; ++c) {
+                if(((c & 1) && !two[0]) || ((c & 2) && !two[1]) || ((c & 4) && !two[2])) continue;
                 const std::size_t ci = 2 * bi + (c & 1), cj = 2 * bj + ((c >> 1) & 1), ck = 2 * bk + ((c >> 2) & 1);
                 q.add(prev[ci + pnb[0] * (cj + pnb[1] * ck)]);
               }
             Vec_3 lo, hi;
             for(int a = 0; a < 3; ++a) {
               lo[a] = t_.coord(a, O[a]) - ref[a];
-              hi[a] = t_.coord(a, O[a] + H) - ref[a];
+              hi[a] = t_.coord(a, O[a] + w[a]) - ref[a];
             }
             double rms = 0;
             Vec_3 x = q.solve(svd_threshold, lo, hi, rms);
-            if(!(rms <= tolerance)) continue;
+            if(!(rms <= tolerance)) { ++refused[bk][4]; continue; }
             for(int a = 0; a < 3; ++a) x[a] += ref[a];
             mn[B] = x;
             ok[B] = 1;
           }
       });
-      for(std::size_t r : refused) refused_topology_ += r;
+      for(const auto& r : refused) {
+        refused_topology_ += r[2] + r[3];
+        for(int i = 0; i < 5; ++i) count_[i] += r[i];
+        if(level_counts_.size() < std::size_t(L)) level_counts_.resize(L);
+        for(int i = 0; i < 5; ++i) level_counts_[L - 1][i] += r[i];
+      }
       bool any = false;
       for(std::size_t bk = 0; bk < nb[2]; ++bk)
         for(std::size_t bj = 0; bj < nb[1]; ++bj)
@@ -197,6 +250,11 @@ public:
     }
     if(balance) balance_levels(M);
     project_pads();
+    // Clipped leaves are boxes: their rings are checked at safe positions, failing leaves split.
+    while(split_unsafe_clipped() != 0) {
+      if(balance) balance_levels(M);
+      project_pads();
+    }
     for(std::size_t c = 0; c < ncell; ++c)
       if(level_[c] > 0 && is_origin(c)) {
         ++coarse_leaves_;
@@ -227,7 +285,7 @@ public:
     const int L = level(t_.cell_index(C[0], C[1], C[2]));
     for(int a = 0; a < 3; ++a) {
       lo[a] = C[a];
-      hi[a] = C[a] + (t_.cell_padded(a, C[a]) ? 1 : (std::size_t(1) << L));
+      hi[a] = t_.cell_padded(a, C[a]) ? C[a] + 1 : std::min(C[a] + (std::size_t(1) << L), M_[a] + 1);
     }
   }
   bool is_corner(std::size_t pid) const { return corner_.empty() || corner_[pid]; }
@@ -259,14 +317,14 @@ public:
       const int u = free_axes[0], v = free_axes[1];
       const Eigen::Vector2d c(x[u], x[v]);
       Qef_face_3 q(c);
-      const std::size_t H = std::size_t(1) << L;
-      for(std::size_t j = 0; j <= H; ++j)
-        for(std::size_t i = 0; i <= H; ++i) {
+      const std::size_t Wu = hi[u] - lo[u], Wv = hi[v] - lo[v];
+      for(std::size_t j = 0; j <= Wv; ++j)
+        for(std::size_t i = 0; i <= Wu; ++i) {
           std::array<std::size_t, 3> e = img;
           e[u] += i;
           e[v] += j;
-          if(i < H) add_plane_2(q, e, u, u, v);
-          if(j < H) add_plane_2(q, e, v, u, v);
+          if(i < Wu) add_plane_2(q, e, u, u, v);
+          if(j < Wv) add_plane_2(q, e, v, u, v);
         }
       if(q.number_of_points() == 0) return x;
       const Eigen::Vector2d y = q.solve(m_thr());
@@ -277,8 +335,7 @@ public:
     }
     if(nfree == 1) {
       const int a = free_axes[0];
-      const std::size_t H = std::size_t(1) << L;
-      for(std::size_t s = 0; s < H; ++s) {
+      for(std::size_t s = 0; s < hi[a] - lo[a]; ++s) {
         std::array<std::size_t, 3> e = img, f = img;
         e[a] += s;
         f[a] += s + 1;
@@ -310,12 +367,13 @@ private:
   // Ju, Losasso, Schaefer & Warren 2002, section 4.1, per label, on the 27 points (x + 3y + 9z)
   // of the parent: unambiguous corners, every edge midpoint, face centre and the centre labelled
   // like one of the corners of its edge, face, cube.
-  static bool topology_safe(const std::uint32_t l[27])
+  // 0: safe; 1: the corners are ambiguous; 2: an edge, face or centre sample fails.
+  static int topology_safe(const std::uint32_t l[27])
   {
     auto P = [&](int i, int j, int k) { return l[i + 3 * j + 9 * k]; };
     std::uint32_t c[8];
     for(int i = 0; i < 8; ++i) c[i] = P(2 * (i & 1), 2 * ((i >> 1) & 1), 2 * ((i >> 2) & 1));
-    if(classify_cell_3(c) != Cell_ambiguity::none) return false;
+    if(classify_cell_3(c) != Cell_ambiguity::none) return 1;
     auto in = [](std::uint32_t x, const std::uint32_t* s, int n) {
       for(int i = 0; i < n; ++i)
         if(s[i] == x) return true;
@@ -330,7 +388,7 @@ private:
         q0[b] = q1[b] = qm[b] = 2 * (s & 1);
         q0[d] = q1[d] = qm[d] = 2 * (s >> 1);
         const std::uint32_t e[2] = {P(q0[0], q0[1], q0[2]), P(q1[0], q1[1], q1[2])};
-        if(!in(P(qm[0], qm[1], qm[2]), e, 2)) return false;
+        if(!in(P(qm[0], qm[1], qm[2]), e, 2)) return 2;
       }
     // Faces: normal a at side s.
     for(int a = 0; a < 3; ++a)
@@ -339,21 +397,21 @@ private:
         for(int k = 0; k < 4; ++k) f[k] = c[face_corner_3(a, s, k)];
         int q[3] = {1, 1, 1};
         q[a] = 2 * s;
-        if(!in(P(q[0], q[1], q[2]), f, 4)) return false;
+        if(!in(P(q[0], q[1], q[2]), f, 4)) return 2;
       }
-    return in(P(1, 1, 1), c, 8);
+    return in(P(1, 1, 1), c, 8) ? 0 : 2;
   }
 
   // Hermite planes of the material-change grid edges of the 3x3x3 points of a level-1 block.
-  void add_block_planes(const std::size_t O[3], const Vec_3& ref, Qef_sum_3& q) const
+  void add_block_planes(const std::size_t O[3], const std::size_t w[3], const Vec_3& ref, Qef_sum_3& q) const
   {
-    for(int k = 0; k < 3; ++k)
-      for(int j = 0; j < 3; ++j)
-        for(int i = 0; i < 3; ++i) {
+    for(std::size_t k = 0; k <= w[2]; ++k)
+      for(std::size_t j = 0; j <= w[1]; ++j)
+        for(std::size_t i = 0; i <= w[0]; ++i) {
           const std::array<std::size_t, 3> e = {O[0] + i, O[1] + j, O[2] + k};
-          const int loc[3] = {i, j, k};
+          const std::size_t loc[3] = {i, j, k};
           for(int a = 0; a < 3; ++a) {
-            if(loc[a] == 2) continue;
+            if(loc[a] == w[a]) continue;
             std::array<std::size_t, 3> f = e;
             ++f[a];
             if(t_.label(e[0], e[1], e[2]) == t_.label(f[0], f[1], f[2])) continue;
@@ -379,11 +437,98 @@ private:
     q.add_plane(Eigen::Vector2d(p[u], p[v]), Eigen::Vector2d(n[u], n[v]));
   }
 
+  // A leaf that a far face of the image clips (a box, not a cube). Pad leaves project image leaves.
+  bool clipped(const std::size_t C[3]) const
+  {
+    const int L = level(t_.cell_index(C[0], C[1], C[2]));
+    if(L == 0) return false;
+    std::size_t O[3];
+    origin(C, O);
+    for(int a = 0; a < 3; ++a)
+      if(!t_.cell_padded(a, C[a]) && O[a] + (std::size_t(1) << L) > M_[a] + 1) return true;
+    return false;
+  }
+  Vec_3 safe_position(const std::size_t C[3]) const
+  {
+    if(level(t_.cell_index(C[0], C[1], C[2])) == 0) return m_.piece(C[0], C[1], C[2], 0, false);
+    std::size_t O[3];
+    origin(C, O);
+    return coarse_piece(O, false);
+  }
+
+  // The sector argument of algorithm.md section 8 is made for cubes. Every ring (minimal-edge
+  // segment) holding a clipped leaf is checked with the exact orientation at safe positions, as
+  // the extraction will build it; the clipped leaves of a failing ring are split into their
+  // children (image leaves; a pad leaf's image leaf behind it). Returns the number split.
+  std::size_t split_unsafe_clipped()
+  {
+    typedef Tetrahedral_mesh_3::Point_3 Point_3;
+    std::vector<std::size_t> bad; // image cells whose leaf is split
+    const std::size_t ne[3] = {t_.ext_points(0), t_.ext_points(1), t_.ext_points(2)};
+    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
+    for(std::size_t K = 0; K < ne[2]; ++K)
+      for(std::size_t J = 0; J < ne[1]; ++J)
+        for(std::size_t I = 0; I < ne[0]; ++I)
+          for(int a = 0; a < 3; ++a) {
+            const std::size_t P[3] = {I, J, K};
+            const int b = (a + 1) % 3, c = (a + 2) % 3;
+            if(P[a] + 1 >= ne[a] || P[b] == 0 || P[c] == 0 || P[b] + 1 >= ne[b] || P[c] + 1 >= ne[c]) continue;
+            std::size_t cells[4][3], lv[4];
+            bool any = false;
+            for(int q = 0; q < 4; ++q) {
+              for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
+              cells[q][b] -= db[q];
+              cells[q][c] -= dc[q];
+              any |= clipped(cells[q]);
+              lv[q] = leaf(cells[q][0], cells[q][1], cells[q][2]);
+            }
+            if(!any) continue;
+            int n = 0;
+            for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
+            if(n < 3) continue;
+            Point_3 ring[4];
+            int k = 0;
+            for(int q = 0; q < 4; ++q)
+              if(k == 0 || lv[q] != lv[q - 1]) {
+                const Vec_3 x = safe_position(cells[q]);
+                ring[k++] = Point_3(x[0], x[1], x[2]);
+              }
+            if(lv[3] == lv[0]) --k;
+            const Point_3 p(t_.coord(0, I), t_.coord(1, J), t_.coord(2, K));
+            std::size_t Q[3] = {I, J, K};
+            ++Q[a];
+            const Point_3 r(t_.coord(0, Q[0]), t_.coord(1, Q[1]), t_.coord(2, Q[2]));
+            bool ok = true;
+            for(int i = 0; i < k && ok; ++i) ok = CGAL::orientation(p, r, ring[i], ring[(i + 1) % k]) == CGAL::POSITIVE;
+            if(ok) continue;
+            for(int q = 0; q < 4; ++q) {
+              if(!clipped(cells[q])) continue;
+              std::size_t C[3] = {cells[q][0], cells[q][1], cells[q][2]};
+              for(int x = 0; x < 3; ++x)
+                if(t_.cell_padded(x, C[x])) C[x] = (C[x] == 0) ? 1 : C[x] - 1;
+              bad.push_back(leaf(C[0], C[1], C[2]));
+            }
+          }
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+    std::size_t n = 0;
+    for(std::size_t cid : bad) { // distinct leaves: splitting one leaves the others as they are
+      const int L = level_[cid];
+      const std::size_t O[3] = {cid % t_.ext_cells(0), (cid / t_.ext_cells(0)) % t_.ext_cells(1),
+                                cid / (t_.ext_cells(0) * t_.ext_cells(1))};
+      set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
+      ++n;
+    }
+    count_[6] += n;
+    return n;
+  }
+
   void set_block_level(std::size_t i0, std::size_t j0, std::size_t k0, std::size_t H, int L)
   {
-    for(std::size_t k = k0; k < k0 + H; ++k)
-      for(std::size_t j = j0; j < j0 + H; ++j)
-        for(std::size_t i = i0; i < i0 + H; ++i) level_[t_.cell_index(i, j, k)] = std::uint8_t(L);
+    const std::size_t ie = std::min(i0 + H, M_[0] + 1), je = std::min(j0 + H, M_[1] + 1), ke = std::min(k0 + H, M_[2] + 1);
+    for(std::size_t k = k0; k < ke; ++k)
+      for(std::size_t j = j0; j < je; ++j)
+        for(std::size_t i = i0; i < ie; ++i) level_[t_.cell_index(i, j, k)] = std::uint8_t(L);
   }
 
   // Splits any image leaf with a neighbour (face, edge or corner) more than one level finer,
@@ -401,20 +546,22 @@ private:
             if(L < 2 || !is_origin(cid)) continue;
             const std::size_t H = std::size_t(1) << L;
             const std::size_t C[3] = {I, J, K};
-            std::size_t lo[3], hi[3];
+            std::size_t lo[3], hi[3], e[3];
+            extent(C, lo, e);
             for(int a = 0; a < 3; ++a) {
               lo[a] = std::max<std::size_t>(1, C[a] - 1);
-              hi[a] = std::min(lim[a], C[a] + H);
+              hi[a] = std::min(lim[a], e[a]);
             }
             bool split = false;
             for(std::size_t k = lo[2]; k <= hi[2] && !split; ++k)
               for(std::size_t j = lo[1]; j <= hi[1] && !split; ++j)
                 for(std::size_t i = lo[0]; i <= hi[0] && !split; ++i) {
-                  const bool inside = i >= I && i < I + H && j >= J && j < J + H && k >= K && k < K + H;
-                  if(inside) { i = I + H - 1; continue; }
+                  const bool inside = i >= I && i < e[0] && j >= J && j < e[1] && k >= K && k < e[2];
+                  if(inside) { i = e[0] - 1; continue; }
                   if(level_[t_.cell_index(i, j, k)] + 1 < L) split = true;
                 }
             if(split) {
+              ++count_[5];
               set_block_level(I, J, K, H, L - 1);
               changed = true;
             }
@@ -470,9 +617,12 @@ private:
   const Minimizers_3<Oracle>& m_;
   double thr_ = 0.1;
   std::vector<std::uint8_t> level_, corner_;
+  std::array<std::size_t, 3> M_{{0, 0, 0}};
   std::vector<std::vector<Vec_3>> mins_;               // per level, per block: QEF minimizer
   std::vector<std::array<std::size_t, 3>> nb_;         // per level: blocks per axis
   std::size_t coarse_leaves_ = 0, refused_topology_ = 0;
+  std::size_t count_[7] = {0, 0, 0, 0, 0, 0, 0};
+  std::vector<std::array<std::size_t, 5>> level_counts_;
   int max_level_ = 0;
 };
 
