@@ -5,10 +5,12 @@
 // domain, (c) this package, (d) this package then CGAL's tetrahedral remeshing with fixed
 // interfaces. One table: tets, time, dihedral angles, the validator's verdict.
 // Usage: compare_with_mesh_3 [IMAGE | --voronoi N GRAINS] [--size S] [--remesh-length L]
-//                            [--no-optimisers] [--manifold] [--skip-remesh]
+//                            [--no-optimisers] [--manifold] [--skip-remesh] [--rows abcd] [--verbose]
 //   S: Mesh_3 edge, facet and cell size in voxels (default 2); L: remeshing target edge length
 //   in voxels (default 2); --manifold: Mesh_3's manifold() option for (a) and (b); --voronoi: an
-//   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file.
+//   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file; --rows: the meshes to make
+//   (e.g. "ab" for the two Mesh_3 runs on a large image); --verbose: the validator's report of
+//   every row (components and Euler characteristic per material) after the table.
 //   Exit status 1 when (c) or (d) fails the validator.
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
@@ -112,8 +114,11 @@ void print(const std::vector<Row>& rows)
 }
 
 template <class Image>
-int compare(const Image& image, double size, double remesh_length, bool optimisers, bool manifold, bool remesh)
+int compare(const Image& image, double size, double remesh_length, bool optimisers, bool manifold,
+            const std::string& which, bool verbose)
 {
+  auto wanted = [&](char r) { return which.find(r) != std::string::npos; };
+  const bool remesh = wanted('d');
   bool has_zero = false;
   for(auto l : image.data()) has_zero |= (l == 0);
   const double h = std::min({image.spacing()[0], image.spacing()[1], image.spacing()[2]});
@@ -129,7 +134,7 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
   };
   std::vector<Row> rows;
 
-  { // (a) Mesh_3 on the image
+  if(wanted('a')) { // (a) Mesh_3 on the image
     const CGAL::Image_3 image_3 = LDC::to_image_3(image);
     CGAL::Random rng(1);
     const double t0 = now();
@@ -139,7 +144,7 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     rows.push_back(make_row("(a) Mesh_3 on the image", image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
-  { // (b) Mesh_3 with our domain; the time includes our meshing and the domain's set-up
+  if(wanted('b')) { // (b) Mesh_3 with our domain; the time includes our meshing and the domain's set-up
     const double t0 = now();
     const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain = LDC::make_labeled_dual_contouring_mesh_domain_3(image);
     const C3t3 c3t3 = mesh_3(domain);
@@ -147,7 +152,7 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     rows.push_back(make_row("(b) Mesh_3, our domain", image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
-  { // (c) this package
+  if(wanted('c')) { // (c) this package
     const double t0 = now();
     const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(image);
     const double t1 = now();
@@ -167,12 +172,17 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
                                    LDC::validate_tetrahedral_mesh_3(after, image)));
   }
   print(rows);
-  const bool ours_ok = rows[2].report.ok()
-                       && (!remesh || (neutral_failures(rows[3].report) == 0 && rows[3].lost_grains == 0
-                                       && rows[3].report.count(LDC::Check_3::interface) == 0));
+  bool ours_ok = true;
+  for(const Row& r : rows) {
+    if(verbose) std::printf("\n%s:\n%s", r.name.c_str(), r.report.text().c_str());
+    if(r.name[1] == 'c' && !r.report.ok()) ours_ok = false;
+    if(r.name[1] == 'd' && (neutral_failures(r.report) != 0 || r.lost_grains != 0 || r.report.count(LDC::Check_3::interface) != 0))
+      ours_ok = false;
+  }
   if(!ours_ok) {
-    std::cerr << "compare_with_mesh_3: this package's meshes fail the validator\n"
-              << rows[2].report.text() << (remesh ? rows[3].report.text() : std::string());
+    std::cerr << "compare_with_mesh_3: this package's meshes fail the validator\n";
+    for(const Row& r : rows)
+      if(r.name[1] == 'c' || r.name[1] == 'd') std::cerr << r.report.text();
     return 1;
   }
   return 0;
@@ -184,7 +194,8 @@ int main(int argc, char** argv)
 {
   std::string in = LDC_EXAMPLE_DATA_DIR "/n27_crop20.nrrd";
   double size = 2, remesh_length = 2;
-  bool optimisers = true, manifold = false, remesh = true;
+  bool optimisers = true, manifold = false, verbose = false;
+  std::string which = "abcd";
   std::size_t voronoi_n = 0, voronoi_grains = 0;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -192,10 +203,12 @@ int main(int argc, char** argv)
     else if(a == "--remesh-length" && i + 1 < argc) remesh_length = std::stod(argv[++i]);
     else if(a == "--no-optimisers") optimisers = false;
     else if(a == "--manifold") manifold = true;
-    else if(a == "--skip-remesh") remesh = false;
+    else if(a == "--skip-remesh") which.erase(std::remove(which.begin(), which.end(), 'd'), which.end());
+    else if(a == "--rows" && i + 1 < argc) which = argv[++i];
+    else if(a == "--verbose") verbose = true;
     else if(a == "--voronoi" && i + 2 < argc) { voronoi_n = std::stoul(argv[++i]); voronoi_grains = std::stoul(argv[++i]); }
     else if(!a.empty() && a[0] == '-') {
-      std::cerr << "usage: compare_with_mesh_3 [IMAGE] [--size S] [--remesh-length L] [--no-optimisers] [--manifold] [--skip-remesh] [--voronoi N GRAINS]\n";
+      std::cerr << "usage: compare_with_mesh_3 [IMAGE] [--size S] [--remesh-length L] [--no-optimisers] [--manifold] [--skip-remesh] [--rows abcd] [--verbose] [--voronoi N GRAINS]\n";
       return 2;
     } else in = a;
   }
@@ -206,8 +219,8 @@ int main(int argc, char** argv)
     if(voronoi_n) in = "Voronoi polycrystal " + std::to_string(voronoi_n) + "^3, " + std::to_string(voronoi_grains) + " grains, seed 1";
     std::printf("%s; Mesh_3: edge/facet/cell size %g voxels, facet distance %g, optimisers %s%s; remeshing: %s\n\n",
                 in.c_str(), size, 0.25 * size, optimisers ? "perturb + exude" : "off", manifold ? ", manifold()" : "",
-                remesh ? ("target " + std::to_string(remesh_length) + " voxels, remesh_boundaries(false)").c_str() : "skipped");
-    return std::visit([&](const auto& img) { return compare(img, size, remesh_length, optimisers, manifold, remesh); }, image);
+                which.find('d') != std::string::npos ? ("target " + std::to_string(remesh_length) + " voxels, remesh_boundaries(false)").c_str() : "skipped");
+    return std::visit([&](const auto& img) { return compare(img, size, remesh_length, optimisers, manifold, which, verbose); }, image);
   } catch(const std::exception& e) {
     std::cerr << "compare_with_mesh_3: " << e.what() << "\n";
     return 1;

@@ -34,8 +34,11 @@ namespace Labeled_dual_contouring {
 ///   it (0 outside the image box and in unmeshed background), found through a grid of buckets
 ///   and exact orientation tests, not the label of the nearest voxel;
 /// - surface intersections are found by bisection on that function (the `Labeled_mesh_domain_3`
-///   machinery, here with a relative error bound of 1e-6 by default), so they lie on the
-///   mesh's interface triangles up to that bound; surface patches are material pairs;
+///   machinery, here with a relative error bound of 1e-10 by default), so they lie on the
+///   mesh's interface triangles up to that bound; surface patches are material pairs. (The
+///   bisection returns a midpoint, which on the box faces can lie outside the box by up to the
+///   bound; 1e-10 keeps it within the validator's box tolerance, 1e-9 of the box size, where
+///   1e-6 put Mesh_3 vertices visibly outside it.)
 /// - the 1D features are the junction curves of the mesh (edges where three or more interface
 ///   patches meet, box edges, material boundaries on box faces), cut at their corners, added with
 ///   `add_features()` so that Mesh_3 protects them with balls.
@@ -61,7 +64,7 @@ public:
   /// Builds the domain of `mesh` (a result of `labeled_dual_contouring_3()`); the domain keeps
   /// its own copy. `relative_error_bound` is the precision of the surface intersections as a
   /// fraction of the box diagonal.
-  explicit Labeled_dual_contouring_mesh_domain_3(Tetrahedral_mesh_3 mesh, const FT& relative_error_bound = FT(1e-6))
+  explicit Labeled_dual_contouring_mesh_domain_3(Tetrahedral_mesh_3 mesh, const FT& relative_error_bound = FT(1e-10))
     : Labeled_dual_contouring_mesh_domain_3(make_locator(std::move(mesh)), relative_error_bound)
   {}
 
