@@ -3,6 +3,7 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_STAGE_PROGRESS_3_H
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_STAGE_PROGRESS_3_H
 
+#include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
@@ -83,12 +84,13 @@ struct Stepping_loop_3
 
 // Grows `v` to `n` value-initialised elements in `steps` steps counted into `progress`: the first
 // touch of a few hundred MB of fresh memory takes seconds on some machines (page faults; 4 s for
-// 600 MB on the 2-core VMs of bench/README.md), which a single resize would spend silently.
+// 600 MB on the 2-core VMs of bench/README.md), which a single resize would spend silently. The
+// huge-page hint (huge_pages.h) makes most of that cost go away where the kernel grants it.
 template <class Vector>
 void resize_with_progress_3(Vector& v, std::size_t n, std::size_t steps, Stage_progress_3& progress)
 {
   steps = std::max<std::size_t>(1, steps);
-  v.reserve(n);
+  reserve_huge(v, n);
   for(std::size_t s = 1; s <= steps; ++s) {
     v.resize(n / steps * s + (s == steps ? n % steps : 0));
     progress.step();

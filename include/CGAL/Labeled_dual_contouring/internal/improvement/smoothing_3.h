@@ -136,6 +136,8 @@ public:
     const double start = best;
     const Material_volume_budget_3::Volumes before =
         m_budget ? m_budget->star_volumes(m_finite) : Material_volume_budget_3::Volumes();
+    // Most vertices lie inside one material: no volume to charge, none to recompute per trial.
+    Material_volume_budget_3* const budget = Material_volume_budget_3::charged(before) ? m_budget : nullptr;
     for(int it = 0; it < max_iterations; ++it) {
       const Improvement_vector_3 x = vec(vh->point());
       // Directions: gradient of the worst, summed unit gradients of the near-worst, centroid.
@@ -181,7 +183,7 @@ public:
               break;
             }
           double q = ok ? star_quality() : -1;
-          if(ok && q > best && m_budget && !m_budget->allows(before, m_budget->star_volumes(m_finite))) ok = false;
+          if(ok && q > best && budget && !budget->allows(before, budget->star_volumes(m_finite))) ok = false;
           if(ok && q > best) {
             best = q;
             moved = true;
@@ -191,7 +193,7 @@ public:
       }
       if(!moved) break;
     }
-    if(best > start && m_budget) m_budget->charge(before, m_budget->star_volumes(m_finite));
+    if(best > start && budget) budget->charge(before, budget->star_volumes(m_finite));
     return best > start;
   }
 

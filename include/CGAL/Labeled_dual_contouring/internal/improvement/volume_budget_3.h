@@ -51,11 +51,14 @@ public:
     return v;
   }
 
+  /// Whether moving a vertex whose star has these volumes can change a material's volume: not
+  /// inside one material, whose volume is the star's, which a move inside the star keeps.
+  static bool charged(const Volumes& before) { return before.size() >= 2; }
+
   /// Whether the change from `before` to `after` (same materials: a move never changes a
   /// tetrahedron's material) keeps every material within its budget.
   bool allows(const Volumes& before, const Volumes& after) const
   {
-    if(before.size() < 2) return true; // inside one material: its volume is the star's, unchanged
     for(std::size_t i = 0; i < before.size(); ++i) {
       const auto& m = m_material.at(before[i].first);
       if(std::abs(m.second + after[i].second - before[i].second) > m_tolerance * m.first) return false;
@@ -65,7 +68,6 @@ public:
 
   void charge(const Volumes& before, const Volumes& after)
   {
-    if(before.size() < 2) return;
     for(std::size_t i = 0; i < before.size(); ++i) m_material[before[i].first].second += after[i].second - before[i].second;
   }
 
