@@ -6,6 +6,7 @@
 #define LDCMESH_CMD_IMPROVE_H
 
 #include "cli_common.h"
+#include "progress.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_medit_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
@@ -69,8 +70,13 @@ inline int cmd_improve(int argc, char** argv)
   if(outputs.empty()) throw Usage_error("no output given (-o OUT.mesh or OUT.vtu)");
   for(const std::string& out : outputs) check_writable(out);
 
+  // Progress on a terminal only, for stages that run longer than a second (progress.h).
+  Progress_display display("ldcmesh improve", !quiet);
+  attach_progress(display, np);
+  display.begin("read mesh");
   IO::Medit_read_info_3 info;
-  LDC::Tetrahedral_mesh_3 mesh = IO::read_medit_mesh_3(input, &info);
+  LDC::Tetrahedral_mesh_3 mesh = IO::read_medit_mesh_3(input, &info, np);
+  display.end();
   if(mesh.tetrahedra.empty()) throw std::runtime_error(input + ": no tetrahedra");
   if(!info.has_pair_map) {
     // Another mesher's file: which faces are on the box is read from the bounding box.
@@ -83,14 +89,30 @@ inline int cmd_improve(int argc, char** argv)
   LDC::Improvement_statistics_3 st;
   np.improvement_statistics(&st);
   LDC::Tetrahedral_mesh_3 out;
+  display.begin("improvement");
   try {
     out = LDC::improve_tetrahedral_mesh_3(mesh, np);
   } catch(const std::invalid_argument& e) {
     throw std::runtime_error(input + ": " + e.what());
   }
+  display.end();
   IO::Mesh_write_options write_options;
   write_options.generator = "ldcmesh improved"; // vertices moved off the lattice
-  for(const std::string& o : outputs) IO::write_tetrahedral_mesh_3(o, out, write_options);
+  {
+    // All or none, as `ldcmesh mesh` writes.
+    std::size_t total = 0, done = 0;
+    for(const std::string& o : outputs) total += estimated_output_bytes(o, out);
+    display.begin("write");
+    std::vector<std::pair<std::string, std::function<void(std::ostream&)>>> writes;
+    for(const std::string& o : outputs)
+      writes.emplace_back(o, [&, o](std::ostream& s) {
+        write_with_progress(s, display, "write", done, total,
+                            [&](std::ostream& w) { IO::write_tetrahedral_mesh_3(w, o, out, write_options); });
+        done += estimated_output_bytes(o, out);
+      });
+    IO::internal::write_all_atomically(writes);
+    display.end();
+  }
   if(!quiet) {
     LDC::Mesh_statistics_3 before, after;
     LDC::compute_mesh_quality_3(mesh, before);

@@ -113,16 +113,6 @@ inline void mesh_3_usage(std::ostream& out)
          "  -h, --help          this text\n";
 }
 
-/// A rough size of `path` for the write stage's progress (ASCII figures; binary formats are smaller,
-/// which only makes the estimate of the time left pessimistic).
-inline std::size_t estimated_output_bytes(const std::string& path, const CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3& m)
-{
-  if(ends_with_nocase(path, ".off") || ends_with_nocase(path, ".ply"))
-    return 40 * m.points.size() + 30 * m.interface_triangles.size();
-  if(ends_with_nocase(path, ".vtu")) return 24 * m.points.size() + 33 * m.tetrahedra.size();
-  return 45 * m.points.size() + 38 * m.tetrahedra.size() + 32 * m.interface_triangles.size();
-}
-
 /// --report: the page, from the validation `ldcmesh mesh` ran (the per-material topology against the
 /// reference), which took `validate_seconds`.
 inline void write_mesh_report(const std::string& path, const std::string& image_path,
@@ -226,7 +216,7 @@ inline int cmd_mesh(int argc, char** argv)
     std::cerr << "ldcmesh mesh: warning: --cell-size " << cell_size << " subsamples the image; grains thinner than "
               << cell_size << " voxels can be lost (--adaptive coarsens without losing any)\n";
   np.improve_quality(improve);
-  if(display.enabled()) np.progress(display.callback());
+  attach_progress(display, np);
   const std::size_t in_use = resident_memory_bytes();
   if(!max_memory_given) max_memory = available_memory_bytes();
   np.max_memory(mesher_memory_budget(image_path, max_memory, in_use));
@@ -258,7 +248,8 @@ inline int cmd_mesh(int argc, char** argv)
       // Our own lattice mesh (smoothing keeps grid points and locality): all checks, as the
       // file's generator line promises; an improved mesh has its vertices moved off the lattice.
       return LDC::validate_tetrahedral_mesh_3(mesh, im, LDC::parameters::cell_size(cell_size).mesh_background(background)
-                                                          .lattice_checks(!improve).adaptive(adaptive.on));
+                                                          .lattice_checks(!improve).adaptive(adaptive.on)
+                                                          .progress(np.progress_).progress_delay(np.progress_delay_));
     }, image);
     display.end();
     vs = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();

@@ -7,6 +7,11 @@
 // stage, its fraction done and the time left when the fraction is known, the time spent when it
 // is not. Only on a terminal: a pipe or a log file gets nothing, whatever the options.
 
+#include "cli_common.h"
+
+#include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
+
 #include <atomic>
 #include <chrono>
 #include <condition_variable>
@@ -66,8 +71,10 @@ public:
     finish_line();
     stage_.clear();
   }
-  /// For `parameters::progress()`: the library reports a stage once it has run a second (so it is
-  /// shown at once), and fraction 1 when it ends.
+  /// Seconds a stage runs before it is shown (LDCMESH_PROGRESS_AFTER).
+  double delay() const { return after_; }
+  /// For `parameters::progress()` with `parameters::progress_delay(delay())`: the library reports a
+  /// stage once it has run that long (so it is shown at once), and fraction 1 when it ends.
   std::function<void(const std::string&, double)> callback()
   {
     return [this](const std::string& s, double f) {
@@ -86,7 +93,7 @@ private:
     if(stage != stage_) {
       finish_line();
       stage_ = stage;
-      start_ = waited ? now - std::chrono::seconds(1) : now;
+      start_ = waited ? now - std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(after_)) : now;
       f0_ = f;
       t0_ = now;
       waited_ = waited;
@@ -159,6 +166,12 @@ private:
   double f_ = -1, f0_ = -1;
 };
 
+/// Lets the library's stages report to `display` (nothing when it is off: no callback costs).
+inline void attach_progress(Progress_display& display, CGAL::Labeled_dual_contouring::parameters::Named_parameters& np)
+{
+  if(display.enabled()) np.progress(display.callback()).progress_delay(display.delay());
+}
+
 /// Counts the bytes a writer puts through it, for the progress of the write stage.
 class Counting_buffer : public std::streambuf
 {
@@ -193,6 +206,16 @@ private:
   std::function<void(std::size_t)> on_bytes_;
   std::size_t bytes_ = 0, next_ = 0;
 };
+
+/// A rough size of `path` for the write stage's progress (ASCII figures; binary formats are smaller,
+/// which only makes the estimate of the time left pessimistic).
+inline std::size_t estimated_output_bytes(const std::string& path, const CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3& m)
+{
+  if(ends_with_nocase(path, ".off") || ends_with_nocase(path, ".ply"))
+    return 40 * m.points.size() + 30 * m.interface_triangles.size();
+  if(ends_with_nocase(path, ".vtu")) return 24 * m.points.size() + 33 * m.tetrahedra.size();
+  return 45 * m.points.size() + 38 * m.tetrahedra.size() + 32 * m.interface_triangles.size();
+}
 
 /// Runs `writer` on a stream that reports, through `display`, `done + bytes so far` out of
 /// `total` expected bytes (an estimate; the fraction stops short of 1 until the end).

@@ -5,6 +5,8 @@
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/IO/read_medit_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/improve_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
 #if __has_include(<CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>)
@@ -20,6 +22,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <limits>
@@ -29,6 +32,7 @@
 #include <string>
 #include <variant>
 #include <vector>
+#include <unistd.h>
 
 namespace LDC = CGAL::Labeled_dual_contouring;
 namespace params = LDC::parameters;
@@ -761,4 +765,52 @@ TEST(Mesh_3, MaxMemoryRefusesBeforeAllocating)
   c.smoothing = true;
   EXPECT_GT(LDC::internal::estimated_peak_bytes_3(c), plain + 100000000u);
   EXPECT_GT(plain, 24u * 2000000 + 20u * 11000000);
+}
+
+// parameters::progress: every stage of the mesher, the validator, the medit reader and the
+// improver reports rising fractions below 1 and then 1 exactly once, as its last report, and the
+// stages do not interleave. progress_delay(0): reported from the first step on.
+TEST(Mesh_3, EveryStageReportsRisingFractionsThenOneEnd)
+{
+  std::vector<std::pair<std::string, double>> events;
+  auto np = params::progress([&events](const std::string& s, double f) { events.emplace_back(s, f); }).progress_delay(0);
+  LDC::Mesh_statistics_3 st;
+  np.statistics(&st);
+  auto img = random_image(12, 5, 3);
+  const Mesh m = LDC::labeled_dual_contouring_3(img, np);
+  const auto report = LDC::validate_tetrahedral_mesh_3(m, img, np);
+  EXPECT_TRUE(report.ok()) << report.text();
+  const std::string path = ::testing::TempDir() + "progress_" + std::to_string(::getpid()) + ".mesh";
+  LDC::IO::write_tetrahedral_mesh_3(path, m);
+  const Mesh back = LDC::IO::read_medit_mesh_3(path, nullptr, np);
+  std::remove(path.c_str());
+  EXPECT_EQ(back.tetrahedra.size(), m.tetrahedra.size());
+  const Mesh improved = LDC::improve_tetrahedral_mesh_3(m, np);
+  EXPECT_FALSE(improved.tetrahedra.empty());
+
+  std::vector<std::string> order;
+  std::map<std::string, std::size_t> ends;
+  double last = -1;
+  for(std::size_t i = 0; i < events.size(); ++i) {
+    const auto& e = events[i];
+    if(order.empty() || order.back() != e.first) {
+      ASSERT_TRUE(order.empty() || ends[order.back()] == 1) << order.back() << " did not end before " << e.first;
+      ASSERT_EQ(ends.count(e.first), 0u) << e.first << " reported again after another stage";
+      order.push_back(e.first);
+      ends[e.first] = 0;
+      last = -1;
+    }
+    ASSERT_EQ(ends[e.first], 0u) << e.first << " reported after its end";
+    ASSERT_GE(e.second, last) << e.first;
+    ASSERT_GE(e.second, 0.0) << e.first;
+    if(e.second >= 1) {
+      ASSERT_EQ(e.second, 1.0) << e.first;
+      ++ends[e.first];
+    }
+    last = e.second;
+  }
+  const std::vector<std::string> expected = {"octree", "vertex ids", "minimizers", "extraction", "repair", "statistics",
+                                             "validate", "read mesh", "improvement"};
+  EXPECT_EQ(order, expected);
+  for(const auto& s : expected) EXPECT_EQ(ends[s], 1u) << s;
 }

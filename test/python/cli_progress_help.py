@@ -101,16 +101,25 @@ def check_progress_on_a_terminal(d):
     with open(out) as f:
         stats = json.load(f)  # stdout kept clean of progress
     # The library reports each of its stages (octree, vertex ids, minimizers, extraction, repair,
-    # statistics) with a fraction, hence a time left, once it has run a second.
+    # statistics, and the validation before writing) with a fraction, hence a time left, once it
+    # has run LDCMESH_PROGRESS_AFTER seconds (passed on as parameters::progress_delay): here, at once.
     assert "statistics" in stats["stage_seconds"] and "repair" in stats["stage_seconds"]
-    for stage, seconds in stats["stage_seconds"].items():
-        if stage in ("read", "write"):  # the command's own stages, checked above
-            continue
-        shown = re.search(r"ldcmesh mesh: %s\s+100%%  done in \d+ s" % stage.replace("_", " "), tty)
-        if seconds > 1.1:
-            assert shown, (stage, tty[:600])
-        elif seconds < 0.9:
-            assert not shown, (stage, tty[:600])
+    assert stats["validation"]["valid"] is True
+    library = [s for s in stats["stage_seconds"] if s not in ("read", "write")] + ["validate"]
+    for stage in library:
+        assert re.search(r"ldcmesh mesh: %s\s+100%%  done in \d+ s" % stage.replace("_", " "), tty), (stage, tty[:900])
+
+    # check and improve: reading the mesh (fraction of the file), validating, improving, writing.
+    for args, prefix, stages in ((["check", mesh, IMAGE, "--cell-size", "2"], "ldcmesh check", ("read mesh", "validate")),
+                                 (["improve", mesh, "-o", os.path.join(d, "ti.mesh")], "ldcmesh improve",
+                                  ("read mesh", "improvement", "write"))):
+        cmd = " ".join([LDCMESH] + args) + " > " + out
+        r = subprocess.run([script, "-qfec", cmd, "/dev/null"], capture_output=True, env=env, timeout=300)
+        assert r.returncode == 0, r.stdout[-500:]
+        tty = r.stdout.decode("utf-8", "replace")
+        for stage in stages:
+            assert re.search(r"\r%s: %s\s+100%%  done in \d+ s" % (prefix, stage), tty), (prefix, stage, tty[:900])
+    # Without a terminal the same commands print nothing on stderr (check_no_progress_in_pipes).
 
 
 def main():

@@ -10,11 +10,13 @@
 #include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -52,6 +54,7 @@ struct Improvement_statistics_3
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
 /// volume changes by more than this fraction of it; default 0.004), `improvement_statistics`.
 /// The result does not depend on `parallel` (the schedule is sequential, hence deterministic).
+/// `progress` hears of the stage "improvement" once it has run for a second.
 inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
                                                     const parameters::Named_parameters& np = parameters::default_values())
 {
@@ -60,12 +63,21 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   typedef Improvement_complex_3::Vertex_handle Vertex_handle;
   const auto t0 = std::chrono::steady_clock::now();
   Improvement_statistics_3 stats;
+  // Fractions of the whole reached after each part. The rounds shrink (a round only revisits the
+  // cells around what the previous one changed), so round r is given half the share of round r-1.
+  Stage_progress_3 progress(np, "improvement", 0);
+  // Shares measured on the IN100 crop (6.7 M tets, 61 s): building the TDS 20%, the rounds 62%.
+  const double set_up = 0.28, rounds_end = 0.9;
+  auto round_start = [&](int r) { return set_up + (rounds_end - set_up) * (1 - std::ldexp(1.0, -r)); };
 
   Improvement_complex_3 C;
-  build_improvement_complex_3(mesh, C);
+  build_improvement_complex_3(mesh, C, [&progress](double f) { progress.reach(0.2 * f); });
+  progress.reach(0.2);
   Improvement_reference_3 reference;
   reference.build(improvement_complex_to_mesh_3(C));
+  progress.reach(0.25);
   std::vector<Vertex_stratum_3> strata = compute_vertex_strata_3(C, improvement_box_3(C));
+  progress.reach(set_up);
   for(std::size_t v = 0; v < strata.size(); ++v) {
     ++stats.group_vertices[strata[v].group];
     stats.group_movable[strata[v].group] += strata[v].kind != Move_kind_3::fixed;
@@ -111,7 +123,10 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
     std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.q != b.q ? a.q < b.q : a.v < b.v; });
     ++stats.rounds;
     std::size_t changes = 0;
+    const double r0 = round_start(round), r1 = round_start(round + 1);
+    std::size_t treated = 0;
     for(const Bad& b : bad) {
+      if((++treated & 1023) == 0) progress.reach(r0 + (r1 - r0) * double(treated) / double(bad.size()));
       Cell_handle c;
       int i0, i1, i2, i3;
       const Vertex_handle* V = &C.vertices[0];
@@ -150,6 +165,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   stats.flips_3_2 = flipper.counts.flips_3_2;
   stats.edge_removals = flipper.counts.edge_removals;
   stats.edge_splits = splitter.splits;
+  progress.reach(rounds_end);
   stats.worst_quality_after = worst_quality();
   Tetrahedral_mesh_3 out = improvement_complex_to_mesh_3(C);
   stats.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -30,8 +30,11 @@ struct Named_parameters
   double svd_threshold_ = 0.1;
   /// Use TBB where the library was built with it.
   bool parallel_ = true;
-  /// Called with a stage name and the fraction done; only stages longer than a second report.
+  /// Called with a stage name and the fraction done; only stages longer than `progress_delay_`
+  /// report, and each reports 1 exactly once, when it ends.
   std::function<void(const std::string&, double)> progress_;
+  /// Seconds a stage runs before it reports to `progress_` (default 1: short stages stay silent).
+  double progress_delay_ = 1.0;
   /// 2D: largest leaf of the adaptive quadtree, in voxels (`cell_size` times a power of two,
   /// rounded down to one); homogeneous regions coarsen up to it. At most `cell_size` (the default)
   /// gives the uniform grid.
@@ -79,6 +82,7 @@ struct Named_parameters
   Named_parameters& svd_threshold(double v) { svd_threshold_ = v; return *this; }
   Named_parameters& parallel(bool v) { parallel_ = v; return *this; }
   Named_parameters& progress(std::function<void(const std::string&, double)> f) { progress_ = std::move(f); return *this; }
+  Named_parameters& progress_delay(double seconds) { progress_delay_ = seconds; return *this; }
   Named_parameters& max_cell_size(std::size_t v) { max_cell_size_ = v; return *this; }
   Named_parameters& smoothing_iterations(int v) { smoothing_iterations_ = v; return *this; }
   Named_parameters& adaptive(bool v) { adaptive_ = v; return *this; }
@@ -95,6 +99,7 @@ inline Named_parameters use_qef(bool v) { return Named_parameters().use_qef(v); 
 inline Named_parameters svd_threshold(double v) { return Named_parameters().svd_threshold(v); }
 inline Named_parameters parallel(bool v) { return Named_parameters().parallel(v); }
 inline Named_parameters progress(std::function<void(const std::string&, double)> f) { return Named_parameters().progress(std::move(f)); }
+inline Named_parameters progress_delay(double seconds) { return Named_parameters().progress_delay(seconds); }
 inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters().max_cell_size(v); }
 inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
 inline Named_parameters adaptive(bool v) { return Named_parameters().adaptive(v); }

@@ -11,11 +11,13 @@
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
 #include <CGAL/Labeled_dual_contouring/internal/reference_topology_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/validator_parallel_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstddef>
@@ -251,11 +253,16 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   };
   auto lab = [](std::uint32_t l) { return l == outside_label ? std::string("outside") : std::to_string(l); };
 
+  // One progress stage, "validate", over all the passes: `done` is the fraction of the whole
+  // reached when the pass `name` ends, from the passes' shares of the time measured on the IN100
+  // crop and the 128^3 Voronoi polycrystal (bench/README.md).
+  internal::Stage_progress_3 progress(np, "validate", 0);
   auto clock_start = std::chrono::steady_clock::now();
-  auto stage = [&](const char* name) {
+  auto stage = [&](const char* name, double done) {
     const auto now = std::chrono::steady_clock::now();
     R.stage_seconds.emplace_back(name, std::chrono::duration<double>(now - clock_start).count());
     clock_start = now;
+    progress.reach(done);
   };
   // ---- 0. Input sanity: without it nothing below is safe.
   if(TM.size() != T.size()) R.fail(Check_3::input, "tetrahedron_materials has " + std::to_string(TM.size()) + " entries for " + std::to_string(T.size()) + " tetrahedra");
@@ -321,7 +328,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   const std::size_t tet_chunk = std::size_t(1) << 15;
   const std::size_t tet_chunks = (NT + tet_chunk - 1) / tet_chunk;
 
-  stage("input");
+  stage("input", 0.03);
   // ---- 1. Orientation and volume.
   {
     std::vector<Chunk> parts(tet_chunks);
@@ -396,7 +403,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   struct Expected { std::uint32_t side_a = std::numeric_limits<std::uint32_t>::max(); std::uint32_t a = 0, b = 0; bool single = false; };
   std::vector<Expected> match(given.size());
 
-  stage("orientation");
+  stage("orientation", 0.08);
   // ---- 2. Vertex stars (tets around each vertex, increasing), the only big array besides the mesh.
   const std::size_t NV = P.size();
   std::vector<std::uint32_t> start(NV + 1, 0), star;
@@ -418,7 +425,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       return R;
     }
 
-  stage("stars");
+  stage("stars", 0.18);
   // ---- 3. One pass over the vertex stars. Every face is judged at its smallest vertex: how
   // many tets share it (conformity), whether it is on the box, a hole, or an interface (matched
   // against the given triangles), and the union of the two tets when of one material
@@ -434,6 +441,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     const std::size_t nvch = (NV + vchunk - 1) / vchunk;
     std::vector<Chunk> parts(nvch);
     std::vector<std::size_t> bad_vertices(nvch, 0), bad_edges(nvch, 0);
+    std::atomic<std::size_t> chunks_done{0};
     internal::for_chunks(NV, vchunk, par, [&](std::size_t vb, std::size_t ve, std::size_t c) {
       Chunk& out = parts[c];
       std::vector<std::int64_t>& S3 = sums.local();
@@ -698,6 +706,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
         }
         if(vertex_bad) ++bad_vertices[c];
       }
+      progress.reach(0.18 + 0.49 * double(++chunks_done) / double(nvch));
     }, [&](std::size_t c) {
       merge(parts[c]);
       R.non_manifold_vertices += bad_vertices[c];
@@ -711,7 +720,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     }
   }
 
-  stage("faces_and_manifold");
+  stage("faces_and_manifold", 0.67);
   // ---- 4. Components per material: roots of the union of same-material face neighbours.
   std::vector<std::int64_t> comps(L + 1, 0);
   for(std::size_t t = 0; t < NT; ++t)
@@ -720,7 +729,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
   internal::Reference_topology_3 ref;
   if(reference) {
     ref = internal::reference_topology_3(n, labels, dense);
-    stage("reference");
+    stage("reference", 0.7);
     R.reference_computed = true;
     if(np.adaptive_) R.notes.push_back("adaptive mesh: locality radius is one cell plus each element's extent");
   } else {
@@ -873,7 +882,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     R.materials.push_back(m);
   }
 
-  stage("grains");
+  stage("grains", 0.78);
   // ---- 7. Locality of the tetrahedra.
   if(reference && lattice) {
     std::vector<Chunk> parts(tet_chunks);
@@ -884,7 +893,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     }, [&](std::size_t c) { merge(parts[c]); });
   }
 
-  stage("locality");
+  stage("locality", 0.81);
   // ---- 6. Interface triangles: exactly the faces between sides, the right pair (and, lattice,
   // the right orientation). The faces were matched to the given triangles in the face pass.
   {
@@ -1004,7 +1013,7 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       i = j;
     }
   }
-  stage("interface");
+  stage("interface", 1.0);
   return R;
 }
 

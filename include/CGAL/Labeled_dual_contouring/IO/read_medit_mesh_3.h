@@ -6,6 +6,8 @@
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
+#include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
 #include <array>
@@ -17,6 +19,7 @@
 #include <charconv>
 #include <cstring>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <map>
 #include <sstream>
@@ -53,7 +56,10 @@ inline bool medit_is_space(char c) { return c == ' ' || (c >= '\t' && c <= '\r')
 class Medit_tokenizer
 {
 public:
-  explicit Medit_tokenizer(std::istream& in) : in_(in), buf_(std::size_t(1) << 20) {}
+  // `on_read(bytes)`: called with the number of bytes read so far after every refill of the
+  // buffer (every MB), for a progress display.
+  explicit Medit_tokenizer(std::istream& in, std::function<void(std::uint64_t)> on_read = {})
+    : in_(in), buf_(std::size_t(1) << 20), on_read_(std::move(on_read)) {}
 
   // Next token, or empty at the end. Comment lines go through `on_comment`.
   template <class OnComment>
@@ -125,10 +131,14 @@ private:
     const std::size_t got = std::size_t(in_.gcount());
     pos_ = len;
     end_ = len + got;
+    read_ += got;
+    if(on_read_) on_read_(read_);
     return got > 0;
   }
   std::istream& in_;
   std::vector<char> buf_;
+  std::function<void(std::uint64_t)> on_read_;
+  std::uint64_t read_ = 0;
   std::size_t pos_ = 0, end_ = 0;
   std::size_t line_ = 1;
 };
@@ -170,10 +180,15 @@ inline std::string medit_lower(std::string_view v)
 
 // `bytes`: the size of the input when known (0: unknown), which bounds what a count can claim so
 // that the arrays are reserved once instead of growing by copies (a copy of the tetrahedra at
-// the last doubling was the reader's peak).
-inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info, std::uint64_t bytes)
+// the last doubling was the reader's peak), and gives the fraction read for `np.progress_`.
+inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3* info, std::uint64_t bytes,
+                                            const parameters::Named_parameters& np = parameters::default_values())
 {
-  internal::Medit_tokenizer tok(in);
+  CGAL::Labeled_dual_contouring::internal::Stage_progress_3 progress(np, "read mesh", 0);
+  std::function<void(std::uint64_t)> on_read;
+  if(bytes > 0 && np.progress_)
+    on_read = [&progress, bytes](std::uint64_t r) { progress.reach(double(r) / double(bytes)); };
+  internal::Medit_tokenizer tok(in, std::move(on_read));
   std::map<std::uint64_t, std::array<std::uint32_t, 2>> pairs;
   std::string generator;
   auto on_comment = [&pairs, &generator](const std::string& c, std::size_t line) {
@@ -315,7 +330,10 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(std::istream& in, Medit_read_info_3*
   return internal::read_medit_mesh_3(in, info, 0);
 }
 
-inline Tetrahedral_mesh_3 read_medit_mesh_3(const std::string& path, Medit_read_info_3* info = nullptr)
+/// The same from a file. `np.progress_` (see `parameters::progress()`) hears of the stage
+/// "read mesh" with the fraction of the file read, once it has run for a second.
+inline Tetrahedral_mesh_3 read_medit_mesh_3(const std::string& path, Medit_read_info_3* info = nullptr,
+                                            const parameters::Named_parameters& np = parameters::default_values())
 {
   std::ifstream in(path, std::ios::binary);
   if(!in) throw std::runtime_error("cannot open '" + path + "'");
@@ -325,7 +343,7 @@ inline Tetrahedral_mesh_3 read_medit_mesh_3(const std::string& path, Medit_read_
   if(end > 0) bytes = std::uint64_t(end);
   in.clear();
   in.seekg(0, std::ios::beg);
-  return internal::read_medit_mesh_3(in, info, bytes);
+  return internal::read_medit_mesh_3(in, info, bytes, np);
 }
 
 /// For files without a pair map: each interface triangle gets the pair of the tetrahedra it bounds,

@@ -19,13 +19,13 @@ namespace Labeled_dual_contouring {
 namespace internal {
 
 // Progress of a stage through `parameters::progress()`: a fraction of `total` steps, reported
-// only once the stage has run for a second (short stages stay silent), and 1 exactly once, when
-// the stage is over, so that a display can tell the end from the last step.
+// only once the stage has run `np.progress_delay_` seconds (short stages stay silent), and 1
+// exactly once, when the stage is over, so that a display can tell the end from the last step.
 class Stage_progress_3
 {
 public:
   Stage_progress_3(const parameters::Named_parameters& np, const char* name, std::size_t total)
-    : cb_(np.progress_), name_(name), total_(total), start_(std::chrono::steady_clock::now()) {}
+    : cb_(np.progress_), name_(name), total_(total), delay_(np.progress_delay_), start_(std::chrono::steady_clock::now()) {}
   Stage_progress_3(const Stage_progress_3&) = delete;
   Stage_progress_3& operator=(const Stage_progress_3&) = delete;
 
@@ -48,7 +48,7 @@ private:
   void report(double f)
   {
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    if(el < 1.0) return;
+    if(el < delay_) return;
     std::lock_guard<std::mutex> lock(m_);
     best_ = std::max(best_, std::min(f, 0.999));
     reported_ = true;
@@ -58,6 +58,7 @@ private:
   std::function<void(const std::string&, double)> cb_;
   std::string name_;
   std::size_t total_;
+  double delay_;
   std::atomic<std::size_t> done_{0};
   std::mutex m_;
   double best_ = 0;

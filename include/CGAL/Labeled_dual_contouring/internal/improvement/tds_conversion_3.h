@@ -22,6 +22,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -69,8 +70,12 @@ inline bool improvement_odd_3(const int* p)
 
 /// Builds the complex of `mesh`. Throws std::invalid_argument on a non-conforming mesh (a face in
 /// more than two tetrahedra).
-inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvement_complex_3& C)
+// `reached(f)`: a fraction `f` of the work is done (for a progress display; the face sort is most
+// of it on large meshes).
+inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvement_complex_3& C,
+                                        const std::function<void(double)>& reached = {})
 {
+  auto reach = [&reached](double f) { if(reached) reached(f); };
   typedef Improvement_complex_3::Cell_handle Cell_handle;
   typedef Improvement_complex_3::Vertex_handle Vertex_handle;
   auto& tds = C.tds;
@@ -95,6 +100,7 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
     finite_zero |= (mesh.tetrahedron_materials[t] == 0);
     for(int i = 0; i < 4; ++i) C.vertices[T[i]]->set_cell(cells[t]);
   }
+  reach(0.3);
 
   // Faces: sorted key, pair equal keys.
   struct Face_entry { std::array<std::uint32_t, 3> key; std::uint32_t cell; std::uint8_t index; };
@@ -111,9 +117,11 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
       e.index = std::uint8_t(i);
       faces.push_back(e);
     }
+  reach(0.4);
   std::sort(faces.begin(), faces.end(), [](const Face_entry& a, const Face_entry& b) {
     return a.key != b.key ? a.key < b.key : (a.cell != b.cell ? a.cell < b.cell : a.index < b.index);
   });
+  reach(0.8);
 
   // What lies beyond a boundary face: the second label of its interface triangle.
   struct Pair_entry { std::array<std::uint32_t, 3> key; std::uint32_t beyond; };
@@ -146,6 +154,7 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
     i = j;
   }
   if(boundary.empty()) throw std::invalid_argument("improve: the mesh has no boundary");
+  reach(0.9);
 
   // Infinite cells: the finite cell's vertices, the opposite one replaced by the infinite vertex and
   // two others swapped (consistent orientation).
