@@ -454,6 +454,9 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
       // run of w checks the edge's fan.
       std::vector<std::uint64_t> ek, fl;
       std::vector<std::uint32_t> nbl, fan, edg, lm, lmr, wmin, mats, gcnt, groots, touched;
+      // Bucketing of the star's entries by w (see below): a small open-addressing table from w
+      // to its bucket, all NONE between vertices.
+      std::vector<std::uint32_t> hkey(64, NONE), hbucket(64), hused, bw, bcount, border, brank, ebucket;
       std::vector<std::array<std::uint32_t, 4>> lt;
       std::vector<std::array<std::uint32_t, 8>> fo;
       std::vector<std::array<std::uint32_t, 5>> keys;
@@ -511,9 +514,14 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
             fo[l][2 * i + 1] = std::max(o[0], o[1]);
           }
         }
-        mats.assign(lm.begin(), lm.begin() + std::ptrdiff_t(ns));
-        std::sort(mats.begin(), mats.end());
-        mats.erase(std::unique(mats.begin(), mats.end()), mats.end());
+        bool one_material = true;
+        for(std::uint32_t l = 1; l < ns; ++l) one_material &= lm[l] == lm[0];
+        if(one_material) mats.assign(1, lm[0]);
+        else {
+          mats.assign(lm.begin(), lm.begin() + std::ptrdiff_t(ns));
+          std::sort(mats.begin(), mats.end());
+          mats.erase(std::unique(mats.begin(), mats.end()), mats.end());
+        }
         const std::size_t nm = mats.size();
         lmr.resize(ns);
         for(std::uint32_t l = 0; l < ns; ++l)
@@ -521,13 +529,48 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
         acc.assign(nm, Material_link());
         gcnt.assign(nm, 0);
         groots.assign(nm, 0);
-        ek.resize(4 * std::size_t(ns));
-        std::size_t nek = 0;
-        for(std::uint32_t l = 0; l < ns; ++l)
-          for(int s = 0; s < 4; ++s)
-            if(lt[l][s] != v) ek[nek++] = (std::uint64_t(lt[l][s]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(s);
-        ek.resize(nek);
-        std::sort(ek.begin(), ek.end());
+        // The entries (w, l, s), sorted: they are made in increasing (l, s) order, so a stable
+        // counting sort by the rank of w among the star's few distinct w gives the sorted array
+        // without sorting its 3 ns 64-bit keys (that sort was a tenth of `check`).
+        {
+          std::size_t cap = hkey.size();
+          while(cap < 8 * std::size_t(ns)) cap *= 2;
+          if(cap != hkey.size()) { hkey.assign(cap, NONE); hbucket.resize(cap); }
+          const std::size_t mask = cap - 1;
+          bw.clear();
+          bcount.clear();
+          hused.clear();
+          ebucket.clear();
+          for(std::uint32_t l = 0; l < ns; ++l)
+            for(int s = 0; s < 4; ++s) {
+              const std::uint32_t w = lt[l][s];
+              if(w == v) continue;
+              std::size_t h = (std::size_t(w) * 2654435761u) & mask;
+              while(hkey[h] != NONE && hkey[h] != w) h = (h + 1) & mask;
+              if(hkey[h] == NONE) {
+                hkey[h] = w;
+                hbucket[h] = std::uint32_t(bw.size());
+                hused.push_back(std::uint32_t(h));
+                bw.push_back(w);
+                bcount.push_back(0);
+              }
+              ++bcount[hbucket[h]];
+              ebucket.push_back(hbucket[h]);
+            }
+          for(std::uint32_t h : hused) hkey[h] = NONE;
+          const std::size_t nb = bw.size();
+          border.resize(nb);
+          for(std::size_t b = 0; b < nb; ++b) border[b] = std::uint32_t(b);
+          std::sort(border.begin(), border.end(), [&](std::uint32_t x, std::uint32_t y) { return bw[x] < bw[y]; });
+          brank.resize(nb); // here: the first position of each bucket
+          std::uint32_t at = 0;
+          for(std::uint32_t b : border) { brank[b] = at; at += bcount[b]; }
+          ek.resize(ebucket.size());
+          std::size_t e = 0;
+          for(std::uint32_t l = 0; l < ns; ++l)
+            for(int s = 0; s < 4; ++s)
+              if(lt[l][s] != v) ek[brank[ebucket[e++]]++] = (std::uint64_t(lt[l][s]) << 32) | (std::uint64_t(l) << 2) | std::uint64_t(s);
+        }
         nbl.assign(4 * std::size_t(ns), NONE);
         fan.resize(ns);
         edg.resize(ns);
@@ -981,6 +1024,19 @@ Validation_report_3 validate_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh, 
     // Closure: around every edge, each side's interface triangles come in even number (the
     // boundary of a union of tetrahedra is a cycle). Unmeshed sides (background, outside) are
     // bounded by the box too, so on the box their count may be odd.
+    // When every face is in at most two tets, none is a hole, and the triangles are exactly the
+    // faces between sides with the right pairs (no failure of those checks above), the closure is
+    // a theorem, not a check: the triangles naming a material m are the faces met an odd number of
+    // times among m's tets, the boundary mod 2 of m's chain of tets, and a boundary has no
+    // boundary; those naming an unmeshed side are the boundary of all tets (lattice: with the box
+    // faces apart, whose edges lie on the box). The sort of six entries per triangle is then
+    // skipped (a tenth of `check`); after any such failure it runs, to say where the holes are.
+    auto failed = [&R](Check_3 k) { return R.failure_counts[std::size_t(k)] != 0; };
+    if(!failed(Check_3::input) && !failed(Check_3::orientation) && !failed(Check_3::face) &&
+       !failed(Check_3::boundary) && !failed(Check_3::interface)) {
+      stage("interface", 1.0);
+      return R;
+    }
     struct Edge_side { std::uint32_t a, b, side, tri; };
     std::vector<Edge_side> es;
     es.reserve(6 * F.size());
