@@ -120,6 +120,7 @@ inline int cmd_mesh_2(int argc, char** argv)
   np.max_memory(mesher_memory_budget(image_path, max_memory, in_use));
   LDC::Mesh_statistics_2 st;
   np.statistics(&st);
+  attach_progress(display, np);
   LDC::Triangle_mesh_2 mesh;
   LDC::Triangle_mesh_2_report report;
   std::array<std::size_t, 2> dims{0, 0};

@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include "progress_events.h"
 #include "tbb_threads.h"
 
 #include <array>
@@ -900,4 +901,18 @@ TEST(Mesh_2, MaxMemoryRefusesBeforeAllocating)
   const LDC::Triangle_mesh_2 a = LDC::labeled_dual_contouring_2(img, P::max_memory(64u << 20));
   const LDC::Triangle_mesh_2 b = LDC::labeled_dual_contouring_2(img);
   EXPECT_EQ(a.triangles, b.triangles);
+}
+
+// parameters::progress (progress_events.h) from the 2D mesher and the 2D validator.
+TEST(Mesh_2, MeshAndValidateReportRisingFractionsThenOneEnd)
+{
+  std::vector<std::pair<std::string, double>> events;
+  auto np = P::progress([&events](const std::string& s, double f) { events.emplace_back(s, f); }).progress_delay(0);
+  std::mt19937 rng(5);
+  const Image img = random_image(rng, 40, 30, 4, true);
+  const LDC::Triangle_mesh_2 m = LDC::labeled_dual_contouring_2(img, np);
+  const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+  EXPECT_TRUE(r.ok()) << r.summary();
+  EXPECT_EQ(progress_stages(events), (std::vector<std::string>{"mesh", "validate"}));
+  EXPECT_GT(events.size(), 4u); // fractions on the way, not only the end
 }

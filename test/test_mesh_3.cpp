@@ -16,6 +16,7 @@
 
 #include <gtest/gtest.h>
 
+#include "progress_events.h"
 #include "tbb_threads.h"
 
 #include <algorithm>
@@ -767,9 +768,8 @@ TEST(Mesh_3, MaxMemoryRefusesBeforeAllocating)
   EXPECT_GT(plain, 24u * 2000000 + 20u * 11000000);
 }
 
-// parameters::progress: every stage of the mesher, the validator, the medit reader and the
-// improver reports rising fractions below 1 and then 1 exactly once, as its last report, and the
-// stages do not interleave. progress_delay(0): reported from the first step on.
+// parameters::progress (progress_events.h) from every stage of the mesher, the validator, the
+// medit reader and the improver. progress_delay(0): reported from the first step on.
 TEST(Mesh_3, EveryStageReportsRisingFractionsThenOneEnd)
 {
   std::vector<std::pair<std::string, double>> events;
@@ -788,29 +788,7 @@ TEST(Mesh_3, EveryStageReportsRisingFractionsThenOneEnd)
   const Mesh improved = LDC::improve_tetrahedral_mesh_3(m, np);
   EXPECT_FALSE(improved.tetrahedra.empty());
 
-  std::vector<std::string> order;
-  std::map<std::string, std::size_t> ends;
-  double last = -1;
-  for(std::size_t i = 0; i < events.size(); ++i) {
-    const auto& e = events[i];
-    if(order.empty() || order.back() != e.first) {
-      ASSERT_TRUE(order.empty() || ends[order.back()] == 1) << order.back() << " did not end before " << e.first;
-      ASSERT_EQ(ends.count(e.first), 0u) << e.first << " reported again after another stage";
-      order.push_back(e.first);
-      ends[e.first] = 0;
-      last = -1;
-    }
-    ASSERT_EQ(ends[e.first], 0u) << e.first << " reported after its end";
-    ASSERT_GE(e.second, last) << e.first;
-    ASSERT_GE(e.second, 0.0) << e.first;
-    if(e.second >= 1) {
-      ASSERT_EQ(e.second, 1.0) << e.first;
-      ++ends[e.first];
-    }
-    last = e.second;
-  }
   const std::vector<std::string> expected = {"octree", "vertex ids", "minimizers", "extraction", "repair", "statistics",
                                              "validate", "read mesh", "improvement"};
-  EXPECT_EQ(order, expected);
-  for(const auto& s : expected) EXPECT_EQ(ends[s], 1u) << s;
+  EXPECT_EQ(progress_stages(events), expected);
 }

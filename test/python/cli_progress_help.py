@@ -109,10 +109,14 @@ def check_progress_on_a_terminal(d):
     for stage in library:
         assert re.search(r"ldcmesh mesh: %s\s+100%%  done in \d+ s" % stage.replace("_", " "), tty), (stage, tty[:900])
 
-    # check and improve: reading the mesh (fraction of the file), validating, improving, writing.
+    # check, improve and mesh2d: reading the mesh (fraction of the file), validating, improving,
+    # meshing in 2D, writing.
     for args, prefix, stages in ((["check", mesh, IMAGE, "--cell-size", "2"], "ldcmesh check", ("read mesh", "validate")),
                                  (["improve", mesh, "-o", os.path.join(d, "ti.mesh")], "ldcmesh improve",
-                                  ("read mesh", "improvement", "write"))):
+                                  ("read mesh", "improvement", "write")),
+                                 (["mesh2d", os.path.join(SOURCE, "examples", "data", "grains_2d.nrrd"), "-o",
+                                   os.path.join(d, "t2.vtu"), "--validate"], "ldcmesh mesh2d",
+                                  ("mesh", "validate", "write"))):
         cmd = " ".join([LDCMESH] + args) + " > " + out
         r = subprocess.run([script, "-qfec", cmd, "/dev/null"], capture_output=True, env=env, timeout=300)
         assert r.returncode == 0, r.stdout[-500:]

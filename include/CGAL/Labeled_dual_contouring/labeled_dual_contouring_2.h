@@ -11,6 +11,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/extraction_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/quadtree_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -66,14 +67,21 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
 {
   using namespace internal;
   const auto start = std::chrono::steady_clock::now();
+  // One progress stage, "mesh": `reach(f)` at the end of each part, from the parts' shares of the
+  // time measured on a 3000^2 image of 49 labels (35 M triangles).
+  Stage_progress_3 progress(np, "mesh", 0);
+  const double F_SAMPLE = 0.06, F_TREE = 0.12, F_CLASSIFY = 0.17, F_MINIMIZERS = 0.36, F_EXTRACT = 0.65,
+               F_ORIENT = 0.71, F_VERTICES = 0.93;
   Grid_2 grid;
   sample_grid_2(oracle, np.cell_size_, grid);
+  progress.reach(F_SAMPLE);
   int max_level = 0;
   const std::size_t ratio = np.max_cell_size_ / np.cell_size_;
   while(max_level < 30 && (std::size_t(2) << max_level) <= ratio) ++max_level;
 
   Quadtree_2 tree;
   build_quadtree_2(grid, max_level, tree);
+  progress.reach(F_TREE);
 
   Mesh_statistics_2 st;
   for(Leaf_2& leaf : tree.leaves) {
@@ -108,13 +116,16 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
     const std::size_t need = sum + sum / 10 + (4u << 20);
     if(need > np.max_memory_) throw Memory_limit_error("labeled_dual_contouring_2", need, np.max_memory_);
   }
+  progress.reach(F_CLASSIFY);
   std::vector<Piece_2> pieces;
   place_minimizers_2(oracle, grid, tree, np.use_qef_, np.svd_threshold_, pieces);
+  progress.reach(F_MINIMIZERS);
   Raw_mesh_2 raw;
   // At most two triangles per edge, about two edges per piece: one allocation, no regrowth.
   raw.triangles.reserve(4 * pieces.size() + 16);
   raw.materials.reserve(4 * pieces.size() + 16);
   extract_mesh_2(grid, tree, np.mesh_background_, raw);
+  progress.reach(F_EXTRACT);
 
   const std::uint32_t npts = std::uint32_t(grid.number_of_points());
   typedef Triangle_mesh_2::Point_2 Point_2;
@@ -128,9 +139,11 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
   // The exact orientation check: a minimizer of a non-positive triangle goes back to its safe
   // position, where every triangle around it is positive (algorithm.md section 4), so this ends.
   std::vector<char> is_safe(pieces.size(), 0);
-  for(;;) {
-    std::size_t bad = 0;
+  for(bool first_round = true;; first_round = false) {
+    std::size_t bad = 0, seen = 0;
     for(const auto& t : raw.triangles) {
+      if(first_round && (++seen & 0xFFFF) == 0)
+        progress.reach(F_EXTRACT + (F_ORIENT - F_EXTRACT) * double(seen) / double(raw.triangles.size()));
       const auto a = point_of(t[0]), b = point_of(t[1]), c = point_of(t[2]);
       if(CGAL::orientation(Point_2(a[0], a[1]), Point_2(b[0], b[1]), Point_2(c[0], c[1])) == CGAL::POSITIVE)
         continue;
@@ -148,6 +161,7 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
     }
     if(bad == 0) break;
   }
+  progress.reach(F_ORIENT);
 
   // Keep only the vertices that triangles or segments use, grid points first.
   Triangle_mesh_2 mesh;
@@ -167,6 +181,7 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
   mesh.interface_segments = std::move(raw.segments);
   for(auto& s : mesh.interface_segments) s = {use(s[0]), use(s[1])};
   mesh.segment_materials = std::move(raw.segment_materials);
+  progress.reach(F_VERTICES);
 
   if(np.statistics_2_) {
     st.vertices = mesh.points.size();

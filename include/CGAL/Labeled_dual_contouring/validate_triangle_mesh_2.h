@@ -6,6 +6,7 @@
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/reference_topology_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -14,6 +15,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <numeric>
 #include <sstream>
@@ -60,13 +62,20 @@ public:
   Validator_2(const Triangle_mesh_2& mesh, bool mesh_background, const std::array<double, 4>& box)
     : m_(mesh), bg_(mesh_background), box_(box) {}
 
-  void run(Triangle_mesh_2_report& r)
+  // `reached(f)`: a fraction `f` of the checks is done (for a progress display).
+  void run(Triangle_mesh_2_report& r, const std::function<void(double)>& reached = {})
   {
+    auto reach = [&reached](double f) { if(reached) reached(f); };
     r_ = &r;
     if(!check_indices()) return;
+    // Shares of the time on a 3000^2 image (35 M triangles, 52 s): orientation 1%, edges 32%,
+    // stars 64%, the reference (after run()) 3%.
     check_orientation();
+    reach(0.01);
     check_edges();
+    reach(0.33);
     check_vertex_stars();
+    reach(0.97);
   }
 
 private:
@@ -294,7 +303,9 @@ Triangle_mesh_2_report validate_triangle_mesh_2(const Triangle_mesh_2& mesh, con
   const auto& sp = oracle.spacing();
   const std::array<double, 4> box{o[0] - 0.5 * sp[0], o[1] - 0.5 * sp[1],
                                   o[0] + (double(d[0]) - 0.5) * sp[0], o[1] + (double(d[1]) - 0.5) * sp[1]};
-  internal::Validator_2(mesh, np.mesh_background_, box).run(report);
+  // One progress stage, "validate"; the reference topology is the last tenth.
+  internal::Stage_progress_3 progress(np, "validate", 0);
+  internal::Validator_2(mesh, np.mesh_background_, box).run(report, [&progress](double f) { progress.reach(f); });
 
   const long step = long(np.cell_size_);
   const long nx = (long(d[0]) - 1) / step + 1, ny = (long(d[1]) - 1) / step + 1;
