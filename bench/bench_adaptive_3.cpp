@@ -4,11 +4,15 @@
 // Uniform against adaptive meshing (algorithm.md section 8) on the same images, side by side:
 // tets, tets per voxel, interface triangles, time, peak memory, worst/mean quality and the
 // validator's verdict against the finest reference. Each run is a forked child (its own peak).
-// usage: bench_adaptive_3 [--tolerances a,b,...] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE|voronoi:N:G...]
+// usage: bench_adaptive_3 [--tolerances a,b,...] [--voronoi-n N] [--grains G] [--no-validate]
+//                         [--no-uniform] [--write DIR] [IMAGE|voronoi:N:G...]
+// --no-uniform: adaptive only (the scale runs: a 512^3 uniform mesh does not fit in 24 GB);
+// --write DIR: also time writing each mesh as DIR/bench_adaptive_PID.vtu (then removed).
 // Without images: the bundled 64^3 example, a 128^3 Voronoi of 92 grains, the IN100 crop and
 // mickey (repository copies), each present one. See bench/README.md.
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
+#include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
@@ -24,6 +28,8 @@
 #include <string>
 #include <variant>
 #include <vector>
+
+#include <unistd.h>
 
 namespace LDC = CGAL::Labeled_dual_contouring;
 using ldc_bench::Report;
@@ -49,7 +55,7 @@ struct Setting
 };
 
 template <class Image>
-void mesh_one(const Image& image, const Setting& s, bool validate, Report& r)
+void mesh_one(const Image& image, const Setting& s, bool validate, const std::string& write_dir, Report& r)
 {
   const auto& d = image.dimensions();
   const double voxels = double(d[0]) * double(d[1]) * double(d[2]);
@@ -62,7 +68,18 @@ void mesh_one(const Image& image, const Setting& s, bool validate, Report& r)
   for(const auto& x : st.stage_seconds)
     if(x.first == "statistics") stats = x.second;
   r.put("time", now() - t0 - stats);
+  r.put("statistics", stats);
   r.put("peak_kb", ldc_bench::proc_status_kb("VmHWM"));
+  if(!write_dir.empty()) {
+    const std::string out = write_dir + "/bench_adaptive_" + std::to_string(::getpid()) + ".vtu";
+    const double t1 = now();
+    LDC::IO::write_tetrahedral_mesh_3(out, mesh);
+    r.put("write", now() - t1);
+    std::ifstream f(out, std::ios::binary | std::ios::ate);
+    r.put("write_mb", double(f.tellg()) / (1 << 20));
+    std::remove(out.c_str());
+    r.put("peak_write_kb", ldc_bench::proc_status_kb("VmHWM"));
+  }
   r.put("tets", mesh.tetrahedra.size());
   r.put("tets_per_voxel", double(mesh.tetrahedra.size()) / voxels);
   r.put("triangles", mesh.interface_triangles.size());
@@ -97,7 +114,8 @@ int main(int argc, char** argv)
 {
   std::vector<double> tolerances = {0.5, 0.25, 1.0};
   std::size_t voronoi_n = 128, grains = 92;
-  bool validate = true;
+  bool validate = true, uniform = true;
+  std::string write_dir;
   std::vector<Input> inputs;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -112,6 +130,8 @@ int main(int argc, char** argv)
     } else if(arg == "--voronoi-n" && a + 1 < argc) voronoi_n = std::size_t(std::atol(argv[++a]));
     else if(arg == "--grains" && a + 1 < argc) grains = std::size_t(std::atol(argv[++a]));
     else if(arg == "--no-validate") validate = false;
+    else if(arg == "--no-uniform") uniform = false;
+    else if(arg == "--write" && a + 1 < argc) write_dir = argv[++a];
     else if(arg.rfind("voronoi:", 0) == 0) { // voronoi:N:G, an N^3 Voronoi of G grains
       const std::size_t n = std::size_t(std::atol(arg.c_str() + 8));
       const std::size_t c = arg.find(':', 8);
@@ -119,7 +139,8 @@ int main(int argc, char** argv)
       inputs.push_back({"Voronoi " + std::to_string(n) + "^3 " + std::to_string(g) + " grains", "", n, g});
     }
     else if(arg == "--help") {
-      std::printf("usage: bench_adaptive_3 [--tolerances a,b] [--voronoi-n N] [--grains G] [--no-validate] [IMAGE|voronoi:N:G...]\n");
+      std::printf("usage: bench_adaptive_3 [--tolerances a,b] [--voronoi-n N] [--grains G] [--no-validate]\n"
+                  "                        [--no-uniform] [--write DIR] [IMAGE|voronoi:N:G...]\n");
       return 0;
     } else inputs.push_back({arg, arg});
   }
@@ -131,7 +152,8 @@ int main(int argc, char** argv)
               {"mickey 63^3", src + "/test/data/cleaver_mickey/mickey.nrrd"},
               {"quadDomainCube 32^3", src + "/test/data/cgal_quad_domain_cube/quadDomainCube.inr"}};
   }
-  std::vector<Setting> settings = {{"uniform", false, 0}};
+  std::vector<Setting> settings;
+  if(uniform) settings.push_back({"uniform", false, 0});
   for(double t : tolerances) {
     char b[64];
     std::snprintf(b, sizeof b, "adaptive %g", t);
@@ -149,10 +171,10 @@ int main(int argc, char** argv)
         if(in.path.empty()) {
           const std::size_t n = in.n ? in.n : voronoi_n, g = in.grains ? in.grains : grains;
           const auto image = LDC::voronoi_polycrystal_3({n, n, n}, g, 2026);
-          mesh_one(image, s, validate, rep);
+          mesh_one(image, s, validate, write_dir, rep);
         } else {
           const auto image = LDC::IO::read_label_image(in.path);
-          std::visit([&](const auto& im) { mesh_one(im, s, validate, rep); }, image);
+          std::visit([&](const auto& im) { mesh_one(im, s, validate, write_dir, rep); }, image);
         }
       });
       if(r.has("error")) {
@@ -164,6 +186,11 @@ int main(int argc, char** argv)
                   r.num("peak_kb") / 1024, r.num("min_dihedral"), r.num("mean_min_dihedral"),
                   100 * r.num("volume_error"), r.str("bad_topology").c_str(), r.str("valid", "not run").c_str());
       if(s.adaptive) std::printf("%-28s %-13s  %s\n", "", "", r.str("why").c_str());
+      std::printf("%-28s %-13s  statistics %.2f s", "", "", r.num("statistics"));
+      if(r.has("write"))
+        std::printf(", write .vtu %.2f s (%.0f MB, peak with writing %.1f MB)", r.num("write"), r.num("write_mb"),
+                    r.num("peak_write_kb") / 1024);
+      std::printf("\n");
       std::fflush(stdout);
     }
   }

@@ -985,8 +985,18 @@ TEST(Hostile_headers, CorruptHdf5GetsOneLine)
   // allocate it, cannot close the file afterwards and used to print "HDF5: infinite loop closing
   // library" at exit, below ldcmesh's own error line.
   const std::string path = std::string(LDC_SOURCE_DIR) + "/test/fuzz/regressions/dream3d/h5-huge-metadata.dream3d";
-  const Child_run r = run_ldcmesh({"info", path});
+  Child_run r = run_ldcmesh({"info", path});
   EXPECT_EQ(r.exit_code, 1);
+  if(under_asan) {
+    // ASan says that HDF5's 200 GB malloc got NULL (allocator_may_return_null, scripts/test):
+    // its line, not ldcmesh's, is dropped.
+    const std::string warning = "WARNING: AddressSanitizer failed to allocate";
+    std::string kept;
+    std::istringstream lines(r.err);
+    for(std::string line; std::getline(lines, line);)
+      if(!(line.rfind("==", 0) == 0 && line.find(warning) != std::string::npos)) kept += line + "\n";
+    r.err = kept;
+  }
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_EQ(r.err.rfind("ldcmesh info: " + path + ": ", 0), 0u) << r.err;
   EXPECT_TRUE(r.out.empty()) << r.out;
@@ -1661,8 +1671,15 @@ TEST(Ldcmesh_mesh, HostileInputsRefusedInOneLineWithNoOutputLeft)
   const std::string big = tmp("hostile_mesh_memory.inr"), dir = tmp("hostile_out_mesh_memory");
   // 24M: above what ldcmesh holds before meshing (about 12 MB), below the 35 MB this image needs.
   const Child_run refused = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "24M", "--quiet"}, RLIM_INFINITY);
-  EXPECT_NE(refused.err.find(" MB, limit 24 MB (--max-memory)"), std::string::npos) << refused.err;
-  EXPECT_EQ(refused.err.find("before meshing"), std::string::npos) << refused.err;
+  EXPECT_NE(refused.exit_code, 0);
+  if(under_asan) {
+    // An instrumented ldcmesh holds about 40 MB before meshing (shadow memory and the sanitizer's
+    // allocator), so the 24M limit is refused already before meshing: the same one line, an earlier stage.
+    EXPECT_NE(refused.err.find(" MB before meshing, limit 24 MB (--max-memory)"), std::string::npos) << refused.err;
+  } else {
+    EXPECT_NE(refused.err.find(" MB, limit 24 MB (--max-memory)"), std::string::npos) << refused.err;
+    EXPECT_EQ(refused.err.find("before meshing"), std::string::npos) << refused.err;
+  }
   const Child_run fine = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "4G", "--quiet"}, RLIM_INFINITY);
   EXPECT_EQ(fine.exit_code, 0) << fine.err;
   EXPECT_EQ(files_in(dir), std::vector<std::string>{"out.mesh"});
