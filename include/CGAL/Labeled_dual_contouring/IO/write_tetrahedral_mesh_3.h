@@ -126,17 +126,36 @@ inline bool host_is_little_endian()
   return first == 1;
 }
 
+// The same block, `count` values made by `fill(b, e, out)` for the items [b, e), `per_item`
+// values each, through a buffer of 64 k items: a copy of a mesh-sized array (3.4 GB of connectivity
+// for 212 M tets) was the writer's peak.
+template <class T, class Fill>
+void put_vtk_block_streamed(std::ostream& os, std::uint64_t items, int per_item, const Fill& fill)
+{
+  const std::uint64_t n = items * std::uint64_t(per_item) * sizeof(T);
+  os.write(reinterpret_cast<const char*>(&n), sizeof n);
+  const std::uint64_t chunk = std::uint64_t(1) << 16;
+  std::vector<T> buf(std::size_t(std::min(items, chunk)) * std::size_t(per_item));
+  for(std::uint64_t b = 0; b < items; b += chunk) {
+    const std::uint64_t e = std::min(items, b + chunk);
+    fill(std::size_t(b), std::size_t(e), buf.data());
+    os.write(reinterpret_cast<const char*>(buf.data()), std::streamsize((e - b) * std::uint64_t(per_item) * sizeof(T)));
+  }
+}
+
 template <class Index>
 void write_vtu_cells(std::ostream& os, const Tetrahedral_mesh_3& mesh, bool offsets)
 {
-  std::vector<Index> v;
-  v.reserve(offsets ? mesh.tetrahedra.size() : 4 * mesh.tetrahedra.size());
+  const auto& T = mesh.tetrahedra;
   if(offsets)
-    for(std::size_t i = 0; i < mesh.tetrahedra.size(); ++i) v.push_back(Index(4 * (i + 1)));
+    put_vtk_block_streamed<Index>(os, T.size(), 1, [](std::size_t b, std::size_t e, Index* out) {
+      for(std::size_t i = b; i < e; ++i) *out++ = Index(4 * (i + 1));
+    });
   else
-    for(const auto& t : mesh.tetrahedra)
-      for(int k = 0; k < 4; ++k) v.push_back(Index(t[k]));
-  put_vtk_block(os, v);
+    put_vtk_block_streamed<Index>(os, T.size(), 4, [&T](std::size_t b, std::size_t e, Index* out) {
+      for(std::size_t i = b; i < e; ++i)
+        for(int k = 0; k < 4; ++k) *out++ = Index(T[i][k]);
+    });
 }
 
 } // namespace internal
@@ -182,11 +201,10 @@ inline void write_vtu(std::ostream& os, const Tetrahedral_mesh_3& mesh)
   h += "</CellData>\n</Piece>\n</UnstructuredGrid>\n<AppendedData encoding=\"raw\">\n_";
   os.write(h.data(), std::streamsize(h.size()));
 
-  std::vector<double> xyz;
-  xyz.reserve(3 * mesh.points.size());
-  for(const auto& p : mesh.points) { xyz.push_back(p.x()); xyz.push_back(p.y()); xyz.push_back(p.z()); }
-  internal::put_vtk_block(os, xyz);
-  xyz = std::vector<double>();
+  const auto& P = mesh.points;
+  internal::put_vtk_block_streamed<double>(os, P.size(), 3, [&P](std::size_t b, std::size_t e, double* out) {
+    for(std::size_t i = b; i < e; ++i) { *out++ = P[i].x(); *out++ = P[i].y(); *out++ = P[i].z(); }
+  });
   if(wide) {
     internal::write_vtu_cells<std::int64_t>(os, mesh, false);
     internal::write_vtu_cells<std::int64_t>(os, mesh, true);
@@ -194,13 +212,15 @@ inline void write_vtu(std::ostream& os, const Tetrahedral_mesh_3& mesh)
     internal::write_vtu_cells<std::int32_t>(os, mesh, false);
     internal::write_vtu_cells<std::int32_t>(os, mesh, true);
   }
-  internal::put_vtk_block(os, std::vector<std::uint8_t>(mesh.tetrahedra.size(), 10)); // VTK_TETRA
+  internal::put_vtk_block_streamed<std::uint8_t>(os, nt, 1, [](std::size_t b, std::size_t e, std::uint8_t* out) {
+    std::fill(out, out + (e - b), std::uint8_t(10)); // VTK_TETRA
+  });
   internal::put_vtk_block(os, mesh.tetrahedron_materials);
-  std::vector<double> q;
-  q.reserve(mesh.tetrahedra.size());
-  for(const auto& t : mesh.tetrahedra)
-    q.push_back(tetrahedron_quality(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]).joe_liu);
-  internal::put_vtk_block(os, q);
+  const auto& T = mesh.tetrahedra;
+  internal::put_vtk_block_streamed<double>(os, nt, 1, [&P, &T](std::size_t b, std::size_t e, double* out) {
+    for(std::size_t i = b; i < e; ++i)
+      *out++ = tetrahedron_quality(P[T[i][0]], P[T[i][1]], P[T[i][2]], P[T[i][3]]).joe_liu;
+  });
   const char tail[] = "\n</AppendedData>\n</VTKFile>\n";
   os.write(tail, std::streamsize(sizeof tail - 1));
 }
