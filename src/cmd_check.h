@@ -86,9 +86,8 @@ inline int cmd_check(int argc, char** argv)
   Progress_display display("ldcmesh check", true);
   display.begin("read mesh");
   LDC::IO::Medit_read_info_3 info;
-  auto reporting = LDC::parameters::default_values();
-  attach_progress(display, reporting);
-  LDC::Tetrahedral_mesh_3 mesh = LDC::IO::read_medit_mesh_3(files[0], &info, reporting);
+  auto reading = LDC::parameters::default_values();
+  LDC::Tetrahedral_mesh_3 mesh = LDC::IO::read_medit_mesh_3(files[0], &info, attach_progress(display, reading));
   display.end();
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   bool mesh_background = background == 1;
@@ -98,8 +97,8 @@ inline int cmd_check(int argc, char** argv)
   const bool from_ldcmesh = info.generator.rfind("ldcmesh", 0) == 0 && info.generator.find("lattice") != std::string::npos;
   const bool lattice_checks = lattice < 0 ? from_ldcmesh : lattice == 1;
   adaptive = adaptive || (from_ldcmesh && info.generator.find("adaptive") != std::string::npos);
-  const auto np = LDC::parameters::mesh_background(mesh_background).cell_size(cell_size).lattice_checks(lattice_checks).adaptive(adaptive)
-                      .progress(reporting.progress_).progress_delay(reporting.progress_delay_);
+  auto np = LDC::parameters::mesh_background(mesh_background).cell_size(cell_size).lattice_checks(lattice_checks).adaptive(adaptive);
+  attach_progress(display, np);
 
   auto run = [&](const auto& oracle) {
     std::vector<std::string> notes;

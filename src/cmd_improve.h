@@ -99,18 +99,10 @@ inline int cmd_improve(int argc, char** argv)
   IO::Mesh_write_options write_options;
   write_options.generator = "ldcmesh improved"; // vertices moved off the lattice
   {
-    // All or none, as `ldcmesh mesh` writes.
-    std::size_t total = 0, done = 0;
+    std::size_t total = 0;
     for(const std::string& o : outputs) total += estimated_output_bytes(o, out);
     display.begin("write");
-    std::vector<std::pair<std::string, std::function<void(std::ostream&)>>> writes;
-    for(const std::string& o : outputs)
-      writes.emplace_back(o, [&, o](std::ostream& s) {
-        write_with_progress(s, display, "write", done, total,
-                            [&](std::ostream& w) { IO::write_tetrahedral_mesh_3(w, o, out, write_options); });
-        done += estimated_output_bytes(o, out);
-      });
-    IO::internal::write_all_atomically(writes);
+    write_meshes_atomically(display, outputs, out, write_options, 0, total);
     display.end();
   }
   if(!quiet) {

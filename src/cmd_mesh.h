@@ -247,9 +247,8 @@ inline int cmd_mesh(int argc, char** argv)
     vr = std::visit([&](const auto& im) {
       // Our own lattice mesh (smoothing keeps grid points and locality): all checks, as the
       // file's generator line promises; an improved mesh has its vertices moved off the lattice.
-      return LDC::validate_tetrahedral_mesh_3(mesh, im, LDC::parameters::cell_size(cell_size).mesh_background(background)
-                                                          .lattice_checks(!improve).adaptive(adaptive.on)
-                                                          .progress(np.progress_).progress_delay(np.progress_delay_));
+      auto vnp = LDC::parameters::cell_size(cell_size).mesh_background(background).lattice_checks(!improve).adaptive(adaptive.on);
+      return LDC::validate_tetrahedral_mesh_3(mesh, im, attach_progress(display, vnp));
     }, image);
     display.end();
     vs = std::chrono::duration<double>(std::chrono::steady_clock::now() - tv).count();
@@ -287,18 +286,11 @@ inline int cmd_mesh(int argc, char** argv)
         done += estimated_output_bytes(out, mesh);
       }
     // The others all or none (a full disk on the last one removes the others).
-    std::vector<std::pair<std::string, std::function<void(std::ostream&)>>> writes;
-    auto add = [&](const std::string& out) {
-      writes.emplace_back(out, [&, out](std::ostream& s) {
-        write_with_progress(s, display, "write", done, total,
-                            [&](std::ostream& o) { IO::write_tetrahedral_mesh_3(o, out, mesh, write_options); });
-        done += estimated_output_bytes(out, mesh);
-      });
-    };
+    std::vector<std::string> rest;
     for(const std::string& out : outputs)
-      if(!ends_with_nocase(out, ".xdmf")) add(out);
-    for(const std::string& out : surfaces) add(out);
-    IO::internal::write_all_atomically(writes);
+      if(!ends_with_nocase(out, ".xdmf")) rest.push_back(out);
+    rest.insert(rest.end(), surfaces.begin(), surfaces.end());
+    write_meshes_atomically(display, rest, mesh, write_options, done, total);
     display.end();
   }
   if(report) {

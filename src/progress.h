@@ -9,6 +9,8 @@
 
 #include "cli_common.h"
 
+#include <CGAL/Labeled_dual_contouring/IO/internal/write_atomically.h>
+#include <CGAL/Labeled_dual_contouring/IO/write_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
@@ -167,9 +169,12 @@ private:
 };
 
 /// Lets the library's stages report to `display` (nothing when it is off: no callback costs).
-inline void attach_progress(Progress_display& display, CGAL::Labeled_dual_contouring::parameters::Named_parameters& np)
+/// Returns `np`, so that it can end a chain of named parameters.
+inline CGAL::Labeled_dual_contouring::parameters::Named_parameters&
+attach_progress(Progress_display& display, CGAL::Labeled_dual_contouring::parameters::Named_parameters& np)
 {
   if(display.enabled()) np.progress(display.callback()).progress_delay(display.delay());
+  return np;
 }
 
 /// Counts the bytes a writer puts through it, for the progress of the write stage.
@@ -233,6 +238,24 @@ inline void write_with_progress(std::ostream& out, Progress_display& display, co
   writer(counted);
   counted.flush();
   if(!counted) out.setstate(std::ios::badbit);
+}
+
+/// Writes `mesh` to every path (format by extension) all or none, in the stage "write" of
+/// `display`: `done` of `total` estimated bytes are already written (by earlier files).
+inline void write_meshes_atomically(Progress_display& display, const std::vector<std::string>& paths,
+                                    const CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3& mesh,
+                                    const CGAL::Labeled_dual_contouring::IO::Mesh_write_options& options,
+                                    std::size_t done, std::size_t total)
+{
+  namespace IO = CGAL::Labeled_dual_contouring::IO;
+  std::vector<std::pair<std::string, std::function<void(std::ostream&)>>> writes;
+  for(const std::string& path : paths)
+    writes.emplace_back(path, [&, path](std::ostream& s) {
+      write_with_progress(s, display, "write", done, total,
+                          [&](std::ostream& o) { IO::write_tetrahedral_mesh_3(o, path, mesh, options); });
+      done += estimated_output_bytes(path, mesh);
+    });
+  IO::internal::write_all_atomically(writes);
 }
 
 } // namespace ldcmesh

@@ -134,24 +134,58 @@ struct Tetrahedron_quality
   double edge_ratio, volume, joe_liu, min_dihedral, max_dihedral;
 };
 
+namespace internal {
+
+// The squared edge lengths (in a fixed edge order), the signed volume and the Joe-Liu parameter
+// from them: one piece of arithmetic for tetrahedron_quality() and tetrahedron_joe_liu(), so that
+// both give the same bits.
+struct Tet_lengths_3
+{
+  double l2[6];
+  double l2sum = 0, volume = 0;
+  explicit Tet_lengths_3(const Q_3 (&v)[4])
+  {
+    static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    for(int i = 0; i < 6; ++i) {
+      l2[i] = q_dot_3(q_sub_3(v[E[i][1]], v[E[i][0]]), q_sub_3(v[E[i][1]], v[E[i][0]]));
+      l2sum += l2[i];
+    }
+    volume = q_dot_3(q_sub_3(v[1], v[0]), q_cross_3(q_sub_3(v[2], v[0]), q_sub_3(v[3], v[0]))) / 6.0;
+  }
+  double joe_liu() const
+  {
+    const double v3 = 3.0 * std::max(0.0, volume);
+    return l2sum > 0 ? 12.0 * std::cbrt(v3 * v3) / l2sum : 0.0;
+  }
+};
+
+} // namespace internal
+
+/// The Joe-Liu parameter alone (the .vtu writer's cell data), the same value as
+/// `tetrahedron_quality().joe_liu` without the dihedral angles' square roots and arc cosines.
+inline double tetrahedron_joe_liu(const Tetrahedral_mesh_3::Point_3& p0, const Tetrahedral_mesh_3::Point_3& p1,
+                                  const Tetrahedral_mesh_3::Point_3& p2, const Tetrahedral_mesh_3::Point_3& p3)
+{
+  using namespace internal;
+  const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
+  return Tet_lengths_3(v).joe_liu();
+}
+
 inline Tetrahedron_quality tetrahedron_quality(const Tetrahedral_mesh_3::Point_3& p0, const Tetrahedral_mesh_3::Point_3& p1,
                                                const Tetrahedral_mesh_3::Point_3& p2, const Tetrahedral_mesh_3::Point_3& p3)
 {
   using namespace internal;
   const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
-  static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
-  double lmin = std::numeric_limits<double>::infinity(), lmax = 0, l2sum = 0;
-  for(const auto& e : E) {
-    const double l2 = q_dot_3(q_sub_3(v[e[1]], v[e[0]]), q_sub_3(v[e[1]], v[e[0]]));
-    l2sum += l2;
+  const Tet_lengths_3 tl(v);
+  double lmin = std::numeric_limits<double>::infinity(), lmax = 0;
+  for(double l2 : tl.l2) {
     lmin = std::min(lmin, std::sqrt(l2));
     lmax = std::max(lmax, std::sqrt(l2));
   }
   Tetrahedron_quality q;
   q.edge_ratio = lmin > 0 ? lmax / lmin : std::numeric_limits<double>::infinity();
-  q.volume = q_dot_3(q_sub_3(v[1], v[0]), q_cross_3(q_sub_3(v[2], v[0]), q_sub_3(v[3], v[0]))) / 6.0;
-  const double v3 = 3.0 * std::max(0.0, q.volume);
-  q.joe_liu = l2sum > 0 ? 12.0 * std::cbrt(v3 * v3) / l2sum : 0.0;
+  q.volume = tl.volume;
+  q.joe_liu = tl.joe_liu();
   // Face normals (outward for a positive tet): face i is opposite vertex i.
   static const int F[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   Q_3 n[4];

@@ -32,7 +32,6 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <string>
@@ -125,9 +124,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   auto t0 = now();
   Octree_3 tree(oracle, np.cell_size_);
   // Labels, ambiguity and pad splits: three passes over the layers.
-  std::unique_ptr<Stage_progress_3> octree_progress(
-      new Stage_progress_3(np, "octree", tree.ext_points(2) - 2 + 2 * tree.ext_cells(2)));
-  const Stepping_loop_3<Layer_loop_3> octree_loop{loop, *octree_progress};
+  Stage_progress_3 octree_progress(np, "octree", tree.ext_points(2) - 2 + 2 * tree.ext_cells(2));
+  const Stepping_loop_3<Layer_loop_3> octree_loop{loop, octree_progress};
   // The octree arrays alone may be too many: refuse before allocating them.
   if(np.max_memory_ != 0) {
     const std::size_t need = octree_bytes_3(tree.number_of_ext_points(), tree.number_of_cells());
@@ -182,7 +180,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
         }
       }
   });
-  octree_progress.reset();
+  octree_progress.finish();
   // --- Adaptive octree (algorithm.md section 8): leaves above one cell, one piece each -----------
   const Minimizers_3<Oracle> tree_mins(oracle, tree, np.svd_threshold_);
   Adaptive_octree_3<Oracle> adapt(oracle, tree, tree_mins);
@@ -221,8 +219,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   std::vector<std::uint32_t> piece_vid(npieces, 0);
   std::vector<std::uint32_t> centre_label(nsplit, 0);
   // Pieces, the count pass and the grid points: three passes over the layers.
-  std::unique_ptr<Stage_progress_3> ids_progress(new Stage_progress_3(np, "vertex ids", ncz + nez + nez - 2 + nez));
-  const Stepping_loop_3<Layer_loop_3> ids_loop{loop, *ids_progress};
+  Stage_progress_3 ids_progress(np, "vertex ids", ncz + nez + nez - 2 + nez);
+  const Stepping_loop_3<Layer_loop_3> ids_loop{loop, ids_progress};
   ids_loop(0, ncz, [&](std::size_t K) {
     std::uint32_t c[8];
     for(std::size_t J = 0; J < ncy; ++J)
@@ -443,7 +441,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   if(np.max_memory_ != 0 && estimated_peak > np.max_memory_)
     throw Memory_limit_error("labeled_dual_contouring_3", estimated_peak, np.max_memory_);
 
-  resize_with_progress_3(mesh.points, nv, nez, *ids_progress);
+  resize_with_progress_3(mesh.points, nv, nez, ids_progress);
   ids_loop(1, nez - 1, [&](std::size_t K) {
     for(std::size_t J = 1; J + 1 < ney; ++J)
       for(std::size_t I = 1; I + 1 < nex; ++I) {
@@ -451,7 +449,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
         if(v != no_vertex_3) mesh.points[v] = Point_3(tree.coord(0, I), tree.coord(1, J), tree.coord(2, K));
       }
   });
-  ids_progress.reset();
+  ids_progress.finish();
   auto t2 = now();
   times.emplace_back("vertex_ids", secs(t1, t2));
 
@@ -526,7 +524,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   bool first_round = true;
   // The first round looks at every tet and counts as half the stage; each later round only looks
   // at the tets of moved minimizers and counts as half of what is left.
-  std::unique_ptr<Stage_progress_3> repair_progress(new Stage_progress_3(np, "repair", 2 * nchunks));
+  Stage_progress_3 repair_progress(np, "repair", 2 * nchunks);
   for(;;) {
     loop(0, nchunks, [&](std::size_t ch) {
       bad[ch].clear();
@@ -539,7 +537,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
         if(CGAL::orientation(a, b, c, d) != CGAL::POSITIVE) { bad[ch].push_back(std::uint32_t(t)); continue; }
         if(is_sliver_3(a, b, c, d)) sliver[ch].push_back(std::uint32_t(t));
       }
-      if(first_round) repair_progress->step();
+      if(first_round) repair_progress.step();
     });
     first_round = false;
     for(auto& s : state)
@@ -570,11 +568,11 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
       }
     if(newly == 0) break;
     ++rounds;
-    repair_progress->reach(1.0 - std::pow(0.5, double(rounds)));
+    repair_progress.reach(1.0 - std::pow(0.5, double(rounds)));
     n_reset += newly;
     loop(0, ncz, [&](std::size_t K) { place_pieces(K, false, &state); });
   }
-  repair_progress.reset();
+  repair_progress.finish();
   auto t5 = now();
   times.emplace_back("repair", secs(t4, t5));
 

@@ -219,7 +219,7 @@ inline void write_vtu(std::ostream& os, const Tetrahedral_mesh_3& mesh)
   const auto& T = mesh.tetrahedra;
   internal::put_vtk_block_streamed<double>(os, nt, 1, [&P, &T](std::size_t b, std::size_t e, double* out) {
     for(std::size_t i = b; i < e; ++i)
-      *out++ = tetrahedron_quality(P[T[i][0]], P[T[i][1]], P[T[i][2]], P[T[i][3]]).joe_liu;
+      *out++ = tetrahedron_joe_liu(P[T[i][0]], P[T[i][1]], P[T[i][2]], P[T[i][3]]);
   });
   const char tail[] = "\n</AppendedData>\n</VTKFile>\n";
   os.write(tail, std::streamsize(sizeof tail - 1));

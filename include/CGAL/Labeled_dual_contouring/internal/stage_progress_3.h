@@ -39,10 +39,15 @@ public:
   {
     if(cb_) report(f);
   }
-  ~Stage_progress_3()
+  // The stage is over (before the object's end of scope, when the stage ends mid-block): 1 is
+  // reported once, if anything was, and nothing after it.
+  void finish()
   {
-    if(cb_ && reported_) cb_(name_, 1.0);
+    std::lock_guard<std::mutex> lock(m_);
+    if(cb_ && reported_ && !finished_) cb_(name_, 1.0);
+    finished_ = true;
   }
+  ~Stage_progress_3() { finish(); }
 
 private:
   void report(double f)
@@ -50,6 +55,7 @@ private:
     const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     if(el < delay_) return;
     std::lock_guard<std::mutex> lock(m_);
+    if(finished_) return;
     best_ = std::max(best_, std::min(f, 0.999));
     reported_ = true;
     cb_(name_, best_);
@@ -62,7 +68,7 @@ private:
   std::atomic<std::size_t> done_{0};
   std::mutex m_;
   double best_ = 0;
-  bool reported_ = false;
+  bool reported_ = false, finished_ = false;
   std::chrono::steady_clock::time_point start_;
 };
 
