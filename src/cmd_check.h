@@ -131,7 +131,7 @@ inline int cmd_check(int argc, char** argv)
 
 #ifdef LDCMESH_CHECK_HAS_READ_LABEL_IMAGE
   display.begin("read image");
-  auto image = LDC::IO::read_label_image(files[1]);
+  auto image = LDC::IO::read_label_image(files[1], with_progress(display, "read image", LDC::IO::Read_options()));
   display.end();
   return std::visit([&](const auto& img) { return run(img); }, image);
 #else

@@ -6,6 +6,7 @@
 #define LDCMESH_CMD_INFO_H
 
 #include "cli_common.h"
+#include "progress.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/label_image_statistics.h>
@@ -112,9 +113,15 @@ inline int cmd_info(int argc, char** argv)
     throw Usage_error("a .raw file needs --dims X Y Z and --type uint8|uint16|uint32");
 
   IO::Image_file_info file_info;
-  const IO::Any_label_image_3 image = IO::read_label_image(image_path, options, file_info);
+  Progress_display display("ldcmesh info", true);
+  display.begin("read");
+  const IO::Any_label_image_3 image = IO::read_label_image(image_path, with_progress(display, "read", options), file_info);
+  display.begin("statistics");
+  std::function<void(double)> statistics_progress;
+  if(display.enabled()) statistics_progress = [&display](double f) { display.update("statistics", f); };
   const auto stats = std::visit(
-    [](const auto& im) { return CGAL::Labeled_dual_contouring::label_image_statistics(im); }, image);
+    [&](const auto& im) { return CGAL::Labeled_dual_contouring::label_image_statistics(im, statistics_progress); }, image);
+  display.end();
   std::array<std::size_t, 3> dims;
   std::array<double, 3> spacing, origin;
   std::visit([&](const auto& im) {

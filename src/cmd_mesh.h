@@ -125,9 +125,11 @@ inline void write_mesh_report(const std::string& path, const std::string& image_
   namespace LDC = CGAL::Labeled_dual_contouring;
   std::visit([&](const auto& im) {
     display.begin("report");
+    std::function<void(double)> progress;
+    if(display.enabled()) progress = [&display](double f) { display.update("report", f); };
     write_atomically(path, [&](std::ostream& s) {
       LDC::IO::write_html_report_3(s, im, mesh, st, validation, "ldcmesh mesh " + image_path,
-                                   {{"validation", validate_seconds}});
+                                   {{"validation", validate_seconds}}, progress);
     });
     display.end();
   }, image);
@@ -206,7 +208,7 @@ inline int cmd_mesh(int argc, char** argv)
   if(!read_options.array_path.empty() && !ends_with_nocase(image_path, ".dream3d"))
     throw Usage_error("--array applies to .dream3d images only");
   display.begin("read");
-  const IO::Any_label_image_3 image = IO::read_label_image(image_path, read_options);
+  const IO::Any_label_image_3 image = IO::read_label_image(image_path, with_progress(display, "read", read_options));
   display.end();
   const double read_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);

@@ -111,7 +111,7 @@ inline int cmd_mesh_2(int argc, char** argv)
 
   Progress_display display("ldcmesh mesh2d", true);
   display.begin("read");
-  const IO::Any_label_image_3 image = IO::read_label_image(image_path);
+  const IO::Any_label_image_3 image = IO::read_label_image(image_path, with_progress(display, "read", IO::Read_options()));
   display.begin("mesh");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
   if(adaptive) np.max_cell_size(max_cell_size);

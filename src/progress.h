@@ -119,7 +119,7 @@ private:
       std::string left;
       if(final_line)
         left = "done in " + seconds_text(elapsed);
-      else if(f > f0_ + 1e-6 && rate_time > 0.2)
+      else if(f >= f0_ + 0.01 && rate_time > 0.2)  // a header's few bytes say nothing of the rate
         left = seconds_text(rate_time / (f - f0_) * (1 - f)) + " left";
       else
         left = "estimating time left";
@@ -175,6 +175,14 @@ attach_progress(Progress_display& display, CGAL::Labeled_dual_contouring::parame
 {
   if(display.enabled()) np.progress(display.callback()).progress_delay(display.delay());
   return np;
+}
+
+/// `options` (the image reader's) with their fraction read shown as `stage` on `display`.
+template <class Read_options>
+Read_options with_progress(Progress_display& display, const std::string& stage, Read_options options)
+{
+  if(display.enabled()) options.progress = [&display, stage](double f) { display.update(stage, f); };
+  return options;
 }
 
 /// Counts the bytes a writer puts through it, for the progress of the write stage.

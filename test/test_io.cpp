@@ -17,6 +17,10 @@
 #include <tiffio.h>
 #endif
 
+#ifdef LDC_HAS_TEEM
+#include <teem/nrrd.h>
+#endif
+
 #include <gtest/gtest.h>
 #include <zlib.h>
 
@@ -543,9 +547,16 @@ TEST(Label_image_statistics, TwentyFiveMillionVoxelsInSeconds)
     for(std::size_t by = 0; by < nby; ++by)
       for(std::size_t bx = 0; bx < nbx; ++bx) ++blocks[(bx + 2 * by + 4 * bz) % 8 + 1];
   const auto t0 = std::chrono::steady_clock::now();
-  const auto st = LDC::label_image_statistics(im);
+  std::vector<double> seen;
+  const auto st = LDC::label_image_statistics(im, [&](double f) { seen.push_back(f); });
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   EXPECT_LT(seconds, 10.0);
+  // 84,000 rows: a report every 4096 rows, rising, then 1 (for `ldcmesh info`'s progress).
+  ASSERT_EQ(seen.size(), 84000u / 4096 + 1);
+  for(std::size_t i = 1; i < seen.size(); ++i) EXPECT_GT(seen[i], seen[i - 1]);
+  EXPECT_LT(seen[seen.size() - 2], 1.0);
+  EXPECT_EQ(seen.back(), 1.0);
+  EXPECT_EQ(as_map(st), as_map(LDC::label_image_statistics(im))) << "the same result without a progress callback";
   ASSERT_EQ(st.labels.size(), 8u);
   for(const auto& l : st.labels) {
     EXPECT_EQ(l.components, blocks.at(l.label)) << "label " << l.label;
@@ -611,7 +622,7 @@ void nrrd_round_trip(const std::string& name, bool gzip, std::size_t nz)
   }
 }
 
-TEST(Round_trip, NrrdEveryWidthThroughTeem)
+TEST(Round_trip, NrrdEveryWidth)
 {
   nrrd_round_trip<std::uint8_t>("rt8.nrrd", true, 5);
   nrrd_round_trip<std::uint16_t>("rt16.nrrd", true, 5);
@@ -620,34 +631,173 @@ TEST(Round_trip, NrrdEveryWidthThroughTeem)
   nrrd_round_trip<std::uint16_t>("rt16_2d.nrrd", true, 1);
 }
 
-TEST(Round_trip, NrrdWrittenByHand)
+// NRRD files written by hand, with the voxels each must read as: big-endian int16, raw, spacings;
+// a detached header with a relative data file and a line skip; gzip with a byte skip; ascii; label
+// types read straight into the image (big-endian uint16 and uint32), byte skips -1 and 5.
+std::vector<std::pair<std::string, IO::Any_label_image_3>> write_hand_made_nrrds()
 {
-  // Big-endian int16, raw, spacings; a detached header with a relative data file and a line skip;
-  // ascii encoding.
+  std::vector<std::pair<std::string, IO::Any_label_image_3>> files;
   std::vector<std::int16_t> v(4 * 3 * 2);
   for(std::size_t i = 0; i < v.size(); ++i) v[i] = std::int16_t(300 + 7 * i);
   LDC::Labeled_image_3<std::uint16_t> want(4, 3, 2, {0.5, 0.25, 3}, {0, 0, 0});
   for(std::size_t i = 0; i < v.size(); ++i) want.data()[i] = std::uint16_t(v[i]);
   write_bytes(tmp("be16.nrrd"), nrrd_header("type: short\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
                                             "endian: big\nencoding: raw\n") + bytes_of(v, true));
-  expect_image(IO::read_label_image(tmp("be16.nrrd")), want);
+  files.emplace_back("be16.nrrd", want);
 
   write_bytes(tmp("detached_data.bin"), "first line to skip\n" + bytes_of(v));
   write_bytes(tmp("detached.nhdr"), "NRRD0004\ntype: int16\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
                                     "endian: little\nencoding: raw\nline skip: 1\ndata file: detached_data.bin\n");
-  expect_image(IO::read_label_image(tmp("detached.nhdr")), want);
+  files.emplace_back("detached.nhdr", want);
 
-  // gzip data with a byte skip, which applies to the decompressed bytes.
+  // The byte skip of gzip data applies to the decompressed bytes.
   write_bytes(tmp("skip_gzip.nrrd"), nrrd_header("type: int16\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
                                                  "endian: little\nencoding: gzip\nbyte skip: 6\n")
                                        + gzip_bytes("skipme" + bytes_of(v)));
-  expect_image(IO::read_label_image(tmp("skip_gzip.nrrd")), want);
+  files.emplace_back("skip_gzip.nrrd", want);
 
   std::string text;
   for(auto x : v) text += std::to_string(x) + "\n";
   write_bytes(tmp("ascii.nrrd"), nrrd_header("type: ushort\ndimension: 3\nsizes: 4 3 2\nspacings: 0.5 0.25 3\n"
                                              "encoding: ascii\n") + text);
-  expect_image(IO::read_label_image(tmp("ascii.nrrd")), want);
+  files.emplace_back("ascii.nrrd", want);
+
+  const auto im16 = pattern_image<std::uint16_t>(5, 4, 3, top_label<std::uint16_t>(), {1, 1, 1}, {0, 0, 0});
+  write_bytes(tmp("be_u16.nrrd"), nrrd_header("type: uint16\ndimension: 3\nsizes: 5 4 3\nendian: big\nencoding: raw\n")
+                                    + bytes_of(im16.data(), true));
+  files.emplace_back("be_u16.nrrd", im16);
+  const auto im32 = pattern_image<std::uint32_t>(5, 4, 3, top_label<std::uint32_t>(), {1, 1, 1}, {0, 0, 0});
+  // "byte skip: -1": the data are the last bytes of the file, whatever precedes them.
+  write_bytes(tmp("skip_end.nrrd"), nrrd_header("type: uint32\ndimension: 3\nsizes: 5 4 3\nendian: big\nencoding: raw\n"
+                                                "byte skip: -1\n")
+                                      + "17 bytes of stuff" + bytes_of(im32.data(), true));
+  files.emplace_back("skip_end.nrrd", im32);
+  write_bytes(tmp("skip5.nrrd"), nrrd_header("type: uint16\ndimension: 3\nsizes: 5 4 3\nendian: little\nencoding: raw\n"
+                                             "byte skip: 5\n")
+                                   + "12345" + bytes_of(im16.data()) + "trailing bytes are ignored");
+  files.emplace_back("skip5.nrrd", im16);
+  return files;
+}
+
+TEST(Round_trip, NrrdWrittenByHand)
+{
+  for(const auto& [name, want] : write_hand_made_nrrds()) {
+    SCOPED_TRACE(name);
+    std::visit([&](const auto& w) { expect_image(IO::read_label_image(tmp(name)), w); }, want);
+  }
+  // The reserved label is refused when the labels go straight into the image, too.
+  std::vector<std::uint32_t> reserved(8, 3);
+  reserved[5] = 0xFFFFFFFFu;
+  write_bytes(tmp("reserved.nrrd"), nrrd_header("type: uint32\ndimension: 3\nsizes: 2 2 2\nendian: little\nencoding: raw\n")
+                                      + bytes_of(reserved));
+  EXPECT_THROW(
+    {
+      try {
+        IO::read_label_image(tmp("reserved.nrrd"));
+      } catch(const IO::Read_error& e) {
+        EXPECT_NE(std::string(e.what()).find("reserved"), std::string::npos) << e.what();
+        throw;
+      }
+    },
+    IO::Read_error);
+}
+
+#ifdef LDC_HAS_TEEM
+// Raw and gzip NRRD data are decoded by the package, not by teem: teem, still linked for the text
+// encodings, reads the same files to the same voxels.
+TEST(Round_trip, NrrdRawAndGzipDecodedAsTeemDecodesThem)
+{
+  nrrd_round_trip<std::uint16_t>("teem16.nrrd", true, 4);
+  nrrd_round_trip<std::uint32_t>("teem32raw.nrrd", false, 4);
+  std::vector<std::string> files = {"teem16.nrrd", "teem32raw.nrrd"};
+  for(const auto& f : write_hand_made_nrrds())
+    if(f.first != "ascii.nrrd") files.push_back(f.first);
+  for(const std::string& f : files) {
+    SCOPED_TRACE(f);
+    const std::string path = tmp(f);
+    Nrrd* nrrd = nrrdNew();
+    ASSERT_EQ(nrrdLoad(nrrd, path.c_str(), nullptr), 0) << "teem refuses " << path;
+    const std::size_t n = nrrdElementNumber(nrrd);
+    std::vector<double> teem(n);
+    for(std::size_t v = 0; v < n; ++v) teem[v] = nrrdDLookup[nrrd->type](nrrd->data, v);
+    nrrdNuke(nrrd);
+    std::visit([&](const auto& im) {
+      ASSERT_EQ(im.number_of_voxels(), n);
+      std::size_t differ = 0;
+      for(std::size_t v = 0; v < n; ++v) differ += double(im.data()[v]) != teem[v];
+      EXPECT_EQ(differ, 0u);
+    }, IO::read_label_image(path));
+  }
+}
+#endif
+
+// ------------------------------------------------------------------------------------------------
+// The fraction read, for progress displays.
+
+TEST(Read_progress, CountsTheBytesThisProcessReads)
+{
+  if(IO::internal::bytes_read_by_process() < 0) GTEST_SKIP() << "skipped: /proc/self/io absent";
+  const std::size_t size = std::size_t(8) << 20;
+  write_bytes(tmp("eight_mb.bin"), std::string(size, 'x'));
+  std::vector<double> seen;
+  // The poller sleeps an hour: only the explicit poll() below samples.
+  IO::internal::Read_progress p([&](double f) { seen.push_back(f); }, std::chrono::hours(1));
+  p.expect(size);
+  const int fd = ::open(tmp("eight_mb.bin").c_str(), O_RDONLY);
+  ASSERT_GE(fd, 0);
+  std::vector<char> buf(size / 2);
+  ASSERT_EQ(::read(fd, buf.data(), buf.size()), ssize_t(buf.size()));
+  ::close(fd);
+  p.poll();
+  ASSERT_EQ(seen.size(), 1u);
+  const double share = IO::internal::Read_progress::read_share;
+  EXPECT_GE(seen[0], 0.5 * share);
+  EXPECT_LT(seen[0], 0.55 * share) << "only half the file and /proc reads were read";
+  p.converted(1, 2);
+  p.finish();
+  EXPECT_EQ(seen, (std::vector<double>{seen[0], share + (1 - share) / 2, 1.0}));
+}
+
+TEST(Read_progress, EveryFormatReportsRisingFractionsEndingWithOne)
+{
+  // A signed image of 2^23 voxels goes through the conversion, which reports block by block.
+  const std::size_t nx = 256, ny = 256, nz = 128;
+  std::vector<std::int16_t> v(nx * ny * nz);
+  for(std::size_t i = 0; i < v.size(); ++i) v[i] = std::int16_t(i % 1000);
+  write_bytes(tmp("big_i16.nrrd"), nrrd_header("type: int16\ndimension: 3\nsizes: 256 256 128\nendian: little\n"
+                                               "encoding: raw\n") + bytes_of(v));
+  IO::write_nrrd(tmp("progress.nrrd"), pattern_image<std::uint16_t>(30, 20, 10, 5000), true);
+  IO::write_inr(tmp("progress.inr.gz"), pattern_image<std::uint8_t>(30, 20, 10, 200));
+  write_bytes(tmp("progress.mha"), "ObjectType = Image\nNDims = 3\nDimSize = 4 3 2\nElementType = MET_USHORT\n"
+                                   "ElementDataFile = LOCAL\n" + bytes_of(std::vector<std::uint16_t>(24, 7)));
+  write_hand_made_nrrds();
+  for(const char* f : {"big_i16.nrrd", "progress.nrrd", "progress.inr.gz", "progress.mha", "be16.nrrd", "ascii.nrrd"}) {
+    SCOPED_TRACE(f);
+    std::vector<double> seen;
+    IO::Read_options options;
+    options.progress = [&](double x) { seen.push_back(x); };
+    IO::read_label_image(tmp(f), options);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_EQ(seen.back(), 1.0);
+    for(std::size_t i = 0; i < seen.size(); ++i) {
+      EXPECT_GT(seen[i], i == 0 ? 0.0 : seen[i - 1]) << "report " << i;
+      EXPECT_LE(seen[i], 1.0);
+    }
+    if(std::string(f) == "big_i16.nrrd") {
+      const double share = IO::internal::Read_progress::read_share;
+      EXPECT_TRUE(std::any_of(seen.begin(), seen.end(), [&](double x) { return x > share && x < 1; }))
+        << "the conversion of 2 blocks reports before the end";
+    }
+  }
+  // A read that fails never reports the end.
+  std::string truncated = read_bytes(tmp("big_i16.nrrd"));
+  truncated.resize(truncated.size() / 2);
+  write_bytes(tmp("half_i16.nrrd"), truncated);
+  std::vector<double> seen;
+  IO::Read_options options;
+  options.progress = [&](double x) { seen.push_back(x); };
+  EXPECT_THROW(IO::read_label_image(tmp("half_i16.nrrd"), options), IO::Read_error);
+  EXPECT_TRUE(std::none_of(seen.begin(), seen.end(), [](double x) { return x >= 1; }));
 }
 
 #ifdef LDC_HAS_NIFTI

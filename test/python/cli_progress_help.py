@@ -89,15 +89,17 @@ def check_progress_on_a_terminal(d):
     # script(1) runs the command on a pseudo-terminal; stdout goes to a file so that only stderr
     # (the progress) reaches the terminal.
     out = os.path.join(d, "stdout.txt")
-    cmd = "%s mesh %s -o %s --cell-size 2 --json > %s" % (LDCMESH, IMAGE, mesh, out)
+    cmd = "%s mesh %s -o %s --cell-size 2 --json --report %s > %s" % (LDCMESH, IMAGE, mesh, os.path.join(d, "t.html"), out)
     r = subprocess.run([script, "-qfec", cmd, "/dev/null"], capture_output=True, env=env, timeout=300)
     assert r.returncode == 0, r.stdout[-500:]
     tty = r.stdout.decode("utf-8", "replace")
     for stage in ("read", "write"):
         assert re.search(r"\rldcmesh mesh: %s\s" % stage, tty), "no progress line for %s in %r" % (stage, tty[:600])
-    # Known fractions end with their percentage, unknown ones with the time spent.
+    # Known fractions end with their percentage, unknown ones with the time spent; reading the
+    # image reports the fraction read (Read_options::progress).
     assert re.search(r"ldcmesh mesh: write\s+100%  done in \d+ s", tty), tty[:600]
-    assert re.search(r"ldcmesh mesh: read\s+done in \d+ s", tty), tty[:600]
+    assert re.search(r"ldcmesh mesh: read\s+100%  done in \d+ s", tty), tty[:600]
+    assert re.search(r"ldcmesh mesh: report\s+100%  done in \d+ s", tty), tty[:900]
     with open(out) as f:
         stats = json.load(f)  # stdout kept clean of progress
     # The library reports each of its stages (octree, vertex ids, minimizers, extraction, repair,
@@ -111,7 +113,9 @@ def check_progress_on_a_terminal(d):
 
     # check, improve and mesh2d: reading the mesh (fraction of the file), validating, improving,
     # meshing in 2D, writing.
-    for args, prefix, stages in ((["check", mesh, IMAGE, "--cell-size", "2"], "ldcmesh check", ("read mesh", "validate")),
+    for args, prefix, stages in ((["check", mesh, IMAGE, "--cell-size", "2"], "ldcmesh check",
+                                  ("read mesh", "validate", "read image")),
+                                 (["info", IMAGE], "ldcmesh info", ("read",)),
                                  (["improve", mesh, "-o", os.path.join(d, "ti.mesh")], "ldcmesh improve",
                                   ("read mesh", "improvement", "write")),
                                  (["mesh2d", os.path.join(SOURCE, "examples", "data", "grains_2d.nrrd"), "-o",

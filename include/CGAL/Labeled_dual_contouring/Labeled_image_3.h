@@ -4,6 +4,7 @@
 #define CGAL_LABELED_DUAL_CONTOURING_LABELED_IMAGE_3_H
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
+#include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
 #include <CGAL/Labeled_dual_contouring/internal/indicator_normal.h>
 
 #include <array>
@@ -44,6 +45,7 @@ public:
       throw std::invalid_argument("Labeled_image_3: every dimension must be positive");
     for(double s : spacing)
       if(!(s > 0)) throw std::invalid_argument("Labeled_image_3: spacing must be positive");
+    internal::reserve_huge(data_, nx * ny * nz);  // a 512^3 image: 65 k page faults -> 128
     data_.assign(nx * ny * nz, fill);
   }
 

@@ -10,6 +10,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <stdexcept>
 #include <unordered_map>
@@ -105,8 +106,10 @@ inline void unite(std::vector<std::uint32_t>& parent, std::uint32_t a, std::uint
 /// Works on runs of equal labels along x: one pass builds the runs of every row, and union-find
 /// joins overlapping runs of the same label in the row below and the slice below. Time is linear
 /// in the voxels (plus near-linear union-find on the runs), whatever the number of labels.
+/// `progress`, when set, hears rising fractions below 1 as the rows are scanned, then 1.
 template <class L>
-Label_image_statistics label_image_statistics(const L* data, const std::array<std::size_t, 3>& dims)
+Label_image_statistics label_image_statistics(const L* data, const std::array<std::size_t, 3>& dims,
+                                              const std::function<void(double)>& progress = {})
 {
   const std::size_t nx = dims[0], ny = dims[1], nz = dims[2];
   Label_image_statistics result;
@@ -160,6 +163,8 @@ Label_image_statistics label_image_statistics(const L* data, const std::array<st
     const std::size_t j = r % ny;
     if(j > 0) join_rows(r - 1, r);
     if(r >= ny) join_rows(r - ny, r);
+    // The rows are nearly all the work; the components' count after them is a few percent.
+    if(progress && r % 4096 == 4095) progress(0.95 * double(r + 1) / double(rows));
   }
 
   std::vector<std::uint64_t> components(labels.size(), 0);
@@ -174,14 +179,16 @@ Label_image_statistics label_image_statistics(const L* data, const std::array<st
   }
   std::sort(result.labels.begin(), result.labels.end(),
             [](const Label_statistics& a, const Label_statistics& b) { return a.label < b.label; });
+  if(progress) progress(1.0);
   return result;
 }
 
 /// \ingroup PkgLabeledDualContouringRef
 template <class L>
-Label_image_statistics label_image_statistics(const Labeled_image_3<L>& image)
+Label_image_statistics label_image_statistics(const Labeled_image_3<L>& image,
+                                              const std::function<void(double)>& progress = {})
 {
-  return label_image_statistics(image.data().data(), image.dimensions());
+  return label_image_statistics(image.data().data(), image.dimensions(), progress);
 }
 
 /// \ingroup PkgLabeledDualContouringRef

@@ -19,6 +19,29 @@ namespace CGAL {
 namespace Labeled_dual_contouring {
 namespace IO {
 
+namespace internal {
+
+inline Any_label_image_3 read_label_image_by_extension(const std::string& path, const Read_options& options,
+                                                       Image_file_info& info)
+{
+  info = Image_file_info();
+  require_file_size(path);  // a missing file is reported as such, whatever its extension
+  if(ends_with_nocase(path, ".inr") || ends_with_nocase(path, ".inr.gz")) return read_inr(path, options, info);
+  if(ends_with_nocase(path, ".hdr") || ends_with_nocase(path, ".img")) return read_analyze(path, options, info);
+  if(ends_with_nocase(path, ".nii") || ends_with_nocase(path, ".nii.gz")) return read_nifti(path, options, info);
+  if(ends_with_nocase(path, ".nrrd") || ends_with_nocase(path, ".nhdr")) return read_nrrd(path, options, info);
+  if(ends_with_nocase(path, ".tif") || ends_with_nocase(path, ".tiff")) return read_tiff(path, options, info);
+  if(ends_with_nocase(path, ".mha") || ends_with_nocase(path, ".mhd")) return read_metaimage(path, options, info);
+  if(ends_with_nocase(path, ".raw")) return read_raw(path, options, info);
+  if(ends_with_nocase(path, ".tesr")) return read_tesr(path, options, info);
+  if(ends_with_nocase(path, ".mgh") || ends_with_nocase(path, ".mgz")) return read_mgh(path, options, info);
+  if(ends_with_nocase(path, ".dream3d")) return read_dream3d(path, options, info);
+  fail(path, "unknown image format (extensions: .inr .inr.gz .hdr .img .nii .nii.gz .nrrd .nhdr "
+             ".tif .tiff .mha .mhd .raw .tesr .mgh .mgz .dream3d)");
+}
+
+} // namespace internal
+
 /// \ingroup PkgLabeledDualContouringRef
 /// Reads a label image, choosing the reader by the file's extension:
 /// - `.inr`, `.inr.gz`: INR, through CGAL ImageIO, and `.hdr`/`.img`: Analyze 7.5, with ImageIO's rules;
@@ -41,25 +64,16 @@ namespace IO {
 /// sized by it is allocated, so a hostile file costs no more memory than its real content.
 /// `Read_options`, `Read_error`, `Any_label_image_3`, `Image_file_info` and `voxel_type_name()`
 /// are declared in `IO/internal/read_common.h`, which this header includes.
+/// `options.progress`, when set, is told the fraction read while the file is read, the decoders'
+/// part included (see `IO/internal/read_progress.h`), and 1 when the image is complete.
 /// \throws Read_error with one line "PATH: problem".
 inline Any_label_image_3 read_label_image(const std::string& path, const Read_options& options,
                                           Image_file_info& info)
 {
-  using namespace internal;
-  info = Image_file_info();
-  require_file_size(path);  // a missing file is reported as such, whatever its extension
-  if(ends_with_nocase(path, ".inr") || ends_with_nocase(path, ".inr.gz")) return read_inr(path, options, info);
-  if(ends_with_nocase(path, ".hdr") || ends_with_nocase(path, ".img")) return read_analyze(path, options, info);
-  if(ends_with_nocase(path, ".nii") || ends_with_nocase(path, ".nii.gz")) return read_nifti(path, options, info);
-  if(ends_with_nocase(path, ".nrrd") || ends_with_nocase(path, ".nhdr")) return read_nrrd(path, options, info);
-  if(ends_with_nocase(path, ".tif") || ends_with_nocase(path, ".tiff")) return read_tiff(path, options, info);
-  if(ends_with_nocase(path, ".mha") || ends_with_nocase(path, ".mhd")) return read_metaimage(path, options, info);
-  if(ends_with_nocase(path, ".raw")) return read_raw(path, options, info);
-  if(ends_with_nocase(path, ".tesr")) return read_tesr(path, options, info);
-  if(ends_with_nocase(path, ".mgh") || ends_with_nocase(path, ".mgz")) return read_mgh(path, options, info);
-  if(ends_with_nocase(path, ".dream3d")) return read_dream3d(path, options, info);
-  fail(path, "unknown image format (extensions: .inr .inr.gz .hdr .img .nii .nii.gz .nrrd .nhdr "
-             ".tif .tiff .mha .mhd .raw .tesr .mgh .mgz .dream3d)");
+  internal::Read_progress progress(options.progress);
+  Any_label_image_3 image = internal::read_label_image_by_extension(path, options, info);
+  progress.finish();
+  return image;
 }
 
 /// \ingroup PkgLabeledDualContouringRef

@@ -13,6 +13,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <functional>
 #include <map>
 #include <ostream>
 #include <sstream>
@@ -120,7 +121,8 @@ void write_image_slice_3(std::ostream& out, const Oracle& image, const Slice_vie
 // The tetrahedra cut by the slice's plane: one polygon (triangle or quad) per tetrahedron, one path
 // per material; interface triangles cut into segments, drawn over them.
 inline void write_mesh_slice_3(std::ostream& out, const Tetrahedral_mesh_3& mesh, const Slice_view_3& s, double plane,
-                               std::size_t* polygons, std::size_t* segments)
+                               std::size_t* polygons, std::size_t* segments,
+                               const std::function<void(double)>& progress = {})
 {
   const auto& P = mesh.points;
   std::vector<double> dist(P.size());
@@ -128,6 +130,7 @@ inline void write_mesh_slice_3(std::ostream& out, const Tetrahedral_mesh_3& mesh
   std::map<std::uint32_t, std::string> paths;
   *polygons = 0;
   for(std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
+    if(progress && t % (std::size_t(1) << 20) == 0) progress(double(t) / double(mesh.tetrahedra.size()));
     const auto& T = mesh.tetrahedra[t];
     int neg = 0;
     for(int k = 0; k < 4; ++k) neg += dist[T[k]] < 0;
@@ -222,11 +225,14 @@ inline void write_histogram_3(std::ostream& out, const Mesh_statistics_3::Measur
 /// `validation`) and the stage timings. Every figure from `stats` carries `data-key` = its path in
 /// `write_statistics_json()`'s object, so that a page can be checked against the JSON.
 /// `extra_seconds`: further timed steps not in `stats` (e.g. the validation), shown with the timings.
+/// `progress`, when set, hears rising fractions below 1 while the slices are cut (nearly all the
+/// time: three passes over the tetrahedra), then 1 when the page is written.
 template <class Oracle>
 void write_html_report_3(std::ostream& out, const Oracle& image, const Tetrahedral_mesh_3& mesh,
                          const Mesh_statistics_3& stats, const Validation_report_3& validation,
                          const std::string& title,
-                         const std::vector<std::pair<std::string, double>>& extra_seconds = {})
+                         const std::vector<std::pair<std::string, double>>& extra_seconds = {},
+                         const std::function<void(double)>& progress = {})
 {
   using Labeled_dual_contouring::internal::fmt_double_3;
   using internal::html_escape_3;
@@ -266,7 +272,9 @@ void write_html_report_3(std::ostream& out, const Oracle& image, const Tetrahedr
     const double plane = image.origin()[a] + (double(s.index) + 1e-3) * image.spacing()[a];
     std::ostringstream mesh_svg;
     std::size_t polygons = 0, segments = 0;
-    internal::write_mesh_slice_3(mesh_svg, mesh, s, plane, &polygons, &segments);
+    std::function<void(double)> slice_progress;
+    if(progress) slice_progress = [&progress, a](double f) { progress(0.95 * (2 - a + f) / 3); };
+    internal::write_mesh_slice_3(mesh_svg, mesh, s, plane, &polygons, &segments, slice_progress);
     const std::string dims = "width=\"" + internal::px_3(s.width) + "\" height=\"" + internal::px_3(s.height) +
                              "\" viewBox=\"0 0 " + internal::px_3(s.width) + " " + internal::px_3(s.height) + "\"";
     out << "<div class=\"row\">\n<figure><svg " << dims << " role=\"img\" aria-label=\"image slice\">\n";
@@ -326,6 +334,7 @@ void write_html_report_3(std::ostream& out, const Oracle& image, const Tetrahedr
   for(const std::string& n : validation.notes) out << "<p>Note: " << html_escape_3(n) << "</p>\n";
   for(const std::string& f : validation.failures) out << "<p class=\"bad\">" << html_escape_3(f) << "</p>\n";
   out << "</body></html>\n";
+  if(progress) progress(1.0);
 }
 
 } // namespace IO

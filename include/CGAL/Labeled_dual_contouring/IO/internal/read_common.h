@@ -9,6 +9,8 @@
 #define CGAL_LABELED_DUAL_CONTOURING_IO_INTERNAL_READ_COMMON_H
 
 #include <CGAL/Labeled_dual_contouring/IO/internal/file_names.h>
+#include <CGAL/Labeled_dual_contouring/IO/internal/read_progress.h>
+#include <CGAL/Labeled_dual_contouring/internal/huge_pages.h>
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_3.h>
 
@@ -25,6 +27,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <sstream>
@@ -57,6 +60,10 @@ struct Read_options
   /// HDF5 path of the cell array of a `.dream3d` file (empty: the first `FeatureIds` array of an
   /// image geometry).
   std::string array_path;
+  /// Called with the fraction of the image read, rising, ending with 1 when the image is complete
+  /// (and not at all on an error): for a progress display. It may be called from a helper thread
+  /// while a decoder runs; it must not throw.
+  std::function<void(double)> progress;
 };
 
 /// A label image of any of the three label widths.
@@ -261,6 +268,15 @@ inline std::uint64_t require_file_size(const std::string& path)
   return size;
 }
 
+/// For readers, once the header is checked: the data of `path` from `offset` on will be read
+/// `passes` times (a gzip stream counted before it is decoded is read twice).
+inline void expect_file_bytes(const std::string& path, std::uint64_t offset, unsigned passes = 1)
+{
+  Read_progress* p = Read_progress::active();
+  std::uint64_t size = 0;
+  if(p && file_size(path, size)) p->expect((size - std::min(size, offset)) * passes);
+}
+
 inline std::string directory_of(const std::string& path)
 {
   const std::size_t slash = path.find_last_of('/');
@@ -434,6 +450,8 @@ private:
 inline void require_data_bytes(const std::string& path, std::uint64_t offset, Byte_source::Compression c,
                                std::uint64_t expected, const std::string& report = std::string())
 {
+  // The count reads a compressed stream once; the reader's decode reads it again.
+  expect_file_bytes(path, offset, c == Byte_source::DEFLATE ? 2 : 1);
   Byte_source src(path, offset, c, report);
   const std::uint64_t present = src.count_remaining(expected);
   if(present < expected)
@@ -476,24 +494,41 @@ Labeled_image_3<L> make_image(const Image_geometry& g)
   return Labeled_image_3<L>(g.dims[0], g.dims[1], g.dims[2], g.spacing, g.origin);
 }
 
+/// The label image of `convert(data[v])`, reporting the conversion block by block.
+template <class L, class T, class Convert>
+Any_label_image_3 convert_as(const T* data, const Image_geometry& g, Convert convert)
+{
+  Labeled_image_3<L> image = make_image<L>(g);
+  L* out = image.data().data();
+  const std::size_t n = image.data().size(), block = std::size_t(1) << 22;
+  for(std::size_t b = 0; b < n; b += block) {
+    const std::size_t e = std::min(n, b + block);
+    for(std::size_t v = b; v < e; ++v) out[v] = L(convert(data[v]));
+    report_converted(e, n);
+  }
+  return Any_label_image_3(std::move(image));
+}
+
 template <class L, class T>
 Any_label_image_3 copy_as(const T* data, const Image_geometry& g)
 {
-  Labeled_image_3<L> image = make_image<L>(g);
-  std::vector<L>& out = image.data();
-  const std::size_t n = out.size();
-  for(std::size_t v = 0; v < n; ++v) out[v] = L(data[v]);
-  return Any_label_image_3(std::move(image));
+  return convert_as<L>(data, g, [](T x) { return x; });
 }
 
 template <class L, class T>
 Any_label_image_3 round_as(const T* data, const Image_geometry& g)
 {
-  Labeled_image_3<L> image = make_image<L>(g);
-  std::vector<L>& out = image.data();
-  const std::size_t n = out.size();
-  for(std::size_t v = 0; v < n; ++v) out[v] = L(std::round(data[v]));
-  return Any_label_image_3(std::move(image));
+  return convert_as<L>(data, g, [](T x) { return std::round(x); });
+}
+
+/// A buffer for `n` decoded voxels, on huge pages where the kernel grants them.
+template <class T>
+std::vector<T> voxel_buffer(std::size_t n)
+{
+  std::vector<T> buffer;
+  CGAL::Labeled_dual_contouring::internal::reserve_huge(buffer, n);
+  buffer.resize(n);
+  return buffer;
 }
 
 template <class F>
@@ -578,18 +613,47 @@ inline Any_label_image_3 to_label_image(const std::string& path, const void* dat
   });
 }
 
-/// Reads `n` voxels of `type` from `src` into memory (after the caller has verified that the data
-/// is that long), swaps them to host order and converts them.
+/// Reads `n` voxels of T from `src` into `out` and swaps them to host order; in blocks, so that the
+/// bytes read (Read_progress) rise while a large file is read.
+template <class T>
+void read_voxel_blocks(Byte_source& src, T* out, std::size_t n, bool big_endian)
+{
+  const std::size_t bytes = n * sizeof(T), block = std::size_t(1) << 24;
+  unsigned char* at = reinterpret_cast<unsigned char*>(out);
+  std::size_t got = 0;
+  while(got < bytes) {
+    const std::size_t r = src.read(at + got, std::min(block, bytes - got));
+    got += r;
+    if(r == 0) break;
+  }
+  if(got != bytes)
+    src.fail_here("truncated voxel data: " + std::to_string(got) + " of " + std::to_string(bytes) + " bytes present");
+  if(sizeof(T) > 1 && big_endian != host_is_big_endian()) swap_bytes(out, n, unsigned(sizeof(T)));
+}
+
+/// Reads `n` voxels of `type` from `src` (after the caller has verified that the data is that
+/// long), swaps them to host order and converts them.
 inline Any_label_image_3 read_voxels(const std::string& path, Byte_source& src, const Voxel_type& type,
                                      bool big_endian, const Image_geometry& g, const Read_options& options)
 {
   const std::size_t n = g.dims[0] * g.dims[1] * g.dims[2];
-  return visit_voxel_type(type, [&](auto t) {
+  return visit_voxel_type(type, [&](auto t) -> Any_label_image_3 {
     typedef decltype(t) T;
-    std::vector<T> buffer(n);
-    src.read_exactly(buffer.data(), n * sizeof(T), "voxel data");
-    if(big_endian != host_is_big_endian()) swap_bytes(buffer.data(), n, unsigned(sizeof(T)));
-    return to_label_image(path, buffer.data(), g, options);
+    if constexpr(std::is_unsigned<T>::value && sizeof(T) <= 4) {
+      // Label types as they are stored: straight into the image, no buffer and no copy.
+      check_geometry(path, g);
+      Labeled_image_3<T> image = make_image<T>(g);
+      read_voxel_blocks(src, image.data().data(), n, big_endian);
+      if constexpr(sizeof(T) == 4)
+        if(std::find(image.data().begin(), image.data().end(), T(0xFFFFFFFFu)) != image.data().end())
+          fail(path, reserved_label_message());
+      report_converted(n, n);
+      return Any_label_image_3(std::move(image));
+    } else {
+      std::vector<T> buffer = voxel_buffer<T>(n);
+      read_voxel_blocks(src, buffer.data(), n, big_endian);
+      return to_label_image(path, buffer.data(), g, options);
+    }
   });
 }
 

@@ -216,7 +216,8 @@ inline Any_label_image_3 read_dream3d(const std::string& path, const Read_option
     else if constexpr(std::is_same<T, std::uint32_t>::value) mem = H5T_NATIVE_UINT32;
     else if constexpr(std::is_same<T, std::int64_t>::value) mem = H5T_NATIVE_INT64;
     else mem = H5T_NATIVE_UINT64;
-    std::vector<T> buffer(n);
+    std::vector<T> buffer = voxel_buffer<T>(n);
+    expect_bytes(std::uint64_t(H5Dget_storage_size(set.get())));
     if(H5Dread(set.get(), mem, H5S_ALL, H5S_ALL, H5P_DEFAULT, buffer.data()) < 0)
       fail(path, "HDF5 cannot read the array '" + array + "' (corrupt or truncated data)");
     return to_label_image(path, buffer.data(), g, options);

@@ -186,6 +186,7 @@ inline Any_label_image_3 read_raw(const std::string& path, const Read_options& o
                  + std::to_string(dims[1]) + " x " + std::to_string(dims[2]) + " " + options.raw_type + " voxels are "
                  + std::to_string(n * type.bytes) + " bytes");
   g.dims = {std::size_t(dims[0]), std::size_t(dims[1]), std::size_t(dims[2])};
+  expect_file_bytes(path, 0);
   Byte_source src(path, 0, Byte_source::PLAIN);
   return read_voxels(path, src, type, false, g, options);
 }

@@ -362,6 +362,7 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
     const std::uint64_t have = data_size >= h.data_offset + skip ? data_size - h.data_offset - skip : 0;
     if(have < bytes)
       fail(path, "truncated data: " + std::to_string(have) + " of " + std::to_string(bytes) + " bytes present");
+    expect_bytes(bytes);
   } else if(h.encoding == "gzip") {
     if(!has_gzip_magic(h.data_path, h.data_offset))
       fail(path, "NRRD gzip data does not start with the gzip magic bytes (corrupt gzip data)");
@@ -373,9 +374,32 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
     if(have < need)
       fail(path, "truncated data: " + std::to_string(have) + " bytes of " + h.encoding + " text for "
                    + std::to_string(n) + " voxels");
+    expect_file_bytes(h.data_path, h.data_offset);
   }
   g.dims = {std::size_t(h.dims[0]), std::size_t(h.dims[1]), std::size_t(h.dims[2])};
   return h;
+}
+
+// Raw and gzip data are decoded here, not by teem: teem reads them into a buffer of its own (twice
+// the image's memory with the copy into the image) in one read call, which leaves no fraction to
+// report. teem still judges the header.
+inline Any_label_image_3 decode_nrrd_data(const std::string& path, const Nrrd_header& h, const Read_options& options)
+{
+  const std::uint64_t bytes = std::uint64_t(h.dims[0] * h.dims[1] * h.dims[2]) * h.type.bytes;
+  std::uint64_t offset = h.data_offset;
+  if(h.encoding == "raw")
+    offset += h.byte_skip == -1 ? require_file_size(h.data_path) - offset - bytes : std::uint64_t(h.byte_skip);
+  Byte_source src(h.data_path, offset, h.encoding == "raw" ? Byte_source::PLAIN : Byte_source::DEFLATE, path);
+  if(h.encoding == "gzip" && h.byte_skip > 0) {
+    // The skip of a compressed encoding counts decompressed bytes.
+    std::vector<unsigned char> sink(1 << 16);
+    for(std::uint64_t left = std::uint64_t(h.byte_skip); left > 0;) {
+      const std::size_t r = src.read(sink.data(), std::size_t(std::min<std::uint64_t>(left, sink.size())));
+      if(r == 0) src.fail_here("truncated data: the byte skip goes past the end of the data");
+      left -= r;
+    }
+  }
+  return read_voxels(path, src, h.type, h.big_endian == 1, h.geometry, options);
 }
 
 inline Any_label_image_3 read_nrrd(const std::string& path, const Read_options& options, Image_file_info& info)
@@ -384,14 +408,21 @@ inline Any_label_image_3 read_nrrd(const std::string& path, const Read_options& 
   const Nrrd_header h = parse_nrrd_header(path, options);
   info.format = "NRRD (" + h.encoding + (h.data_path != path ? ", detached data" : "") + ")";
   info.file_voxel_type = type_name(h.type);
+  const bool decode_here = h.encoding == "raw" || h.encoding == "gzip";
 #ifdef LDC_HAS_TEEM
   if(h.encoding == "gzip" && !nrrdEncodingGzip->available()) fail(path, "teem was built without gzip support");
   struct Nrrd_deleter
   {
     void operator()(Nrrd* n) const { if(n) nrrdNuke(n); }
   };
+  struct Io_deleter
+  {
+    void operator()(NrrdIoState* n) const { if(n) nrrdIoStateNix(n); }
+  };
   std::unique_ptr<Nrrd, Nrrd_deleter> nrrd(nrrdNew());
-  if(nrrdLoad(nrrd.get(), path.c_str(), nullptr) != 0) {
+  std::unique_ptr<NrrdIoState, Io_deleter> io(nrrdIoStateNew());
+  io->skipData = decode_here ? 1 : 0;
+  if(nrrdLoad(nrrd.get(), path.c_str(), io.get()) != 0) {
     char* err = biffGetDone(NRRD);
     std::string msg = err ? err : "unknown error";
     std::free(err);
@@ -401,7 +432,7 @@ inline Any_label_image_3 read_nrrd(const std::string& path, const Read_options& 
   }
   std::array<std::size_t, 3> dims{1, 1, 1};
   for(unsigned d = 0; d < nrrd->dim && d < 3; ++d) dims[d] = nrrd->axis[d].size;
-  if(nrrd->dim < 2 || nrrd->dim > 3 || dims != h.geometry.dims || nrrd->data == nullptr)
+  if(nrrd->dim < 2 || nrrd->dim > 3 || dims != h.geometry.dims || (nrrd->data == nullptr) != decode_here)
     fail(path, "teem read dimensions different from the checked header");
   Voxel_type t;
   switch(nrrd->type) {
@@ -419,10 +450,11 @@ inline Any_label_image_3 read_nrrd(const std::string& path, const Read_options& 
   }
   if(t.kind != h.type.kind || t.bytes != h.type.bytes)
     fail(path, "teem read a voxel type different from the checked header");
+  if(decode_here) return decode_nrrd_data(path, h, options);
   return to_label_image(path, nrrd->data, t, h.geometry, options);
 #else
-  (void)options;
-  fail(path, "NRRD support was not compiled in (teem not found)");
+  if(decode_here) return decode_nrrd_data(path, h, options);
+  fail(path, "NRRD " + h.encoding + " encoding needs teem, which was not found at build time");
 #endif
 }
 

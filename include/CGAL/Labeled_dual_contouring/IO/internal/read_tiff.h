@@ -159,7 +159,7 @@ inline Any_label_image_3 read_tiff(const std::string& path, const Read_options& 
   g.dims = {first.width, first.height, std::size_t(pages)};
   const std::size_t bpv = type.bytes;
   const std::size_t row_bytes = std::size_t(first.width) * bpv;
-  std::vector<unsigned char> volume(std::size_t(n) * bpv);
+  std::vector<unsigned char> volume = voxel_buffer<unsigned char>(std::size_t(n) * bpv);
   if(!TIFFSetDirectory(tif.get(), 0)) libtiff_fail("cannot rewind to TIFF page 0");
   for(std::uint64_t z = 0; z < pages; ++z) {
     if(z > 0 && !TIFFReadDirectory(tif.get())) libtiff_fail("cannot read TIFF page " + std::to_string(z));
@@ -197,6 +197,7 @@ inline Any_label_image_3 read_tiff(const std::string& path, const Read_options& 
                         tile.data() + std::size_t(r) * tw * bpv, std::size_t(w) * bpv);
         }
     }
+    report_read(double(z + 1) / double(pages));
   }
   return to_label_image(path, volume.data(), type, g, options);
 }
