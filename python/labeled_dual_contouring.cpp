@@ -344,7 +344,7 @@ Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, cons
   if(cell_size == 0) throw py::value_error("cell_size must be positive");
   if(smoothing_iterations < 0) throw py::value_error("smoothing_iterations must not be negative");
   if(!(tolerance > 0)) throw py::value_error("tolerance must be positive (voxels)");
-  if(!adaptive && max_cell_size != 0) throw py::value_error("max_cell_size needs adaptive=True");
+  if(!adaptive && max_cell_size != 0) throw py::value_error("max_cell_size does not apply to adaptive=False");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(mesh_background).use_qef(use_qef)
               .svd_threshold(svd_threshold).parallel(parallel).smoothing_iterations(smoothing_iterations)
               .improve_quality(improve);
@@ -513,11 +513,12 @@ PYBIND11_MODULE(labeled_dual_contouring, m)
   m.def("mesh", &mesh_3, py::arg("labels"), py::arg("spacing") = std::vector<double>{1, 1, 1},
         py::arg("origin") = std::vector<double>{0, 0, 0}, py::kw_only(), py::arg("cell_size") = 1,
         py::arg("mesh_background") = false, py::arg("use_qef") = true, py::arg("svd_threshold") = 0.1,
-        py::arg("parallel") = true, py::arg("smoothing_iterations") = 0, py::arg("adaptive") = false,
+        py::arg("parallel") = true, py::arg("smoothing_iterations") = 0, py::arg("adaptive") = true,
         py::arg("tolerance") = 0.5, py::arg("max_cell_size") = 0, py::arg("improve") = false,
         "Tetrahedral mesh of labels[z, y, x] (any non-negative integer array; label 0 is background unless\n"
-        "mesh_background). spacing and origin are (x, y, z). adaptive: the topology-safe adaptive octree\n"
-        "(tolerance in voxels, max_cell_size 0 = no limit); improve: quality improvement\n"
+        "mesh_background). spacing and origin are (x, y, z). adaptive (default True): the topology-safe\n"
+        "adaptive octree (tolerance in voxels, max_cell_size 0 = no limit); False: one cell per voxel,\n"
+        "about 12 tetrahedra per voxel; improve: quality improvement\n"
         "(improve_tetrahedral_mesh_3). The GIL is released while meshing.");
 
   m.def("mesh_2d", &mesh_2, py::arg("labels"), py::arg("spacing") = std::vector<double>{1, 1},

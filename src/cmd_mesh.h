@@ -28,10 +28,11 @@
 
 namespace ldcmesh {
 
-// --adaptive, --tolerance E, --max-cell-size N of 'ldcmesh mesh'.
+// --uniform, --adaptive, --tolerance E, --max-cell-size N of 'ldcmesh mesh'. The adaptive octree
+// is the default: the uniform mesh (12 tets per voxel) is for comparisons and lattice studies.
 struct Adaptive_options_3
 {
-  bool on = false, tolerance_given = false;
+  bool on = true, tolerance_given = false, uniform_given = false, adaptive_given = false;
   double tolerance = 0.5;
   std::size_t max_cell_size = 0;
 };
@@ -39,7 +40,11 @@ struct Adaptive_options_3
 template <class Value>
 bool parse_adaptive_option_3(const std::string& arg, const Value& value, Adaptive_options_3& o)
 {
-  if(arg == "--adaptive") o.on = true;
+  if(arg == "--adaptive" || arg == "--uniform") {
+    (arg == "--adaptive" ? o.adaptive_given : o.uniform_given) = true;
+    if(o.adaptive_given && o.uniform_given) throw Usage_error("--adaptive and --uniform exclude each other");
+    o.on = arg == "--adaptive";
+  }
   else if(arg == "--tolerance") {
     const std::string v = value();
     char* end = nullptr;
@@ -55,7 +60,7 @@ bool parse_adaptive_option_3(const std::string& arg, const Value& value, Adaptiv
 inline void apply_adaptive_options_3(const Adaptive_options_3& o,
                                      CGAL::Labeled_dual_contouring::parameters::Named_parameters& np)
 {
-  if(!o.on && (o.tolerance_given || o.max_cell_size)) throw Usage_error("--tolerance and --max-cell-size need --adaptive");
+  if(!o.on && (o.tolerance_given || o.max_cell_size)) throw Usage_error("--tolerance and --max-cell-size do not apply to --uniform");
   if(!o.on) return;
   np.adaptive(true).approximation_error(o.tolerance).max_cell_size(o.max_cell_size);
 }
@@ -64,7 +69,7 @@ inline void mesh_3_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu,msh,inp,xdmf} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
-         "                    [--adaptive [--tolerance E] [--max-cell-size N]]\n"
+         "                    [--tolerance E] [--max-cell-size N] [--uniform]\n"
          "                    [--improve | --no-improve] [--max-memory SIZE] [--json] [--quiet] [--no-check] [--keep-invalid]\n"
          "                    [--report OUT.html]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
@@ -90,12 +95,13 @@ inline void mesh_3_usage(std::ostream& out)
          "  --smooth N          N sweeps of quality-improving smoothing (vertex moves only, kept\n"
          "                      when all tets stay positive and the worst dihedral angle does not\n"
          "                      drop; grid points, box and triple-line vertices stay; default off)\n"
-         "  --adaptive          adaptive octree: cells merge where no material's topology changes\n"
-         "                      and the interfaces stay within the tolerance (far fewer tets; default\n"
-         "                      off: the uniform mesh, one cell per voxel)\n"
-         "  --tolerance E       adaptive: largest RMS distance, in voxels, from a merged cell's\n"
-         "                      vertex to the interface inside it (default 0.5)\n"
-         "  --max-cell-size N   adaptive: largest cell edge in voxels (default: no limit)\n"
+         "  --tolerance E       largest RMS distance, in voxels, from a merged cell's vertex to the\n"
+         "                      interface inside it (default 0.5); cells of the adaptive octree (the\n"
+         "                      default) merge only where no material's topology changes\n"
+         "  --max-cell-size N   largest cell edge in voxels (default: no limit)\n"
+         "  --uniform           one cell per voxel instead of the adaptive octree (about 12 tets per\n"
+         "                      voxel against 1; default off)\n"
+         "  --adaptive          the adaptive octree, which is the default\n"
          "  --improve, --no-improve\n"
          "                      quality improvement (vertex groups, smoothing, flips, edge removal:\n"
          "                      improve_tetrahedral_mesh_3) on or off (default off)\n"
@@ -216,7 +222,7 @@ inline int cmd_mesh(int argc, char** argv)
   apply_adaptive_options_3(adaptive, np);
   if(cell_size > 1)
     std::cerr << "ldcmesh mesh: warning: --cell-size " << cell_size << " subsamples the image; grains thinner than "
-              << cell_size << " voxels can be lost (--adaptive coarsens without losing any)\n";
+              << cell_size << " voxels can be lost (at --cell-size 1 the adaptive octree coarsens without losing any)\n";
   np.improve_quality(improve);
   attach_progress(display, np);
   const std::size_t in_use = resident_memory_bytes();

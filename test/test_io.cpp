@@ -1791,11 +1791,12 @@ TEST(Ldcmesh_mesh, HostileInputsRefusedInOneLineWithNoOutputLeft)
     cases.push_back({c + "_full_disk", c, inr_image(geom1, {30, 30, flat ? 1 : 30}, layers.substr(0, flat ? 900 : layers.size())),
                      "write error (File too large)", {}, rlim_t(flat ? 8 : 64) << 10});
   }
-  // 4 MB is less than the process holds before meshing, 12 MB more (about 7 MB) but less than
-  // the mesher's prediction.
+  // 4 MB is less than the process holds before meshing, 24 MB more but less than the uniform
+  // mesher's prediction (35 MB; the adaptive default predicts 23 MB, too close to what the process
+  // holds under the sanitizers for a margin).
   cases.push_back({"mesh_memory_before", "mesh", inr_image(geom1, {30, 30, 30}, layers), "before meshing, limit 4 MB (--max-memory)",
                    {"--max-memory", "4M"}});
-  cases.push_back({"mesh_memory", "mesh", inr_image(geom1, {30, 30, 30}, layers), "needs about ", {"--max-memory", "24M"}});
+  cases.push_back({"mesh_memory", "mesh", inr_image(geom1, {30, 30, 30}, layers), "needs about ", {"--max-memory", "24M", "--uniform"}});
   cases.push_back({"mesh2d_memory_before", "mesh2d", inr_image(geom1, {30, 30, 1}, layers.substr(0, 900)),
                    "before meshing, limit 4 MB (--max-memory)", {"--max-memory", "4M"}});
   cases.push_back({"mesh_memory_option", "mesh", inr_image(geom1, {3, 3, 3}, one_voxel(false)),
@@ -1819,8 +1820,10 @@ TEST(Ldcmesh_mesh, HostileInputsRefusedInOneLineWithNoOutputLeft)
   }
   // The memory refusal gives both figures, and the same image meshes under a sufficient limit.
   const std::string big = tmp("hostile_mesh_memory.inr"), dir = tmp("hostile_out_mesh_memory");
-  // 24M: above what ldcmesh holds before meshing (about 12 MB), below the 35 MB this image needs.
-  const Child_run refused = run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "24M", "--quiet"}, RLIM_INFINITY);
+  // 24M: above what ldcmesh holds before meshing (about 12 MB), below the 35 MB this image needs
+  // on the uniform mesh.
+  const Child_run refused =
+    run_ldcmesh({"mesh", big, "-o", dir + "/out.mesh", "--max-memory", "24M", "--uniform", "--quiet"}, RLIM_INFINITY);
   EXPECT_NE(refused.exit_code, 0);
   if(under_asan) {
     // An instrumented ldcmesh holds about 40 MB before meshing (shadow memory and the sanitizer's

@@ -991,9 +991,17 @@ TEST(Ldcmesh_mesh, ValidatesBeforeWriting)
   std::string first, second;
   std::getline(written, first);
   std::getline(written, second);
-  EXPECT_EQ(second, "# generator ldcmesh lattice");
+  EXPECT_EQ(second, "# generator ldcmesh lattice adaptive") << "the adaptive octree is the default";
   EXPECT_EQ(run(exe + " check " + dir + "/a.mesh " + dir + "/img.inr", &out), 0) << out;
   EXPECT_NE(out.find("mesher-neutral and lattice checks (the file says"), std::string::npos) << out;
+  EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/u.mesh --uniform", &out), 0) << out;
+  std::ifstream uniform(dir + "/u.mesh");
+  std::getline(uniform, first);
+  std::getline(uniform, second);
+  EXPECT_EQ(second, "# generator ldcmesh lattice");
+  EXPECT_EQ(run(exe + " check " + dir + "/u.mesh " + dir + "/img.inr", &out), 0) << out;
+  EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/x.mesh --uniform --adaptive", &out), 2) << out;
+  EXPECT_NE(out.find("--adaptive and --uniform exclude each other"), std::string::npos) << out;
   EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/b.mesh --json --quiet", &out), 0) << out;
   EXPECT_NE(out.find("\"validation\": {\"valid\": true"), std::string::npos) << out;
   EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/c.mesh --json --no-check", &out), 0) << out;

@@ -71,7 +71,7 @@ def check_help():
 def check_no_progress_in_pipes(d):
     env = dict(os.environ, LDCMESH_PROGRESS_AFTER="0")  # every stage would show at once on a terminal
     mesh = os.path.join(d, "m.mesh")
-    # --adaptive keeps it quick; --cell-size 2 would print its (wanted) warning about lost grains.
+    # --adaptive (the default) keeps it quick; --cell-size 2 would print its (wanted) warning about lost grains.
     for args in (["mesh", IMAGE, "-o", mesh, "--adaptive"], ["check", mesh, IMAGE]):
         r = subprocess.run([LDCMESH] + args, capture_output=True, text=True, env=env)
         assert r.returncode == 0, r.stderr

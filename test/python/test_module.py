@@ -36,7 +36,9 @@ class AxisOrder(unittest.TestCase):
 
     def setUp(self):
         self.labels = asymmetric_image()
-        self.m = ldc.mesh(self.labels, self.spacing, self.origin, mesh_background=True)
+        # Uniform: the volume check below wants each material within 3% of its voxels, which a
+        # 24-voxel block keeps on the uniform mesh; the adaptive default rounds its corners by 10%.
+        self.m = ldc.mesh(self.labels, self.spacing, self.origin, mesh_background=True, adaptive=False)
 
     def test_box_is_x_y_z(self):
         # The mesh fills the voxel box: half a voxel beyond the outer voxel centres, per axis.
@@ -212,8 +214,8 @@ class AdaptiveAndImprove(unittest.TestCase):
         labels[4:20, 4:20, 4:20] = 2
         labels[8:16, 8:16, 8:16] = 3  # cavity of 2
         labels[:, 11, :] = 4          # a plate one voxel thick through everything
-        u = ldc.mesh(labels)
-        a = ldc.mesh(labels, adaptive=True)
+        u = ldc.mesh(labels, adaptive=False)
+        a = ldc.mesh(labels)  # adaptive by default
         self.assertLess(len(a.tetrahedra), len(u.tetrahedra) // 2)
         ru, ra = ldc.check(u, labels), ldc.check(a, labels)
         self.assertTrue(ru["valid"])
@@ -221,7 +223,7 @@ class AdaptiveAndImprove(unittest.TestCase):
         topo = lambda r: sorted((x["label"], x["components"], x["euler"]) for x in r["materials"])
         self.assertEqual(topo(ra), topo(ru))
         with self.assertRaises(ValueError):
-            ldc.mesh(labels, max_cell_size=4)  # needs adaptive=True
+            ldc.mesh(labels, adaptive=False, max_cell_size=4)  # max_cell_size is for the adaptive octree
 
     def test_improve_raises_the_worst_angle(self):
         labels = asymmetric_image()
