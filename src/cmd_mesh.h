@@ -88,7 +88,7 @@ inline void mesh_3_usage(std::ostream& out)
          "                      first FeatureIds array of an image data container)\n"
          "  --surface OUT       the interface triangles as .off (label pairs in trailing comments)\n"
          "                      or .ply (face properties label_a, label_b); repeatable (default none)\n"
-         "  --cell-size N       leaf cell edge in voxels (default 1: every voxel centre is a vertex;\n"
+         "  --cell-size N       finest cell edge in voxels (default 1: the finest cells are the voxels';\n"
          "                      above 1, grains thinner than a cell can be lost)\n"
          "  --mesh-background   mesh label 0 too (default off: label 0 is background)\n"
          "  --no-qef            minimizers at cell centres instead of the QEF (default: QEF)\n"
