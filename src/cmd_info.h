@@ -117,8 +117,7 @@ inline int cmd_info(int argc, char** argv)
   display.begin("read");
   const IO::Any_label_image_3 image = IO::read_label_image(image_path, with_progress(display, "read", options), file_info);
   display.begin("statistics");
-  std::function<void(double)> statistics_progress;
-  if(display.enabled()) statistics_progress = [&display](double f) { display.update("statistics", f); };
+  const std::function<void(double)> statistics_progress = display.reporter("statistics");
   const auto stats = std::visit(
     [&](const auto& im) { return CGAL::Labeled_dual_contouring::label_image_statistics(im, statistics_progress); }, image);
   display.end();

@@ -131,8 +131,7 @@ inline void write_mesh_report(const std::string& path, const std::string& image_
   namespace LDC = CGAL::Labeled_dual_contouring;
   std::visit([&](const auto& im) {
     display.begin("report");
-    std::function<void(double)> progress;
-    if(display.enabled()) progress = [&display](double f) { display.update("report", f); };
+    const std::function<void(double)> progress = display.reporter("report");
     write_atomically(path, [&](std::ostream& s) {
       LDC::IO::write_html_report_3(s, im, mesh, st, validation, "ldcmesh mesh " + image_path,
                                    {{"validation", validate_seconds}}, progress);

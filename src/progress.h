@@ -73,6 +73,13 @@ public:
     finish_line();
     stage_.clear();
   }
+  /// For a library function that reports fractions of one stage: `update(stage, f)`, or an empty
+  /// function when the display is off (so that the callee skips its reports).
+  std::function<void(double)> reporter(const std::string& stage)
+  {
+    if(!enabled_) return {};
+    return [this, stage](double f) { update(stage, f); };
+  }
   /// Seconds a stage runs before it is shown (LDCMESH_PROGRESS_AFTER).
   double delay() const { return after_; }
   /// For `parameters::progress()` with `parameters::progress_delay(delay())`: the library reports a
@@ -181,7 +188,7 @@ attach_progress(Progress_display& display, CGAL::Labeled_dual_contouring::parame
 template <class Read_options>
 Read_options with_progress(Progress_display& display, const std::string& stage, Read_options options)
 {
-  if(display.enabled()) options.progress = [&display, stage](double f) { display.update(stage, f); };
+  options.progress = display.reporter(stage);
   return options;
 }
 

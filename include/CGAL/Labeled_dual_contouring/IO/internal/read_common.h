@@ -350,7 +350,15 @@ public:
   std::size_t read(void* dst, std::size_t n)
   {
     if(compression_ == PLAIN) {
-      const std::size_t got = std::fread(dst, 1, n, file_.get());
+      // In 16 MB calls: the bytes read (Read_progress) rise while a large file is read.
+      unsigned char* out = static_cast<unsigned char*>(dst);
+      std::size_t got = 0;
+      while(got < n) {
+        const std::size_t want = std::min<std::size_t>(n - got, std::size_t(1) << 24);
+        const std::size_t r = std::fread(out + got, 1, want, file_.get());
+        got += r;
+        if(r < want) break;
+      }
       if(got < n && std::ferror(file_.get())) fail_here("read error");
       plain_left_ -= std::min<std::uint64_t>(plain_left_, got);
       return got;
@@ -613,21 +621,11 @@ inline Any_label_image_3 to_label_image(const std::string& path, const void* dat
   });
 }
 
-/// Reads `n` voxels of T from `src` into `out` and swaps them to host order; in blocks, so that the
-/// bytes read (Read_progress) rise while a large file is read.
+/// Reads `n` voxels of T from `src` into `out` and swaps them to host order.
 template <class T>
 void read_voxel_blocks(Byte_source& src, T* out, std::size_t n, bool big_endian)
 {
-  const std::size_t bytes = n * sizeof(T), block = std::size_t(1) << 24;
-  unsigned char* at = reinterpret_cast<unsigned char*>(out);
-  std::size_t got = 0;
-  while(got < bytes) {
-    const std::size_t r = src.read(at + got, std::min(block, bytes - got));
-    got += r;
-    if(r == 0) break;
-  }
-  if(got != bytes)
-    src.fail_here("truncated voxel data: " + std::to_string(got) + " of " + std::to_string(bytes) + " bytes present");
+  src.read_exactly(out, n * sizeof(T), "voxel data");
   if(sizeof(T) > 1 && big_endian != host_is_big_endian()) swap_bytes(out, n, unsigned(sizeof(T)));
 }
 

@@ -362,7 +362,6 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
     const std::uint64_t have = data_size >= h.data_offset + skip ? data_size - h.data_offset - skip : 0;
     if(have < bytes)
       fail(path, "truncated data: " + std::to_string(have) + " of " + std::to_string(bytes) + " bytes present");
-    expect_bytes(bytes);
   } else if(h.encoding == "gzip") {
     if(!has_gzip_magic(h.data_path, h.data_offset))
       fail(path, "NRRD gzip data does not start with the gzip magic bytes (corrupt gzip data)");
@@ -374,7 +373,6 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
     if(have < need)
       fail(path, "truncated data: " + std::to_string(have) + " bytes of " + h.encoding + " text for "
                    + std::to_string(n) + " voxels");
-    expect_file_bytes(h.data_path, h.data_offset);
   }
   g.dims = {std::size_t(h.dims[0]), std::size_t(h.dims[1]), std::size_t(h.dims[2])};
   return h;
@@ -386,6 +384,7 @@ inline Nrrd_header parse_nrrd_header(const std::string& path, const Read_options
 inline Any_label_image_3 decode_nrrd_data(const std::string& path, const Nrrd_header& h, const Read_options& options)
 {
   const std::uint64_t bytes = std::uint64_t(h.dims[0] * h.dims[1] * h.dims[2]) * h.type.bytes;
+  if(h.encoding == "raw") expect_bytes(bytes);  // gzip: declared by require_data_bytes (two passes)
   std::uint64_t offset = h.data_offset;
   if(h.encoding == "raw")
     offset += h.byte_skip == -1 ? require_file_size(h.data_path) - offset - bytes : std::uint64_t(h.byte_skip);
@@ -422,6 +421,7 @@ inline Any_label_image_3 read_nrrd(const std::string& path, const Read_options& 
   std::unique_ptr<Nrrd, Nrrd_deleter> nrrd(nrrdNew());
   std::unique_ptr<NrrdIoState, Io_deleter> io(nrrdIoStateNew());
   io->skipData = decode_here ? 1 : 0;
+  if(!decode_here) expect_file_bytes(h.data_path, h.data_offset);  // teem reads the text once
   if(nrrdLoad(nrrd.get(), path.c_str(), io.get()) != 0) {
     char* err = biffGetDone(NRRD);
     std::string msg = err ? err : "unknown error";
