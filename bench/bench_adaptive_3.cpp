@@ -61,7 +61,8 @@ void mesh_one(const Image& image, const Setting& s, bool validate, const std::st
   const double voxels = double(d[0]) * double(d[1]) * double(d[2]);
   LDC::Mesh_statistics_3 st;
   auto np = LDC::parameters::statistics(&st);
-  if(s.adaptive) np.adaptive(true).approximation_error(s.tolerance);
+  np.adaptive(s.adaptive);
+  if(s.adaptive) np.approximation_error(s.tolerance);
   const double t0 = now();
   const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(image, np);
   double stats = 0;

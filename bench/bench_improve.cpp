@@ -127,7 +127,8 @@ void run(const std::string& name, const Oracle& oracle)
 {
   std::printf("%s\n", name.c_str());
   auto t0 = std::chrono::steady_clock::now();
-  const Mesh m = LDC::labeled_dual_contouring_3(oracle);
+  // The uniform mesh, as in the figures of bench/README.md.
+  const Mesh m = LDC::labeled_dual_contouring_3(oracle, LDC::parameters::adaptive(false));
   auto t1 = std::chrono::steady_clock::now();
   LDC::Improvement_statistics_3 st;
   const Mesh im = LDC::improve_tetrahedral_mesh_3(m, LDC::parameters::improvement_statistics(&st));
@@ -135,7 +136,7 @@ void run(const std::string& name, const Oracle& oracle)
   const double mesh_s = std::chrono::duration<double>(t1 - t0).count(), imp_s = std::chrono::duration<double>(t2 - t1).count();
   // The mesher-neutral validator (default set); the lattice checks only for the unimproved mesh.
   auto verdict = [&](const Mesh& x, bool lattice) {
-    const auto r = LDC::validate_tetrahedral_mesh_3(x, oracle, LDC::parameters::lattice_checks(lattice));
+    const auto r = LDC::validate_tetrahedral_mesh_3(x, oracle, LDC::parameters::adaptive(false).lattice_checks(lattice));
     return std::string(r.ok() ? "VALID" : "INVALID (" + std::to_string(r.number_of_failures()) + " failures)") +
            (lattice ? " incl. lattice checks" : " (neutral checks)");
   };

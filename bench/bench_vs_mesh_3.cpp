@@ -86,6 +86,7 @@ struct Options
   std::size_t mesh3_cap = 2000000;
   double mesh3_cell_size = 0;      // voxels; 0: calibrate
   std::size_t ldc_cell_size = 1;
+  bool ldc_uniform = false;        // our side on one cell per voxel instead of the adaptive default
   bool memory_scaling = false;
   bool verbose = false;
 };
@@ -222,7 +223,8 @@ void run_ours(Report& r, LDC::Labeled_image_3<Label>& image, const Options& opt)
   LDC::Mesh_statistics_3 stats;
   const double t0 = now();
   LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(
-    image, LDC::parameters::statistics(&stats).parallel(!opt.sequential).cell_size(opt.ldc_cell_size));
+    image, LDC::parameters::statistics(&stats).parallel(!opt.sequential).cell_size(opt.ldc_cell_size)
+               .adaptive(!opt.ldc_uniform));
   const double t1 = now();
   r.put("peak_kb", ldc_bench::proc_status_kb("VmHWM"));
   // The mesher's "statistics" stage computes quality figures for us: not meshing time.
@@ -576,7 +578,7 @@ int memory_scaling(const Options& opt)
       r.put("input_kb", ldc_bench::proc_status_kb("VmRSS"));
       const double t0 = now();
       LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(
-        image, LDC::parameters::parallel(!opt.sequential).cell_size(opt.ldc_cell_size));
+        image, LDC::parameters::parallel(!opt.sequential).cell_size(opt.ldc_cell_size).adaptive(!opt.ldc_uniform));
       r.put("time.total", now() - t0);
       r.put("peak_kb", ldc_bench::proc_status_kb("VmHWM"));
       r.put("tets", mesh.tetrahedra.size());
@@ -641,8 +643,8 @@ void usage()
 {
   std::printf(
     "usage: bench_vs_mesh_3 [IMAGE | --voronoi N GRAINS] [--seed S] [--mesh3-target-tets N]\n"
-    "                       [--mesh3-cap N] [--mesh3-cell-size S] [--ldc-cell-size K] [--skip-mesh3]\n"
-    "                       [--sequential] [--verbose]\n"
+    "                       [--mesh3-cap N] [--mesh3-cell-size S] [--ldc-cell-size K] [--ldc-uniform]\n"
+    "                       [--skip-mesh3] [--sequential] [--verbose]\n"
     "       bench_vs_mesh_3 --memory-scaling [--voronoi N GRAINS_IGNORED] [--sequential]\n"
     "Default input: a 128^3 Voronoi polycrystal of 92 grains. Mesh_3 is sized for the target tet\n"
     "count (default: ours, capped at --mesh3-cap, 2000000) by two calibration runs, unless\n"
@@ -667,6 +669,7 @@ int main(int argc, char** argv)
     else if(a == "--ldc-cell-size") { need(1); opt.ldc_cell_size = std::stoul(argv[++i]); }
     else if(a == "--skip-mesh3") opt.skip_mesh3 = true;
     else if(a == "--sequential") opt.sequential = true;
+    else if(a == "--ldc-uniform") opt.ldc_uniform = true;
     else if(a == "--memory-scaling") opt.memory_scaling = true;
     else if(a == "--verbose") opt.verbose = true;
     else if(a == "-h" || a == "--help") { usage(); return 0; }

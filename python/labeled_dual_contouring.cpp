@@ -347,8 +347,8 @@ Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, cons
   if(!adaptive && max_cell_size != 0) throw py::value_error("max_cell_size does not apply to adaptive=False");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(mesh_background).use_qef(use_qef)
               .svd_threshold(svd_threshold).parallel(parallel).smoothing_iterations(smoothing_iterations)
-              .improve_quality(improve);
-  if(adaptive) np.adaptive(true).approximation_error(tolerance).max_cell_size(max_cell_size);
+              .improve_quality(improve).adaptive(adaptive);
+  if(adaptive) np.approximation_error(tolerance).max_cell_size(max_cell_size);
   LDC::Mesh_statistics_3 st;
   np.statistics(&st);
   LDC::Tetrahedral_mesh_3 m = visit_labels_3(a, sp, org, [&](const auto& image) {

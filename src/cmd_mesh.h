@@ -61,8 +61,9 @@ inline void apply_adaptive_options_3(const Adaptive_options_3& o,
                                      CGAL::Labeled_dual_contouring::parameters::Named_parameters& np)
 {
   if(!o.on && (o.tolerance_given || o.max_cell_size)) throw Usage_error("--tolerance and --max-cell-size do not apply to --uniform");
+  np.adaptive(o.on);
   if(!o.on) return;
-  np.adaptive(true).approximation_error(o.tolerance).max_cell_size(o.max_cell_size);
+  np.approximation_error(o.tolerance).max_cell_size(o.max_cell_size);
 }
 
 inline void mesh_3_usage(std::ostream& out)

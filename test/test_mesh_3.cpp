@@ -75,12 +75,13 @@ struct Check_result
 // triangles against an unmeshed label, box-boundary faces on the box planes, interface triangle
 // normals from the first material to the second, every vertex used, vertices in the box.
 template <class Oracle>
-Check_result check_mesh(const Mesh& m, const Oracle& o, bool mesh_background = false, std::size_t cell_size = 1)
+Check_result check_mesh(const Mesh& m, const Oracle& o, bool mesh_background = false, std::size_t cell_size = 1,
+                        bool adaptive = false)
 {
   Check_result r;
 #ifdef LDC_TEST_HAS_VALIDATOR
   {
-    const auto report = LDC::validate_tetrahedral_mesh_3(m, o, params::mesh_background(mesh_background).cell_size(cell_size).lattice_checks(true));
+    const auto report = LDC::validate_tetrahedral_mesh_3(m, o, params::adaptive(adaptive).mesh_background(mesh_background).cell_size(cell_size).lattice_checks(true));
     EXPECT_TRUE(report.ok()) << report.text();
   }
 #endif
@@ -200,7 +201,7 @@ TEST(Mesh_3, SingleVoxelInBackground)
   auto img = make_image(3, 3, 3, [](std::size_t i, std::size_t j, std::size_t k) { return i == 1 && j == 1 && k == 1; });
   for(bool qef : {false, true}) {
     LDC::Mesh_statistics_3 st;
-    const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(qef).statistics(&st));
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).use_qef(qef).statistics(&st));
     const auto r = check_mesh(m, img);
     // Edges from the voxel: 6 change edges, each with a ring of 4 cubes -> 24 tets and 24 triangles.
     EXPECT_EQ(m.tetrahedra.size(), 24u);
@@ -223,7 +224,7 @@ TEST(Mesh_3, TwoMaterialHalfSpaceFillsBox)
                         {1.0, 0.5, 2.0}, {-3, 1, 7});
   for(bool qef : {false, true}) {
     LDC::Mesh_statistics_3 st;
-    const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(qef).statistics(&st));
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).use_qef(qef).statistics(&st));
     const auto r = check_mesh(m, img);
     double total = 0;
     for(const auto& v : r.volume) total += v.second;
@@ -240,7 +241,7 @@ TEST(Mesh_3, CheckerboardSplitsEveryCell)
   // 2x2x2 checkerboard: the single image cell has diagonal faces.
   auto img = make_image(2, 2, 2, [](std::size_t i, std::size_t j, std::size_t k) { return 1 + (i + j + k) % 2; });
   LDC::Mesh_statistics_3 st;
-  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st));
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).statistics(&st));
   const auto r = check_mesh(m, img);
   EXPECT_EQ(st.image_cells, 1u);
   EXPECT_EQ(st.split_cells, 1u);
@@ -252,7 +253,7 @@ TEST(Mesh_3, CheckerboardSplitsEveryCell)
   // Larger checkerboard with background: every image cell is ambiguous.
   auto big = make_image(5, 4, 4, [](std::size_t i, std::size_t j, std::size_t k) { return (i + j + k) % 3; });
   for(bool qef : {false, true}) {
-    const Mesh mb = LDC::labeled_dual_contouring_3(big, params::use_qef(qef).statistics(&st));
+    const Mesh mb = LDC::labeled_dual_contouring_3(big, params::adaptive(false).use_qef(qef).statistics(&st));
     check_mesh(mb, big);
     EXPECT_EQ(st.split_cells, 4u * 3u * 3u);
   }
@@ -263,7 +264,7 @@ TEST(Mesh_3, BodyAmbiguity)
   // Two opposite corners of material 1 in a cube of material 2: no face has a diagonal pattern.
   auto img = make_image(2, 2, 2, [](std::size_t i, std::size_t j, std::size_t k) { return (i + j + k == 0 || i + j + k == 3) ? 1 : 2; });
   LDC::Mesh_statistics_3 st;
-  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st));
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).statistics(&st));
   check_mesh(m, img);
   EXPECT_EQ(st.ambiguous_body_cells, 1u);
   EXPECT_EQ(st.ambiguous_face_cells, 0u);
@@ -282,7 +283,7 @@ TEST(Mesh_3, BallFromImplicitOracle)
   auto oracle = LDC::make_implicit_labeling_oracle_3(ball, {11, 11, 11}, {1, 1, 1}, {-5, -5, -5});
   for(bool qef : {false, true}) {
     LDC::Mesh_statistics_3 st;
-    const Mesh m = LDC::labeled_dual_contouring_3(oracle, params::use_qef(qef).statistics(&st));
+    const Mesh m = LDC::labeled_dual_contouring_3(oracle, params::adaptive(false).use_qef(qef).statistics(&st));
     const auto r = check_mesh(m, oracle);
     EXPECT_EQ(r.box_faces, 0u);
     const double v = r.volume.at(1) + r.volume.at(2);
@@ -296,13 +297,17 @@ TEST(Mesh_3, RandomLabelsAreValid)
   std::size_t total_split = 0;
   for(std::uint64_t seed = 1; seed <= 6; ++seed) {
     auto img = random_image(6, 4, seed);
-    for(int variant = 0; variant < 4; ++variant) {
+    // Variants 0-3 on the uniform octree; 4 and 5 with the defaults (the adaptive octree), with
+    // and without the background.
+    for(int variant = 0; variant < 6; ++variant) {
+      const bool adaptive = variant >= 4;
       params::Named_parameters np;
       LDC::Mesh_statistics_3 st;
-      np.statistics(&st).use_qef(variant != 1).mesh_background(variant == 2).cell_size(variant == 3 ? 2 : 1);
+      np.statistics(&st).use_qef(variant != 1).mesh_background(variant == 2 || variant == 5).cell_size(variant == 3 ? 2 : 1);
+      if(!adaptive) np.adaptive(false);
       const Mesh m = LDC::labeled_dual_contouring_3(img, np);
-      const auto r = check_mesh(m, img, variant == 2, variant == 3 ? 2 : 1);
-      if(variant == 2) {
+      const auto r = check_mesh(m, img, variant == 2 || variant == 5, variant == 3 ? 2 : 1, adaptive);
+      if(variant == 2 || variant == 5) {
         double total = 0;
         for(const auto& v : r.volume) total += v.second;
         EXPECT_NEAR(total, box_volume(img), 1e-9 * box_volume(img));
@@ -317,7 +322,7 @@ TEST(Mesh_3, RandomLabelsAreValid)
 TEST(Mesh_3, BoxFacesArePlanar)
 {
   auto img = random_image(7, 5, 42);
-  const Mesh m = LDC::labeled_dual_contouring_3(img, params::mesh_background(true));
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).mesh_background(true));
   double lo[3], hi[3];
   box_planes(img, lo, hi);
   const auto r = check_mesh(m, img, true);
@@ -349,7 +354,7 @@ TEST(Mesh_3, TwoSlabVolumesMatchVoxels)
   auto img = make_image(4, 5, 7, [](std::size_t, std::size_t, std::size_t k) { return k < 3 ? 4 : 9; }, {0.5, 2.0, 1.5}, {1, 2, 3});
   for(bool qef : {false, true}) {
     LDC::Mesh_statistics_3 st;
-    const Mesh m = LDC::labeled_dual_contouring_3(img, params::use_qef(qef).statistics(&st));
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).use_qef(qef).statistics(&st));
     const auto r = check_mesh(m, img);
     const double vox = 0.5 * 2.0 * 1.5;
     EXPECT_NEAR(r.volume.at(4), 4 * 5 * 3 * vox, 1e-10);
@@ -363,7 +368,7 @@ TEST(Mesh_3, CellSizeTwoKeepsTheBox)
 {
   auto img = make_image(9, 8, 7, [](std::size_t i, std::size_t j, std::size_t k) { return 1 + (i / 3 + j / 4 + k / 2) % 3; });
   LDC::Mesh_statistics_3 st;
-  const Mesh m = LDC::labeled_dual_contouring_3(img, params::cell_size(2).statistics(&st));
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).cell_size(2).statistics(&st));
   const auto r = check_mesh(m, img, false, 2);
   EXPECT_EQ(st.grid_points[0], 5u); // 0 2 4 6 8
   EXPECT_EQ(st.grid_points[1], 5u); // 0 2 4 6 7
@@ -399,7 +404,7 @@ void expect_same_files_for_1_2_4_threads_3(const Oracle& oracle, const std::stri
       std::vector<std::string> bytes;
       with_tbb_threads(threads, [&] {
         LDC::Mesh_statistics_3 st;
-        const Mesh m = LDC::labeled_dual_contouring_3(oracle, params::smoothing_iterations(smooth).statistics(&st));
+        const Mesh m = LDC::labeled_dual_contouring_3(oracle, params::adaptive(false).smoothing_iterations(smooth).statistics(&st));
         for(const char* ext : {".mesh", ".vtu"}) {
           const std::string path = dir + "/test_mesh_3_threads" + ext;
           LDC::IO::write_tetrahedral_mesh_3(path, m);
@@ -452,7 +457,7 @@ TEST(Mesh_3, RunningTwiceGivesIdenticalFiles)
   std::vector<std::string> first;
   for(int run = 0; run < 3; ++run) {
     // Runs 0 and 1 parallel, run 2 sequential: the output never depends on the schedule.
-    const Mesh m = LDC::labeled_dual_contouring_3(img, params::parallel(run != 2));
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).parallel(run != 2));
     std::vector<std::string> bytes;
     for(const char* ext : {".mesh", ".vtu", ".off", ".ply"}) {
       const std::string path = dir + "/test_mesh_3_twice" + ext;
@@ -469,7 +474,7 @@ TEST(Mesh_3, RunningTwiceGivesIdenticalFiles)
 TEST(Mesh_3, MeditReadBack)
 {
   auto img = random_image(5, 3, 11);
-  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false));
   std::ostringstream os;
   LDC::IO::write_medit(os, m);
   std::istringstream in(os.str());
@@ -534,7 +539,7 @@ TEST(Mesh_3, StatisticsReport)
 {
   auto img = random_image(6, 3, 5);
   LDC::Mesh_statistics_3 st;
-  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st).mesh_background(true));
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).statistics(&st).mesh_background(true));
   EXPECT_EQ(st.tetrahedra, m.tetrahedra.size());
   EXPECT_EQ(st.vertices, m.points.size());
   EXPECT_EQ(st.ambiguous_face_cells + st.ambiguous_body_cells, st.split_cells);
@@ -559,7 +564,7 @@ TEST(Mesh_3, RejectsReservedLabel)
 {
   LDC::Labeled_image_3<std::uint32_t> img(2, 2, 2);
   img.set_label(0, 0, 0, LDC::outside_label);
-  EXPECT_THROW(LDC::labeled_dual_contouring_3(img), std::invalid_argument);
+  EXPECT_THROW(LDC::labeled_dual_contouring_3(img, params::adaptive(false)), std::invalid_argument);
 }
 
 #if defined(LDC_TEST_HAS_VALIDATOR)
@@ -572,10 +577,10 @@ void check_smoothing(const Oracle& oracle, const char* what)
 {
   SCOPED_TRACE(what);
   LDC::Mesh_statistics_3 s0, s1;
-  const Mesh m0 = LDC::labeled_dual_contouring_3(oracle, params::statistics(&s0));
-  const Mesh m1 = LDC::labeled_dual_contouring_3(oracle, params::smoothing_iterations(3).statistics(&s1));
+  const Mesh m0 = LDC::labeled_dual_contouring_3(oracle, params::adaptive(false).statistics(&s0));
+  const Mesh m1 = LDC::labeled_dual_contouring_3(oracle, params::adaptive(false).smoothing_iterations(3).statistics(&s1));
   ASSERT_FALSE(m0.tetrahedra.empty());
-  const auto rep = LDC::validate_tetrahedral_mesh_3(m1, oracle, params::smoothing_iterations(3).lattice_checks(true));
+  const auto rep = LDC::validate_tetrahedral_mesh_3(m1, oracle, params::adaptive(false).smoothing_iterations(3).lattice_checks(true));
   EXPECT_TRUE(rep.ok()) << rep.text();
   ASSERT_EQ(m0.points.size(), m1.points.size());
   EXPECT_EQ(m0.tetrahedra, m1.tetrahedra);
@@ -629,8 +634,8 @@ TEST(Mesh_3, SmoothingImprovesQualityKeepsConnectivity)
 TEST(Mesh_3, SmoothingOffByDefault)
 {
   const auto img = LDC::voronoi_polycrystal_3({8, 8, 8}, 5, 3);
-  const Mesh a = LDC::labeled_dual_contouring_3(img);
-  const Mesh b = LDC::labeled_dual_contouring_3(img, params::smoothing_iterations(0));
+  const Mesh a = LDC::labeled_dual_contouring_3(img, params::adaptive(false));
+  const Mesh b = LDC::labeled_dual_contouring_3(img, params::adaptive(false).smoothing_iterations(0));
   EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(params::default_values().smoothing_iterations_, 0);
 }
@@ -659,7 +664,7 @@ TEST(Mesh_3, GridRuleRefusesOverflowingOrInexactCoordinates)
     img.set_spacing(c.spacing);
     img.set_origin(c.origin);
     try {
-      LDC::labeled_dual_contouring_3(img);
+      LDC::labeled_dual_contouring_3(img, params::adaptive(false));
       ADD_FAILURE() << "accepted";
     } catch(const std::invalid_argument& e) {
       EXPECT_NE(std::string(e.what()).find(c.message), std::string::npos) << e.what();
@@ -672,7 +677,7 @@ TEST(Mesh_3, GridRuleRefusesOverflowingOrInexactCoordinates)
                            {{1e30, 1e29, 3e29}, {-3e30, 1e31, 0}, ""}};
   for(const Case& c : accepted) {
     const auto img = make_image(3, 3, 3, one, c.spacing, c.origin);
-    const Mesh m = LDC::labeled_dual_contouring_3(img);
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false));
     check_mesh(m, img);
     EXPECT_EQ(m.tetrahedra.size(), 24u);
   }
@@ -688,7 +693,7 @@ TEST(Mesh_3, ThinImagesSingleVoxelsAndLabelsNearTwoToThe32)
     for(bool bg : {false, true}) {
       SCOPED_TRACE(std::to_string(d[0]) + "x" + std::to_string(d[1]) + "x" + std::to_string(d[2]) + (bg ? " bg" : ""));
       const auto img = make_image(d[0], d[1], d[2], [&](std::size_t, std::size_t, std::size_t) { return 1 + splitmix(seed) % 3; });
-      const Mesh m = LDC::labeled_dual_contouring_3(img, params::mesh_background(bg));
+      const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).mesh_background(bg));
       ASSERT_FALSE(m.tetrahedra.empty());
       const auto r = check_mesh(m, img, bg);
       double v = 0;
@@ -701,7 +706,7 @@ TEST(Mesh_3, ThinImagesSingleVoxelsAndLabelsNearTwoToThe32)
   {
     LDC::Labeled_image_3<std::uint32_t> img(1, 1, 1);
     img.set_label(0, 0, 0, top);
-    const Mesh m = LDC::labeled_dual_contouring_3(img);
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false));
     check_mesh(m, img);
     EXPECT_EQ(std::set<std::uint32_t>(m.tetrahedron_materials.begin(), m.tetrahedron_materials.end()), std::set<std::uint32_t>{top});
   }
@@ -709,7 +714,7 @@ TEST(Mesh_3, ThinImagesSingleVoxelsAndLabelsNearTwoToThe32)
     LDC::Labeled_image_3<std::uint32_t> img(4, 3, 3);
     img.set_label(1, 1, 1, top);
     img.set_label(2, 1, 1, top - 1);
-    const Mesh m = LDC::labeled_dual_contouring_3(img, params::mesh_background(bg));
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).mesh_background(bg));
     check_mesh(m, img, bg);
     const std::set<std::uint32_t> mats(m.tetrahedron_materials.begin(), m.tetrahedron_materials.end());
     const std::set<std::uint32_t> want = bg ? std::set<std::uint32_t>{0, top - 1, top} : std::set<std::uint32_t>{top - 1, top};
@@ -721,7 +726,7 @@ TEST(Mesh_3, ThinImagesSingleVoxelsAndLabelsNearTwoToThe32)
     EXPECT_EQ(pairs.count(Pair{{0u, top}}), bg ? 1u : 0u);
   }
   // All background: an empty mesh (ldcmesh refuses it: "nothing to mesh").
-  const Mesh empty = LDC::labeled_dual_contouring_3(LDC::Labeled_image_3<std::uint8_t>(4, 3, 2));
+  const Mesh empty = LDC::labeled_dual_contouring_3(LDC::Labeled_image_3<std::uint8_t>(4, 3, 2), params::adaptive(false));
   EXPECT_TRUE(empty.tetrahedra.empty());
   EXPECT_TRUE(empty.interface_triangles.empty());
 }
@@ -730,7 +735,7 @@ TEST(Mesh_3, MaxMemoryRefusesBeforeAllocating)
 {
   const auto img = LDC::voronoi_polycrystal_3({16, 14, 12}, 10, 7);
   LDC::Mesh_statistics_3 st;
-  const Mesh m = LDC::labeled_dual_contouring_3(img, params::statistics(&st));
+  const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false).statistics(&st));
   // The prediction covers at least the mesh itself and stays within 1.5x of the arrays it names
   // (mesh, octree, one write) plus its fixed allowances (2 MB for the writer, 4 MB for TBB).
   const std::size_t mesh_bytes = 24 * m.points.size() + 20 * m.tetrahedra.size() + 20 * m.interface_triangles.size();
@@ -740,7 +745,7 @@ TEST(Mesh_3, MaxMemoryRefusesBeforeAllocating)
   // Under the prediction: refused with the figures; at it: meshed, the same mesh.
   for(std::size_t limit : {std::size_t(1000), st.estimated_peak_bytes - 1}) {
     try {
-      LDC::labeled_dual_contouring_3(img, params::max_memory(limit));
+      LDC::labeled_dual_contouring_3(img, params::adaptive(false).max_memory(limit));
       ADD_FAILURE() << "accepted under " << limit;
     } catch(const LDC::Memory_limit_error& e) {
       EXPECT_EQ(e.limit_bytes, limit);
@@ -749,11 +754,11 @@ TEST(Mesh_3, MaxMemoryRefusesBeforeAllocating)
       EXPECT_NE(std::string(e.what()).find(", limit "), std::string::npos) << e.what();
     }
   }
-  const Mesh again = LDC::labeled_dual_contouring_3(img, params::max_memory(st.estimated_peak_bytes));
+  const Mesh again = LDC::labeled_dual_contouring_3(img, params::adaptive(false).max_memory(st.estimated_peak_bytes));
   EXPECT_EQ(again.tetrahedra, m.tetrahedra);
   // Smoothing needs more (on a small mesh the writer's fixed buffer allowance can dominate).
   LDC::Mesh_statistics_3 st2;
-  LDC::labeled_dual_contouring_3(img, params::smoothing_iterations(1).statistics(&st2));
+  LDC::labeled_dual_contouring_3(img, params::adaptive(false).smoothing_iterations(1).statistics(&st2));
   EXPECT_GE(st2.estimated_peak_bytes, st.estimated_peak_bytes);
   LDC::internal::Memory_counts_3 c;
   c.ext_points = c.cells = 1000000;
@@ -791,4 +796,29 @@ TEST(Mesh_3, EveryStageReportsRisingFractionsThenOneEnd)
   const std::vector<std::string> expected = {"octree", "vertex ids", "minimizers", "extraction", "repair", "statistics",
                                              "validate", "read mesh", "improvement"};
   EXPECT_EQ(progress_stages(events), expected);
+}
+
+// Issue 8: the adaptive octree is what a caller gets without asking; adaptive(false) is the
+// uniform mesh of one cell per voxel.
+TEST(Mesh_3, AdaptiveOctreeIsTheDefault)
+{
+  auto img = make_image(16, 16, 16, [](std::size_t i, std::size_t j, std::size_t k) {
+    return std::uint16_t(1 + (i >= 7) + 2 * (j + k >= 20));
+  });
+  LDC::Mesh_statistics_3 sd, su;
+  const Mesh d = LDC::labeled_dual_contouring_3(img, params::statistics(&sd));
+  const Mesh a = LDC::labeled_dual_contouring_3(img, params::adaptive(true));
+  const Mesh u = LDC::labeled_dual_contouring_3(img, params::adaptive(false).statistics(&su));
+  EXPECT_EQ(d.tetrahedra, a.tetrahedra);
+  EXPECT_EQ(d.points, a.points);
+  EXPECT_GT(sd.coarse_leaves, 0u);
+  EXPECT_EQ(su.coarse_leaves, 0u);
+  EXPECT_LT(5 * d.tetrahedra.size(), u.tetrahedra.size());
+  check_mesh(d, img, false, 1, true);
+  check_mesh(u, img);
+#ifdef LDC_TEST_HAS_VALIDATOR
+  // The validator's defaults judge the default mesh, lattice checks included.
+  const auto r = LDC::validate_tetrahedral_mesh_3(d, img, params::lattice_checks(true));
+  EXPECT_TRUE(r.ok()) << r.text();
+#endif
 }

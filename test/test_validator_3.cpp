@@ -256,7 +256,7 @@ TEST_F(Broken_mesh_3, RemovedInteriorTetIsAHole)
   EXPECT_GE(r.count(Check_3::topology), 1u) << show(r);  // a cavity: chi 1 + 1
   EXPECT_EQ(material(r, 2)->euler, 2);
   // Lattice: the 4 faces of the cavity have no background grid point anywhere near.
-  const auto rl = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  const auto rl = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::adaptive(false).lattice_checks(true));
   EXPECT_EQ(rl.count(Check_3::boundary), 4u) << show(rl);
 }
 
@@ -303,7 +303,7 @@ TEST_F(Broken_mesh_3, ReversedInterfaceTriangleFailsTheLatticeConventionOnly)
 {
   auto mesh = good;
   std::swap(mesh.interface_triangles[3][1], mesh.interface_triangles[3][2]);
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::adaptive(false).lattice_checks(true));
   EXPECT_EQ(r.count(Check_3::interface), 1u) << show(r);
   EXPECT_NE(r.failures[0].find("oriented"), std::string::npos) << show(r);
   // Neutral: either orientation is consistent with the tets on either side.
@@ -337,7 +337,7 @@ TEST_F(Broken_mesh_3, WrongMaterialFailsLocalityAndTopology)
   auto mesh = good;
   const std::size_t t = interior_tet(2);
   mesh.tetrahedron_materials[t] = 1; // a tet of 1 in the middle of the block of 2
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::adaptive(false).lattice_checks(true));
   EXPECT_EQ(r.count(Check_3::locality), 1u) << show(r);
   EXPECT_GE(r.count(Check_3::topology), 1u) << show(r);
   EXPECT_GE(r.count(Check_3::interface), 4u) << show(r);
@@ -421,7 +421,7 @@ TEST(Validator_3, ShiftedGridPointIsLostToTheLatticeRuleOnly)
   const Point_3 centre(0.3 + 1.0 * 0.1, 0.7 + 1.0 * 0.1, 1.1 + 1.0 * 0.1);
   for(auto& p : mesh.points)
     if(p == centre) p = Point_3(std::nextafter(p.x(), 1e9), p.y(), p.z());
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::adaptive(false).lattice_checks(true));
   EXPECT_EQ(r.count(Check_3::grid_point_grain), 1u) << show(r);
   EXPECT_EQ(r.count(Check_3::lost_grain), 0u) << show(r);
   const auto rn = LDC::validate_tetrahedral_mesh_3(mesh, img);
@@ -438,7 +438,7 @@ TEST(Validator_3, BackgroundFacesMustBeNearTheBackground)
   holed.set_label(1, 2, 1, 0);
   const auto mesh = voxel_mesh(holed, false);
   ASSERT_TRUE(LDC::validate_tetrahedral_mesh_3(mesh, holed).ok());
-  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::adaptive(false).lattice_checks(true));
   EXPECT_EQ(r.count(Check_3::boundary), 6u * 4 * 2) << show(r); // every face of the voxel cavity
   EXPECT_GE(r.count(Check_3::topology), 1u);
   // Neutral: the cavity is a face against the unmeshed space; its topology gives it away.
@@ -475,7 +475,7 @@ TEST(Validator_3, CoarseMeshFromElsewherePassesTheNeutralChecksOnly)
   EXPECT_EQ(material(r, 1)->grains, 1u);
   EXPECT_EQ(material(r, 2)->lost_grains, 0u);
   EXPECT_EQ(material(r, 2)->reference_euler, 1);
-  const auto rl = LDC::validate_tetrahedral_mesh_3(c.mesh, c.fine, LDC::parameters::lattice_checks(true));
+  const auto rl = LDC::validate_tetrahedral_mesh_3(c.mesh, c.fine, LDC::parameters::adaptive(false).lattice_checks(true));
   EXPECT_EQ(rl.count(Check_3::grid_point_grain), 2u) << show(rl);
 }
 
@@ -493,7 +493,7 @@ TEST(Validator_3, InterfaceTrianglesInEitherOrientationAndPairOrder)
   }
   auto r = LDC::validate_tetrahedral_mesh_3(m, c.fine);
   EXPECT_TRUE(r.ok()) << show(r);
-  EXPECT_GE(LDC::validate_tetrahedral_mesh_3(m, c.fine, LDC::parameters::lattice_checks(true)).count(Check_3::interface), 1u);
+  EXPECT_GE(LDC::validate_tetrahedral_mesh_3(m, c.fine, LDC::parameters::adaptive(false).lattice_checks(true)).count(Check_3::interface), 1u);
   // Once per side: each (1,2) triangle also given in the other orientation.
   m = c.mesh;
   std::size_t copies = 0;
@@ -506,7 +506,7 @@ TEST(Validator_3, InterfaceTrianglesInEitherOrientationAndPairOrder)
   ASSERT_GT(copies, 0u);
   r = LDC::validate_tetrahedral_mesh_3(m, c.fine);
   EXPECT_TRUE(r.ok()) << show(r);
-  EXPECT_EQ(LDC::validate_tetrahedral_mesh_3(m, c.fine, LDC::parameters::lattice_checks(true)).count(Check_3::interface), copies);
+  EXPECT_EQ(LDC::validate_tetrahedral_mesh_3(m, c.fine, LDC::parameters::adaptive(false).lattice_checks(true)).count(Check_3::interface), copies);
   // A second copy in the same orientation, a third copy, a copy naming other materials: fail.
   auto m2 = m;
   m2.interface_triangles.push_back(m.interface_triangles[0]);
@@ -577,7 +577,7 @@ TEST_F(Broken_mesh_3, JitteredVoxelMeshPassesTheNeutralChecks)
   }
   const auto r = LDC::validate_tetrahedral_mesh_3(mesh, img);
   EXPECT_TRUE(r.ok()) << show(r);
-  const auto rl = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::lattice_checks(true));
+  const auto rl = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::adaptive(false).lattice_checks(true));
   EXPECT_EQ(rl.count(Check_3::grid_point_grain), 2u) << show(rl);
 }
 
@@ -1026,8 +1026,8 @@ TEST(Validator_3, SameReportForAnyNumberOfThreads)
   for(std::size_t t = 0; t < mesh.tetrahedra.size(); t += 997) std::swap(mesh.tetrahedra[t][0], mesh.tetrahedra[t][1]);
   mesh.interface_triangles.resize(mesh.interface_triangles.size() - 50);
   mesh.triangle_materials.resize(mesh.triangle_materials.size() - 50);
-  const auto a = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::parallel(false).lattice_checks(true));
-  const auto b = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::parallel(true).lattice_checks(true));
+  const auto a = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::parallel(false).adaptive(false).lattice_checks(true));
+  const auto b = LDC::validate_tetrahedral_mesh_3(mesh, img, LDC::parameters::parallel(true).adaptive(false).lattice_checks(true));
   EXPECT_FALSE(a.ok());
   EXPECT_GE(a.count(Check_3::orientation), 10u);
   EXPECT_EQ(a.text(), b.text());

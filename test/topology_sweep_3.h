@@ -65,7 +65,8 @@ inline LDC::parameters::Named_parameters params(bool bg, bool parallel = false)
   // The mesher ignores lattice_checks; the validator judges the mesher's own meshes by all checks.
   auto np = LDC::parameters::mesh_background(bg).parallel(parallel).lattice_checks(true);
   const Sweep_mesher& m = sweep_mesher();
-  if(m.adaptive) np.adaptive(true).approximation_error(m.tolerance).max_cell_size(m.max_cell_size);
+  np.adaptive(m.adaptive);
+  if(m.adaptive) np.approximation_error(m.tolerance).max_cell_size(m.max_cell_size);
   return np;
 }
 

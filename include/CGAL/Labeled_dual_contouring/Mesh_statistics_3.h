@@ -101,16 +101,34 @@ inline void init_measure_3(Mesh_statistics_3::Measure& m, const char* name, doub
   m.mean = 0;
 }
 
-inline void add_to_measure_3(Mesh_statistics_3::Measure& m, double x)
+// A measure while values are added: the bin scale computed once and the bins in the object, so
+// that adding a value (five per tet) costs no division and no indirection.
+struct Measure_accumulator_3
 {
-  m.min = std::min(m.min, x);
-  m.max = std::max(m.max, x);
-  m.mean += x;
-  const std::size_t n = m.histogram.size();
-  double f = (x - m.lo) / (m.hi - m.lo) * double(n);
-  std::size_t b = (f <= 0 || !(f == f)) ? 0 : std::min<std::size_t>(n - 1, std::size_t(f));
-  ++m.histogram[b];
-}
+  double min, max, sum = 0, lo, scale;
+  std::size_t n;
+  std::array<std::size_t, 16> bins{};
+  // At most 16 bins (init_measure_3 is given 9 or 10).
+  explicit Measure_accumulator_3(const Mesh_statistics_3::Measure& m)
+    : min(m.min), max(m.max), lo(m.lo), scale(double(m.histogram.size()) / (m.hi - m.lo)),
+      n(std::min<std::size_t>(16, m.histogram.size()))
+  {}
+  void add(double x)
+  {
+    min = std::min(min, x);
+    max = std::max(max, x);
+    sum += x;
+    const double f = (x - lo) * scale;
+    ++bins[(f <= 0 || !(f == f)) ? 0 : std::min<std::size_t>(n - 1, std::size_t(f))];
+  }
+  void merge_into(Mesh_statistics_3::Measure& m) const
+  {
+    m.min = std::min(m.min, min);
+    m.max = std::max(m.max, max);
+    m.mean += sum;
+    for(std::size_t i = 0; i < n; ++i) m.histogram[i] += bins[i];
+  }
+};
 
 inline void finish_measure_3(Mesh_statistics_3::Measure& m, std::size_t count)
 {
@@ -177,13 +195,15 @@ inline Tetrahedron_quality tetrahedron_quality(const Tetrahedral_mesh_3::Point_3
   using namespace internal;
   const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
   const Tet_lengths_3 tl(v);
-  double lmin = std::numeric_limits<double>::infinity(), lmax = 0;
+  double lmin2 = std::numeric_limits<double>::infinity(), lmax2 = 0;
   for(double l2 : tl.l2) {
-    lmin = std::min(lmin, std::sqrt(l2));
-    lmax = std::max(lmax, std::sqrt(l2));
+    lmin2 = std::min(lmin2, l2);
+    lmax2 = std::max(lmax2, l2);
   }
   Tetrahedron_quality q;
-  q.edge_ratio = lmin > 0 ? lmax / lmin : std::numeric_limits<double>::infinity();
+  // Divisions and square roots are most of this function's cost (it runs once per tet of every
+  // mesh): one of each for the edge ratio, one division per face normal.
+  q.edge_ratio = lmin2 > 0 ? std::sqrt(lmax2 / lmin2) : std::numeric_limits<double>::infinity();
   q.volume = tl.volume;
   q.joe_liu = tl.joe_liu();
   // Face normals (outward for a positive tet): face i is opposite vertex i.
@@ -192,7 +212,8 @@ inline Tetrahedron_quality tetrahedron_quality(const Tetrahedral_mesh_3::Point_3
   for(int i = 0; i < 4; ++i) {
     n[i] = q_cross_3(q_sub_3(v[F[i][1]], v[F[i][0]]), q_sub_3(v[F[i][2]], v[F[i][0]]));
     const double l = q_norm_3(n[i]);
-    if(l > 0) for(double& c : n[i]) c /= l;
+    const double r = l > 0 ? 1.0 / l : 0.0;
+    for(double& c : n[i]) c *= r;
   }
   // acos is decreasing: the extreme angles come from the extreme cosines, two acos per tet.
   double cmin = 1, cmax = -1;
@@ -222,14 +243,6 @@ inline double triangle_aspect_ratio(const Tetrahedral_mesh_3::Point_3& p0, const
 }
 
 namespace internal {
-inline void merge_measure_3(Mesh_statistics_3::Measure& into, const Mesh_statistics_3::Measure& m)
-{
-  into.min = std::min(into.min, m.min);
-  into.max = std::max(into.max, m.max);
-  into.mean += m.mean;
-  for(std::size_t i = 0; i < into.histogram.size(); ++i) into.histogram[i] += m.histogram[i];
-}
-
 // Runs f(chunk) for chunks 0..n-1, in parallel when TBB is there. Chunks are fixed by the input
 // size only, and merged in chunk order, so the statistics do not depend on the schedule.
 template <class F>
@@ -253,7 +266,6 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
                                    const std::function<void()>& chunk_done = {})
 {
   using namespace internal;
-  typedef Mesh_statistics_3::Measure Measure;
   s.vertices = mesh.points.size();
   s.tetrahedra = mesh.tetrahedra.size();
   s.interface_triangles = mesh.interface_triangles.size();
@@ -269,15 +281,14 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   const std::size_t chunks = quality_chunks_3(nt);
   struct Chunk
   {
-    Measure er, jl, mind, maxd, vol, ta;
+    Measure_accumulator_3 er, jl, mind, maxd, ta;
+    std::vector<Measure_accumulator_3> vol; // after the first pass, which finds the bins' range
     double vmax = 0;
     std::vector<std::pair<std::uint32_t, std::pair<double, std::size_t>>> mats; // runs of one material
   };
-  std::vector<Chunk> ch(chunks);
-  for(auto& c : ch) {
-    c.er = s.edge_ratio; c.jl = s.joe_liu; c.mind = s.min_dihedral; c.maxd = s.max_dihedral;
-    c.vol = s.volume; c.ta = s.triangle_aspect;
-  }
+  std::vector<Chunk> ch(chunks, Chunk{Measure_accumulator_3(s.edge_ratio), Measure_accumulator_3(s.joe_liu),
+                                      Measure_accumulator_3(s.min_dihedral), Measure_accumulator_3(s.max_dihedral),
+                                      Measure_accumulator_3(s.triangle_aspect), {}, 0, {}});
   auto volume_of = [&](std::size_t t) {
     const auto& T = mesh.tetrahedra[t];
     const auto &a = mesh.points[T[0]], &b = mesh.points[T[1]], &c = mesh.points[T[2]], &d = mesh.points[T[3]];
@@ -290,10 +301,10 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
     for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) {
       const auto& T = mesh.tetrahedra[t];
       const auto q = tetrahedron_quality(mesh.points[T[0]], mesh.points[T[1]], mesh.points[T[2]], mesh.points[T[3]]);
-      add_to_measure_3(c.er, q.edge_ratio);
-      add_to_measure_3(c.jl, q.joe_liu);
-      add_to_measure_3(c.mind, q.min_dihedral);
-      add_to_measure_3(c.maxd, q.max_dihedral);
+      c.er.add(q.edge_ratio);
+      c.jl.add(q.joe_liu);
+      c.mind.add(q.min_dihedral);
+      c.maxd.add(q.max_dihedral);
       c.vmax = std::max(c.vmax, q.volume);
       const std::uint32_t m = mesh.tetrahedron_materials[t];
       if(c.mats.empty() || c.mats.back().first != m) c.mats.push_back({m, {0.0, 0}});
@@ -302,7 +313,7 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
     }
     for(std::size_t f = k * nf / chunks, e = (k + 1) * nf / chunks; f < e; ++f) {
       const auto& tr = mesh.interface_triangles[f];
-      add_to_measure_3(c.ta, triangle_aspect_ratio(mesh.points[tr[0]], mesh.points[tr[1]], mesh.points[tr[2]]));
+      c.ta.add(triangle_aspect_ratio(mesh.points[tr[0]], mesh.points[tr[1]], mesh.points[tr[2]]));
     }
     if(chunk_done) chunk_done();
   });
@@ -310,9 +321,10 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   for(const auto& c : ch) vmax = std::max(vmax, c.vmax);
   // Volumes are binned relative to the largest tetrahedron, since the scale is the image's.
   s.volume.hi = vmax > 0 ? vmax : 1;
-  for(auto& c : ch) c.vol.hi = s.volume.hi;
+  for(auto& c : ch) c.vol.assign(1, Measure_accumulator_3(s.volume));
   for_each_chunk_3(chunks, [&](std::size_t k) {
-    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) add_to_measure_3(ch[k].vol, volume_of(t));
+    Measure_accumulator_3& vol = ch[k].vol[0];
+    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) vol.add(volume_of(t));
     if(chunk_done) chunk_done();
   });
   std::unordered_map<std::uint32_t, std::size_t> index;
@@ -322,12 +334,12 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
     s.materials[i].tetrahedra = 0;
   }
   for(const auto& c : ch) {
-    merge_measure_3(s.edge_ratio, c.er);
-    merge_measure_3(s.joe_liu, c.jl);
-    merge_measure_3(s.min_dihedral, c.mind);
-    merge_measure_3(s.max_dihedral, c.maxd);
-    merge_measure_3(s.volume, c.vol);
-    merge_measure_3(s.triangle_aspect, c.ta);
+    c.er.merge_into(s.edge_ratio);
+    c.jl.merge_into(s.joe_liu);
+    c.mind.merge_into(s.min_dihedral);
+    c.maxd.merge_into(s.max_dihedral);
+    c.vol[0].merge_into(s.volume);
+    c.ta.merge_into(s.triangle_aspect);
     for(const auto& r : c.mats) {
       auto it = index.find(r.first);
       if(it == index.end()) {

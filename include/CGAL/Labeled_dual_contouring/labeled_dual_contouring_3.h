@@ -97,8 +97,9 @@ bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
 /// the image box (voxel box, half a voxel beyond the outer voxel centres) with planar box faces.
 /// Every tetrahedron is positively oriented under exact `CGAL::orientation`.
 ///
-/// Named parameters: `cell_size` (leaf edge in voxels; above 1 small grains can be lost),
-/// `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
+/// Named parameters: `adaptive` (default true: the topology-safe adaptive octree, with
+/// `approximation_error` in voxels and `max_cell_size`; false: one cell per voxel),
+/// `cell_size` (finest leaf edge in voxels; above 1 small grains can be lost), `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
 /// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off),
 /// `improve_quality` (run `improve_tetrahedral_mesh_3()` on the result; default off) with its
 /// `improvement_rounds`, `improvement_threshold`, `improvement_statistics`,
@@ -454,7 +455,12 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   times.emplace_back("vertex_ids", secs(t1, t2));
 
   // --- Minimizers ------------------------------------------------------------------------------
-  auto place_pieces = [&](std::size_t K, bool qef, const std::vector<std::uint8_t>* only) {
+  // The repair moves a minimizer in steps from its QEF position towards its safe one:
+  // safe + repair_fraction[step] (qef - safe); the last step is the safe position.
+  static const double repair_fraction[] = {1.0, 0.8, 0.6, 0.4, 0.2, 0.0};
+  const std::uint8_t safe_step = std::uint8_t(sizeof repair_fraction / sizeof repair_fraction[0] - 1);
+  auto place_pieces = [&](std::size_t K, bool qef, const std::vector<std::uint8_t>* only,
+                          const std::vector<std::uint8_t>* step = nullptr) {
     for(std::size_t J = 0; J < ncy; ++J)
       for(std::size_t I = 0; I < ncx; ++I) {
         const std::size_t cid = tree.cell_index(I, J, K);
@@ -464,7 +470,15 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
           if(v == no_vertex_3) continue;
           if(only && (*only)[v - piece_base] != 1) continue;
           const std::size_t C[3] = {I, J, K};
-          const Vec_3 x = (adaptive && adapt.level(cid) > 0) ? adapt.coarse_piece(C, qef) : mins.piece(I, J, K, int(pc - f), qef);
+          auto at = [&](bool q) {
+            return (adaptive && adapt.level(cid) > 0) ? adapt.coarse_piece(C, q) : mins.piece(I, J, K, int(pc - f), q);
+          };
+          Vec_3 x = at(qef);
+          if(step && (*step)[v - piece_base] < safe_step) {
+            const Vec_3 y = at(true);
+            const double fr = repair_fraction[(*step)[v - piece_base]];
+            for(int a = 0; a < 3; ++a) x[a] += fr * (y[a] - x[a]);
+          }
           mesh.points[v] = Point_3(x[0], x[1], x[2]);
         }
       }
@@ -513,10 +527,13 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   times.emplace_back("extraction", secs(t3, t4));
 
   // --- Orientation repair (algorithm.md section 4) --------------------------------------------
-  // Only the minimizers (tet slots 2 and 3) move; a tet whose minimizers are both at their safe
-  // positions is positive, so each round strictly grows the set of safe minimizers.
-  // state: 0 = QEF position, 1 = reset in this round, 2 = safe.
-  std::vector<std::uint8_t> state(n_used_pieces, np.use_qef_ ? 0 : 2);
+  // Only the minimizers (tet slots 2 and 3) move, one step per round towards their safe
+  // positions, so that a minimizer stays as close to its QEF position as the tets around it allow
+  // (jumping straight to the centre of a large leaf cost a grain of quadDomainCube 22% of its
+  // volume, 9.5% now). A tet whose minimizers are both at their safe positions is positive, and
+  // every round advances at least one minimizer, so the loop ends.
+  // step: how far towards the safe position (0 = QEF, safe_step = safe); moved: in this round.
+  std::vector<std::uint8_t> step(n_used_pieces, np.use_qef_ ? 0 : safe_step), moved(n_used_pieces, 0);
   std::size_t n_reset = 0, rounds = 0;
   const std::size_t ntet = mesh.tetrahedra.size();
   const std::size_t nchunks = std::max<std::size_t>(1, std::min<std::size_t>(256, ntet / 4096));
@@ -532,7 +549,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
       const std::size_t b0 = ch * ntet / nchunks, e0 = (ch + 1) * ntet / nchunks;
       for(std::size_t t = b0; t < e0; ++t) {
         const auto& T = mesh.tetrahedra[t];
-        if(!first_round && state[T[2] - piece_base] != 1 && state[T[3] - piece_base] != 1) continue;
+        if(!first_round && !moved[T[2] - piece_base] && !moved[T[3] - piece_base]) continue;
         const Point_3 &a = mesh.points[T[0]], &b = mesh.points[T[1]], &c = mesh.points[T[2]], &d = mesh.points[T[3]];
         if(CGAL::orientation(a, b, c, d) != CGAL::POSITIVE) { bad[ch].push_back(std::uint32_t(t)); continue; }
         if(is_sliver_3(a, b, c, d)) sliver[ch].push_back(std::uint32_t(t));
@@ -540,19 +557,24 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
       if(first_round) repair_progress.step();
     });
     first_round = false;
-    for(auto& s : state)
-      if(s == 1) s = 2;
+    std::fill(moved.begin(), moved.end(), std::uint8_t(0));
     std::size_t newly = 0;
+    // One step per minimizer and round; the number of minimizers that leave their QEF position.
+    auto advance = [&](std::uint32_t v) {
+      std::uint8_t& st = step[v - piece_base];
+      if(moved[v - piece_base]) return true;
+      if(st == safe_step) return false;
+      n_reset += (st == 0);
+      ++st;
+      moved[v - piece_base] = 1;
+      ++newly;
+      return true;
+    };
     for(const auto& b : bad)
       for(std::uint32_t t : b) {
         const auto& T = mesh.tetrahedra[t];
-        bool moved = false;
-        for(int i = 2; i < 4; ++i) {
-          std::uint8_t& st = state[T[i] - piece_base];
-          if(st == 0) { st = 1; ++newly; moved = true; }
-          else if(st == 1) moved = true;
-        }
-        if(!moved)
+        const bool m2 = advance(T[2]), m3 = advance(T[3]);
+        if(!m2 && !m3)
           throw std::logic_error("labeled_dual_contouring_3: a tetrahedron is not positive with its minimizers at "
                                  "their safe positions (tet " + std::to_string(t) + ")");
       }
@@ -561,16 +583,13 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     for(const auto& b : sliver)
       for(std::uint32_t t : b) {
         const auto& T = mesh.tetrahedra[t];
-        for(int i = 2; i < 4; ++i) {
-          std::uint8_t& st = state[T[i] - piece_base];
-          if(st == 0) { st = 1; ++newly; }
-        }
+        advance(T[2]);
+        advance(T[3]);
       }
     if(newly == 0) break;
     ++rounds;
     repair_progress.reach(1.0 - std::pow(0.5, double(rounds)));
-    n_reset += newly;
-    loop(0, ncz, [&](std::size_t K) { place_pieces(K, false, &state); });
+    loop(0, ncz, [&](std::size_t K) { place_pieces(K, false, &moved, &step); });
   }
   repair_progress.finish();
   auto t5 = now();
@@ -644,16 +663,23 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     const double vv = sp[0] * sp[1] * sp[2];
     // Progress: one step per voxel slice counted, one per chunk of the quality passes.
     Stage_progress_3 prog(np, "statistics", std::size_t(dims[2]) + 2 * quality_chunks_3(mesh.tetrahedra.size()));
-    std::unordered_map<std::uint32_t, std::size_t> counts;
-    std::uint32_t last = outside_label;
-    std::size_t* lastc = nullptr;
-    for(std::size_t k = 0; k < std::size_t(dims[2]); ++k, prog.step())
+    // Counted per slice in parallel, merged in slice order.
+    std::vector<std::vector<std::pair<std::uint32_t, std::size_t>>> slice_counts(static_cast<std::size_t>(dims[2]));
+    Stepping_loop_3<Layer_loop_3>{loop, prog}(0, std::size_t(dims[2]), [&](std::size_t k) {
+      std::unordered_map<std::uint32_t, std::size_t> c;
+      std::uint32_t last = outside_label;
+      std::size_t* lastc = nullptr;
       for(std::size_t j = 0; j < std::size_t(dims[1]); ++j)
         for(std::size_t i = 0; i < std::size_t(dims[0]); ++i) {
           const std::uint32_t l = std::uint32_t(oracle.label(i, j, k));
-          if(l != last || !lastc) { lastc = &counts[l]; last = l; }
+          if(l != last || !lastc) { lastc = &c[l]; last = l; }
           ++*lastc;
         }
+      slice_counts[k].assign(c.begin(), c.end());
+    });
+    std::unordered_map<std::uint32_t, std::size_t> counts;
+    for(const auto& sc : slice_counts)
+      for(const auto& x : sc) counts[x.first] += x.second;
     for(const auto& c : counts) {
       if(!meshed(c.first)) continue;
       Mesh_statistics_3::Material m;

@@ -43,9 +43,13 @@ struct Named_parameters
   /// 3D only: sweeps of the optional quality improvement (Zhang & Qian section 6, geometric
   /// flow): interior and interface vertices move, connectivity never changes. 0 (default): off.
   int smoothing_iterations_ = 0;
-  /// 3D: adaptive octree (algorithm.md section 8): leaves merge where every material's topology
-  /// and the interfaces within `approximation_error` allow it.
-  bool adaptive_ = false;
+  /// 3D: adaptive octree (algorithm.md section 8, the default): leaves merge where every
+  /// material's topology and the interfaces within `approximation_error` allow it; false: one
+  /// cell per voxel (the uniform hybrid octree, about 12 tets per voxel). The validator reads it
+  /// too, for its lattice checks only: an adaptive mesh's elements may span several cells, so its
+  /// locality radius grows by each element's extent; pass `adaptive(false)` to hold a uniform
+  /// mesh to the strict one-cell radius.
+  bool adaptive_ = true;
   /// 3D adaptive: largest RMS distance, in voxels, from a merged leaf's minimizer to the
   /// interface planes (Hermite data) inside it.
   double approximation_error_ = 0.5;
