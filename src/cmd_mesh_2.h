@@ -30,8 +30,8 @@ namespace ldcmesh {
 inline void mesh_2_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh2d IMAGE -o OUT.{mesh,vtu,svg} [-o more] [--cell-size N]\n"
-         "                      [--adaptive [--max-cell-size N]] [--mesh-background] [--no-qef]\n"
-         "                      [--validate] [--max-memory SIZE] [--json]\n"
+         "                      [--adaptive [--max-cell-size N] [--tolerance E]] [--mesh-background]\n"
+         "                      [--no-qef] [--validate] [--max-memory SIZE] [--json]\n"
          "Triangle mesh of a 2D label image (nz = 1): one region per label, conforming across\n"
          "interfaces, filling the pixel rectangle. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -41,9 +41,12 @@ inline void mesh_2_usage(std::ostream& out)
          "                      (VTK, label as cell data 'material'), .svg (picture); repeatable;\n"
          "                      required (no default)\n"
          "  --cell-size N       leaf cell edge in pixels (default 1: every pixel centre is a vertex)\n"
-         "  --adaptive          coarsen regions of one label in a 2:1 balanced quadtree (default off)\n"
+         "  --adaptive          coarsen a 2:1 balanced quadtree where no label's topology changes\n"
+         "                      (default off)\n"
          "  --max-cell-size N   largest adaptive cell, in pixels (default 16 x cell size; rounded\n"
          "                      down to cell size times a power of two)\n"
+         "  --tolerance E       largest RMS distance, in pixels, from a merged cell's vertex to the\n"
+         "                      interface inside it (default 0.5)\n"
          "  --mesh-background   mesh label 0 too (default off: label 0 is background)\n"
          "  --no-qef            minimizers at cell centres instead of the QEF (default: QEF)\n"
          "  --validate          check the mesh (orientation, conformity, interfaces, topology per\n"
@@ -74,7 +77,8 @@ inline int cmd_mesh_2(int argc, char** argv)
   std::vector<std::string> outputs;
   std::size_t cell_size = 1, max_cell_size = 0;
   bool adaptive = false, background = false, json = false, qef = true, validate = false;
-  bool max_memory_given = false;
+  bool max_memory_given = false, tolerance_given = false;
+  double tolerance = 0.5;
   std::size_t max_memory = 0;
   for(int a = 1; a < argc; ++a) {
     const std::string arg = argv[a];
@@ -91,6 +95,7 @@ inline int cmd_mesh_2(int argc, char** argv)
     }
     else if(arg == "--cell-size") cell_size = parse_positive_size(arg, value());
     else if(arg == "--max-cell-size") max_cell_size = parse_positive_size(arg, value());
+    else if(arg == "--tolerance") { tolerance = parse_positive_double(arg, value()); tolerance_given = true; }
     else if(arg == "--max-memory") { max_memory = parse_memory_size(arg, value()); max_memory_given = true; }
     else if(arg == "--adaptive") adaptive = true;
     else if(arg == "--mesh-background") background = true;
@@ -104,6 +109,7 @@ inline int cmd_mesh_2(int argc, char** argv)
   if(image_path.empty()) throw Usage_error("no image given (try 'ldcmesh mesh2d --help')");
   if(outputs.empty()) throw Usage_error("no output given (-o OUT.mesh, OUT.vtu or OUT.svg)");
   if(max_cell_size != 0 && !adaptive) throw Usage_error("--max-cell-size needs --adaptive");
+  if(tolerance_given && !adaptive) throw Usage_error("--tolerance needs --adaptive");
   for(const std::string& out : outputs) check_writable(out);
   if(adaptive && max_cell_size == 0) max_cell_size = 16 * cell_size;
   if(adaptive && max_cell_size < cell_size)
@@ -114,7 +120,7 @@ inline int cmd_mesh_2(int argc, char** argv)
   const IO::Any_label_image_3 image = IO::read_label_image(image_path, with_progress(display, "read", IO::Read_options()));
   display.begin("mesh");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
-  if(adaptive) np.max_cell_size(max_cell_size);
+  if(adaptive) np.max_cell_size(max_cell_size).approximation_error(tolerance);
   const std::size_t in_use = resident_memory_bytes();
   if(!max_memory_given) max_memory = available_memory_bytes();
   np.max_memory(mesher_memory_budget(image_path, max_memory, in_use));
@@ -173,11 +179,13 @@ inline int cmd_mesh_2(int argc, char** argv)
     o << "{\"file\": " << json_string(image_path) << ", \"dimensions\": [" << dims[0] << ", " << dims[1] << "]"
       << ", \"cell_size\": " << cell_size << ", \"adaptive\": " << (adaptive ? "true" : "false")
       << ", \"max_cell_size\": " << (adaptive ? max_cell_size : cell_size)
+      << ", \"tolerance\": " << (adaptive ? num(tolerance) : std::string("null"))
       << ", \"mesh_background\": " << (background ? "true" : "false")
       << ", \"vertices\": " << st.vertices << ", \"triangles\": " << st.triangles
       << ", \"interface_segments\": " << st.interface_segments << ", \"materials\": " << st.materials
       << ", \"leaf_quads\": " << st.leaf_quads << ", \"finest_leaf_quads\": " << st.finest_leaf_quads
-      << ", \"largest_leaf\": " << st.coarsest_leaf_size << ", \"pad_cells\": " << st.pad_cells
+      << ", \"largest_leaf\": " << st.coarsest_leaf_size << ", \"coarse_interface_leaves\": " << st.coarse_interface_leaves
+      << ", \"pad_cells\": " << st.pad_cells
       << ", \"split_quads\": " << st.split_quads << ", \"ambiguous_cells\": " << st.ambiguous_cells()
       << ", \"cells_by_case\": {";
     for(std::size_t c = 0; c < LDC::number_of_quad_cases_2; ++c)
@@ -194,7 +202,8 @@ inline int cmd_mesh_2(int argc, char** argv)
     o << "image:        " << image_path << " (" << dims[0] << " x " << dims[1] << " pixels, spacing "
       << num(spacing[0]) << " " << num(spacing[1]) << ")\n"
       << "quadtree:     " << st.leaf_quads << " leaves (" << st.finest_leaf_quads << " at cell size " << cell_size
-      << ", largest " << st.coarsest_leaf_size << " px), " << st.pad_cells << " pad cells\n"
+      << ", largest " << st.coarsest_leaf_size << " px, " << st.coarse_interface_leaves << " coarse with a label change), "
+      << st.pad_cells << " pad cells\n"
       << "cases:       ";
     for(std::size_t c = 0; c < LDC::number_of_quad_cases_2; ++c)
       o << " " << LDC::quad_case_name(LDC::Quad_case_2(c)) << ": " << st.cells_by_case[c];

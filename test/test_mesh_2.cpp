@@ -5,6 +5,7 @@
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_2.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_2.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/adaptive_quadtree_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/quadtree_2.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_2.h>
@@ -343,18 +344,23 @@ TEST(Mesh_2, AdaptiveAgreesWithUniformAndCoarsens)
   EXPECT_LT(double(adaptive_tris), 0.8 * double(uniform_tris));
 }
 
-TEST(Quadtree_2, BalancedCoveringAndHomogeneous)
+TEST(Quadtree_2, BalancedCoveringAndTopologySafe)
 {
-  // A disc on a non-power-of-two grid: leaves cover every extended cell once, coarse leaves are
-  // homogeneous (sides included), side neighbours differ by at most one level.
+  // A disc on a non-power-of-two grid: leaves cover every extended cell once, side neighbours
+  // differ by at most one level, and every coarse leaf satisfies what extraction relies on
+  // (algorithm.md section 8b): along each side the labels change at most once, and a leaf whose
+  // corners carry one label holds only that label.
   LDC::internal::Grid_2 grid;
   Image img(45, 29);
   for(std::size_t j = 0; j < 29; ++j)
     for(std::size_t i = 0; i < 45; ++i)
       img.set_label(i, j, (double(i) - 30) * (double(i) - 30) + (double(j) - 12) * (double(j) - 12) < 64 ? 2 : 1);
   LDC::internal::sample_grid_2(img, 1, grid);
+  LDC::internal::Quadtree_levels_2 levels;
+  LDC::internal::coarsen_quadtree_2(img, grid, 4, 1e9, 0.1, levels);
   LDC::internal::Quadtree_2 tree;
-  LDC::internal::build_quadtree_2(grid, 4, tree);
+  LDC::internal::build_quadtree_2(grid, levels.level, tree);
+  std::size_t interface_leaves = 0;
   std::vector<int> cover(std::size_t(tree.ex * tree.ey), 0);
   int max_level = 0;
   for(const auto& leaf : tree.leaves) {
@@ -367,9 +373,24 @@ TEST(Quadtree_2, BalancedCoveringAndHomogeneous)
     EXPECT_EQ(leaf.y0 % leaf.w, 0);
     EXPECT_LE(leaf.x0 + leaf.w, 44);
     EXPECT_LE(leaf.y0 + leaf.h, 28);
-    if(leaf.level > 0)
-      for(long j = leaf.y0; j <= leaf.y0 + leaf.h; ++j)
-        for(long i = leaf.x0; i <= leaf.x0 + leaf.w; ++i) ASSERT_EQ(grid.label(i, j), grid.label(leaf.x0, leaf.y0));
+    if(leaf.level > 0) {
+      const long X[2] = {leaf.x0, leaf.x0 + leaf.w}, Y[2] = {leaf.y0, leaf.y0 + leaf.h};
+      const std::uint32_t l0 = grid.label(X[0], Y[0]);
+      const bool one = grid.label(X[1], Y[0]) == l0 && grid.label(X[0], Y[1]) == l0 && grid.label(X[1], Y[1]) == l0;
+      interface_leaves += !one;
+      if(one)
+        for(long j = Y[0]; j <= Y[1]; ++j)
+          for(long i = X[0]; i <= X[1]; ++i) ASSERT_EQ(grid.label(i, j), l0);
+      for(int side = 0; side < 4; ++side) {
+        const bool horizontal = side < 2;
+        int changes = 0;
+        for(long k = 0; k < leaf.w; ++k) {
+          const long i = horizontal ? X[0] + k : X[side - 2], j = horizontal ? Y[side] : Y[0] + k;
+          changes += grid.label(i, j) != grid.label(i + horizontal, j + !horizontal);
+        }
+        ASSERT_LE(changes, 1) << "leaf at " << leaf.x0 << "," << leaf.y0 << " side " << side;
+      }
+    }
     for(long k = 0; k < leaf.w; ++k) {
       const long nb[4][2] = {{leaf.x0 + k, leaf.y0 - 1}, {leaf.x0 + k, leaf.y0 + leaf.h}, {leaf.x0 - 1, leaf.y0 + k}, {leaf.x0 + leaf.w, leaf.y0 + k}};
       for(const auto& n : nb) {
@@ -380,6 +401,7 @@ TEST(Quadtree_2, BalancedCoveringAndHomogeneous)
   }
   for(int c : cover) ASSERT_EQ(c, 1);
   EXPECT_GE(max_level, 3); // the disc's refinement and the 2:1 balance cap it
+  EXPECT_GT(interface_leaves, 0u);
 }
 
 // ---------------------------------------------------------------------------------------------

@@ -38,8 +38,10 @@ struct Mesh_statistics_2
   std::size_t pad_cells = 0;
   /// Leaves split into two triangles because they are ambiguous.
   std::size_t split_quads = 0;
-  /// Image leaves by configuration; a coarse (homogeneous) leaf counts once, as case 1.
+  /// Image leaves by configuration of their four corners (a coarse leaf counts once).
   std::array<std::size_t, number_of_quad_cases_2> cells_by_case{};
+  /// Leaves larger than one cell with a label change inside (adaptive quadtree).
+  std::size_t coarse_interface_leaves = 0;
   /// Minimizers put back to their safe position by the orientation check.
   std::size_t minimizers_reset = 0;
 

@@ -7,6 +7,7 @@
 #include <CGAL/Labeled_dual_contouring/Memory_limit_error.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
 #include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/adaptive_quadtree_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/extraction_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_2.h>
@@ -49,15 +50,16 @@ inline double triangle_aspect_ratio_2(const std::array<double, 2>& p, const std:
 /// Conforming multi-material triangle mesh of a 2D labeled image by hybrid quadtree dual
 /// contouring (Zhang & Qian 2012, section 4).
 ///
-/// The quadtree is uniform at `cell_size` unless `max_cell_size` is larger: then regions whose
-/// grid points all carry one label coarsen up to it (2:1 balanced). Ambiguous quads are split into
+/// The quadtree is uniform at `cell_size` unless `max_cell_size` is larger: then blocks coarsen
+/// up to it (2:1 balanced) where no material's topology changes and the interface inside stays
+/// within `approximation_error` pixels of the leaf's vertex (algorithm.md section 8b). Ambiguous quads are split into
 /// two triangles along the diagonal of the material at their centre. One minimizer per piece; the
 /// mesh is built edge by edge and fills the image rectangle, whose sides are straight.
 ///
 /// \tparam LabeledImageOracle_2 a model of `LabeledImageOracle_2` (`dimensions()`, `spacing()`,
 ///         `origin()`, `label(i,j)`, `crossing(i,j,axis)`).
 /// \param oracle the labeled image.
-/// \param np `cell_size`, `max_cell_size`, `mesh_background`, `use_qef`, `svd_threshold`,
+/// \param np `cell_size`, `max_cell_size`, `approximation_error`, `mesh_background`, `use_qef`, `svd_threshold`,
 ///         `statistics(Mesh_statistics_2*)`, `max_memory` (throws `Memory_limit_error` before the
 ///         pieces and the mesh are allocated when the predicted peak exceeds it).
 /// Throws `std::invalid_argument` for a grid outside the rule of algorithm.md section 1.
@@ -79,8 +81,12 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
   const std::size_t ratio = np.max_cell_size_ / np.cell_size_;
   while(max_level < 30 && (std::size_t(2) << max_level) <= ratio) ++max_level;
 
+  // Tolerance in pixels of the finest spacing, as in 3D.
+  Quadtree_levels_2 levels;
+  coarsen_quadtree_2(oracle, grid, max_level, np.approximation_error_ * std::min(grid.spacing[0], grid.spacing[1]),
+                     np.svd_threshold_, levels);
   Quadtree_2 tree;
-  build_quadtree_2(grid, max_level, tree);
+  build_quadtree_2(grid, levels.level, tree);
   progress.reach(F_TREE);
 
   Mesh_statistics_2 st;
@@ -91,15 +97,16 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
     }
     ++st.leaf_quads;
     st.coarsest_leaf_size = std::max(st.coarsest_leaf_size, std::size_t(leaf.w * grid.step));
-    if(leaf.level > 0) { // homogeneous by construction
-      ++st.cells_by_case[0];
+    const Quad_labels_2 c = {grid.label(leaf.x0, leaf.y0), grid.label(leaf.x0 + leaf.w, leaf.y0),
+                             grid.label(leaf.x0 + leaf.w, leaf.y0 + leaf.h), grid.label(leaf.x0, leaf.y0 + leaf.h)};
+    const std::uint32_t centre = quad_centre_label_2(c);
+    const Quad_case_2 kind = classify_quad_2(c, centre);
+    ++st.cells_by_case[std::size_t(kind)];
+    if(leaf.level > 0) { // never ambiguous (the merge rule)
+      st.coarse_interface_leaves += kind != Quad_case_2::case_1;
       continue;
     }
     ++st.finest_leaf_quads;
-    const Quad_labels_2 c = {grid.label(leaf.x0, leaf.y0), grid.label(leaf.x0 + 1, leaf.y0),
-                             grid.label(leaf.x0 + 1, leaf.y0 + 1), grid.label(leaf.x0, leaf.y0 + 1)};
-    const std::uint32_t centre = quad_centre_label_2(c);
-    ++st.cells_by_case[std::size_t(classify_quad_2(c, centre))];
     if(quad_is_ambiguous_2(c)) {
       leaf.diagonal = (signed char)quad_diagonal_2(c, centre);
       ++st.split_quads;
@@ -118,7 +125,8 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
   }
   progress.reach(F_CLASSIFY);
   std::vector<Piece_2> pieces;
-  place_minimizers_2(oracle, grid, tree, np.use_qef_, np.svd_threshold_, pieces);
+  place_minimizers_2(oracle, grid, tree, np.use_qef_, np.svd_threshold_,
+                     [&levels](const Leaf_2& leaf) { return levels.coarse_minimizer(leaf); }, pieces);
   progress.reach(F_MINIMIZERS);
   Raw_mesh_2 raw;
   // At most two triangles per edge, about two edges per piece: one allocation, no regrowth.

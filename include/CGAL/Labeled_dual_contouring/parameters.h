@@ -46,8 +46,9 @@ struct Named_parameters
   /// 3D: adaptive octree (algorithm.md section 8): leaves merge where every material's topology
   /// and the interfaces within `approximation_error` allow it.
   bool adaptive_ = false;
-  /// 3D adaptive: largest RMS distance, in voxels, from a merged leaf's minimizer to the
-  /// interface planes (Hermite data) inside it.
+  /// Adaptive octree (3D) and quadtree (2D, with `max_cell_size` > `cell_size`): largest RMS
+  /// distance, in voxels (pixels) of the finest spacing, from a merged leaf's minimizer to the
+  /// interface planes (lines; Hermite data) inside it.
   double approximation_error_ = 0.5;
   /// Refuse (throw `Memory_limit_error`) when the predicted peak of the memory the mesher
   /// allocates, the returned mesh and one write of it included, exceeds this many bytes.

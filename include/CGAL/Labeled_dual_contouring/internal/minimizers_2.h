@@ -91,9 +91,11 @@ inline std::array<double, 2> pull_into_triangle_2(const std::array<double, 2>& a
 }
 
 // Assigns pieces to the leaves (after the split decisions) and places every minimizer.
-template <class Oracle>
+// `coarse_minimizer(leaf)`: the QEF minimizer of an image leaf of level > 0 over all the crossings
+// it covers, clamped into it (adaptive_quadtree_2.h made it while merging).
+template <class Oracle, class CoarseMinimizer>
 void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tree, bool use_qef,
-                        double svd_threshold, std::vector<Piece_2>& pieces)
+                        double svd_threshold, const CoarseMinimizer& coarse_minimizer, std::vector<Piece_2>& pieces)
 {
   std::size_t n = 0;
   for(Leaf_2& leaf : tree.leaves) {
@@ -145,13 +147,17 @@ void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tr
         const long fi = leaf.pad_x ? (leaf.x0 == -1 ? 0 : grid.g[0] - 1) : leaf.x0;
         const long fj = leaf.pad_y ? (leaf.y0 == -1 ? 0 : grid.g[1] - 1) : leaf.y0;
         const long len = a == 0 ? leaf.w : leaf.h;
-        const long fi1 = fi + (a == 0), fj1 = fj + (a == 1);
-        if(len == 1 && grid.label(fi, fj) != grid.label(fi1, fj1)) {
+        // The image segment is a side of the image leaf: its labels change at most once
+        // (algorithm.md section 8b), so the first change is the crossing.
+        for(long k = 0; k < len; ++k) {
+          const long si = fi + (a == 0 ? k : 0), sj = fj + (a == 1 ? k : 0);
+          if(grid.label(si, sj) == grid.label(si + (a == 0), sj + (a == 1))) continue;
           std::array<double, 2> p, nrm;
-          grid_crossing_2(oracle, grid, fi, fj, a, p, nrm);
-          const double lo = grid.coordinate(a, a == 0 ? fi : fj), hi = grid.coordinate(a, a == 0 ? fi1 : fj1);
+          grid_crossing_2(oracle, grid, si, sj, a, p, nrm);
+          const double lo = grid.coordinate(a, a == 0 ? fi : fj), hi = grid.coordinate(a, (a == 0 ? fi : fj) + len);
           const double m = minimizer_margin_2 * (hi - lo);
           x[a] = std::min(std::max(p[a], lo + m), hi - m);
+          break;
         }
       }
       pc.position = x;
@@ -164,6 +170,14 @@ void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tr
       pc.safe = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
       pc.position = pc.safe;
       if(!use_qef) continue;
+      if(leaf.level > 0) {
+        // One label at the corners: one label inside, no crossing; the centre stays.
+        const std::uint32_t l0 = grid.label(leaf.x0, leaf.y0);
+        if(grid.label(leaf.x0 + leaf.w, leaf.y0) != l0 || grid.label(leaf.x0, leaf.y0 + leaf.h) != l0 ||
+           grid.label(leaf.x0 + leaf.w, leaf.y0 + leaf.h) != l0)
+          pc.position = coarse_minimizer(leaf);
+        continue;
+      }
       Qef_2 qef;
       for(int s = 0; s < 4; ++s) add_side(leaf, s, qef);
       if(qef.size() == 0) continue;

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 
@@ -27,7 +28,16 @@ public:
     const double d = n[0] * p[0] + n[1] * p[1];
     b0_ += n[0] * d;
     b1_ += n[1] * d;
+    btb_ += d * d;
     add_mass_point(p);
+  }
+  // The QEF of the union of two point sets (a quadtree parent from its children).
+  void add(const Qef_2& o)
+  {
+    a00_ += o.a00_; a01_ += o.a01_; a11_ += o.a11_;
+    b0_ += o.b0_; b1_ += o.b1_; btb_ += o.btb_;
+    m0_ += o.m0_; m1_ += o.m1_;
+    count_ += o.count_;
   }
   // A point that only pulls the mass point (a crossing without a reliable normal).
   void add_mass_point(const std::array<double, 2>& p)
@@ -38,6 +48,15 @@ public:
   }
   int size() const { return count_; }
   std::array<double, 2> mass_point() const { return {m0_ / count_, m1_ / count_}; }
+  // Root mean square distance from x to the lines, counting every point as a line (callers that
+  // ask for it add no bare mass points). 0 without points.
+  double rms_distance(const std::array<double, 2>& x) const
+  {
+    if(count_ == 0) return 0;
+    const double e = a00_ * x[0] * x[0] + 2 * a01_ * x[0] * x[1] + a11_ * x[1] * x[1] -
+                     2 * (b0_ * x[0] + b1_ * x[1]) + btb_;
+    return std::sqrt(std::max(0.0, e) / count_);
+  }
 
   // Truncated pseudo-inverse solve around the mass point: eigenvalues of the (symmetric) normal
   // matrix below `threshold` times the largest are dropped, which is the SVD truncation for a
@@ -62,7 +81,7 @@ public:
   }
 
 private:
-  double a00_ = 0, a01_ = 0, a11_ = 0, b0_ = 0, b1_ = 0, m0_ = 0, m1_ = 0;
+  double a00_ = 0, a01_ = 0, a11_ = 0, b0_ = 0, b1_ = 0, btb_ = 0, m0_ = 0, m1_ = 0;
   int count_ = 0;
 };
 

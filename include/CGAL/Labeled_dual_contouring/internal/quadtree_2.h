@@ -6,6 +6,7 @@
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/internal/grid_geometry.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -94,69 +95,38 @@ struct Quadtree_2
   bool has_cell(long i, long j) const { return i >= -1 && j >= -1 && i < ex - 1 && j < ey - 1; }
 };
 
-namespace quadtree_detail {
-
-inline bool block_homogeneous(const Grid_2& grid, long x0, long y0, long size)
-{
-  const std::uint32_t l = grid.label(x0, y0);
-  for(long j = y0; j <= y0 + size; ++j)
-    for(long i = x0; i <= x0 + size; ++i)
-      if(grid.labels[std::size_t(i + grid.g[0] * j)] != l) return false;
-  return true;
-}
-
-// Coarsest leaves first: a block becomes a leaf when it lies in the image and all its grid points
-// (sides included) carry one label, so coarsening never removes a material change.
-inline void subdivide(const Grid_2& grid, long icx, long icy, long x0, long y0, int level,
-                      std::vector<unsigned char>& lev)
-{
-  if(x0 >= icx || y0 >= icy) return;
-  const long size = 1L << level;
-  if(level == 0 || (x0 + size <= icx && y0 + size <= icy && block_homogeneous(grid, x0, y0, size))) {
-    for(long j = y0; j < y0 + size && j < icy; ++j)
-      for(long i = x0; i < x0 + size && i < icx; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)level;
-    return;
-  }
-  const long half = size / 2;
-  for(int c = 0; c < 4; ++c) subdivide(grid, icx, icy, x0 + (c & 1) * half, y0 + (c >> 1) * half, level - 1, lev);
-}
-
-} // namespace quadtree_detail
-
-// Builds the leaves. max_level = 0 gives the uniform grid.
-inline void build_quadtree_2(const Grid_2& grid, int max_level, Quadtree_2& tree)
+// Builds the leaves from the levels of the image cells (x fastest; empty: the uniform grid), as
+// coarsen_quadtree_2 (adaptive_quadtree_2.h) leaves them, after the 2:1 balance across sides. A
+// leaf of level L is the block of 2^L cells aligned on multiples of 2^L; balance splits a leaf into
+// the four leaves it was merged from.
+inline void build_quadtree_2(const Grid_2& grid, std::vector<unsigned char> lev, Quadtree_2& tree)
 {
   const long gx = grid.g[0], gy = grid.g[1];
   const long icx = gx - 1, icy = gy - 1; // image cells per axis
   tree.ex = gx + 1;
   tree.ey = gy + 1;
   tree.leaves.clear();
-  std::vector<unsigned char> lev(std::size_t(icx * icy), 0);
-  if(max_level > 0 && icx > 0 && icy > 0) {
-    const long root = 1L << max_level;
-    for(long y0 = 0; y0 < icy; y0 += root)
-      for(long x0 = 0; x0 < icx; x0 += root) quadtree_detail::subdivide(grid, icx, icy, x0, y0, max_level, lev);
-    // 2:1 balance across sides: split a leaf while a side neighbour is more than one level finer.
-    for(bool changed = true; changed;) {
-      changed = false;
-      for(long y0 = 0; y0 < icy; ++y0)
-        for(long x0 = 0; x0 < icx; ++x0) {
-          const int l = lev[std::size_t(x0 + icx * y0)];
-          const long s = 1L << l;
-          if(l < 2 || x0 % s != 0 || y0 % s != 0) continue;
-          bool split = false;
-          for(long k = 0; k < s && !split; ++k) {
-            const long nb[4][2] = {{x0 + k, y0 - 1}, {x0 + k, y0 + s}, {x0 - 1, y0 + k}, {x0 + s, y0 + k}};
-            for(const auto& n : nb)
-              if(n[0] >= 0 && n[1] >= 0 && n[0] < icx && n[1] < icy && lev[std::size_t(n[0] + icx * n[1])] + 1 < l)
-                split = true;
-          }
-          if(!split) continue;
-          for(long j = y0; j < y0 + s; ++j)
-            for(long i = x0; i < x0 + s; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)(l - 1);
-          changed = true;
+  if(lev.empty()) lev.assign(std::size_t(std::max(0L, icx) * std::max(0L, icy)), 0);
+  // 2:1 balance across sides: split a leaf while a side neighbour is more than one level finer.
+  for(bool changed = true; changed;) {
+    changed = false;
+    for(long y0 = 0; y0 < icy; ++y0)
+      for(long x0 = 0; x0 < icx; ++x0) {
+        const int l = lev[std::size_t(x0 + icx * y0)];
+        const long s = 1L << l;
+        if(l < 2 || x0 % s != 0 || y0 % s != 0) continue;
+        bool split = false;
+        for(long k = 0; k < s && !split; ++k) {
+          const long nb[4][2] = {{x0 + k, y0 - 1}, {x0 + k, y0 + s}, {x0 - 1, y0 + k}, {x0 + s, y0 + k}};
+          for(const auto& n : nb)
+            if(n[0] >= 0 && n[1] >= 0 && n[0] < icx && n[1] < icy && lev[std::size_t(n[0] + icx * n[1])] + 1 < l)
+              split = true;
         }
-    }
+        if(!split) continue;
+        for(long j = y0; j < y0 + s; ++j)
+          for(long i = x0; i < x0 + s; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)(l - 1);
+        changed = true;
+      }
   }
   if(gx > (1L << 30) || gy > (1L << 30)) throw std::invalid_argument("labeled_dual_contouring_2: image too large");
   tree.cell_leaf.assign(std::size_t(tree.ex * tree.ey), 0);
