@@ -22,7 +22,8 @@ using Image = LDC::Labeled_image_2<std::uint8_t>;
 
 namespace {
 
-// Every labeling of an nx x ny grid with `labels` labels (0 included).
+// Every labeling of an nx x ny grid with `labels` labels (0 included), uniform and adaptive
+// (max_cell_size 2 and 4, tolerance 1e9 so that every block the topology rule allows merges).
 void exhaustive(std::size_t nx, std::size_t ny, int labels)
 {
   std::size_t total = 1;
@@ -32,11 +33,13 @@ void exhaustive(std::size_t nx, std::size_t ny, int labels)
     for(std::size_t code = 0; code < total; ++code) {
       std::size_t c = code;
       for(std::size_t k = 0; k < nx * ny; ++k, c /= std::size_t(labels)) img.data()[k] = std::uint8_t(c % std::size_t(labels));
-      const auto np = P::mesh_background(bg != 0).use_qef(code % 5 != 0);
-      const auto m = LDC::labeled_dual_contouring_2(img, np);
-      const auto r = LDC::validate_triangle_mesh_2(m, img, np);
-      ASSERT_TRUE(r.ok()) << nx << "x" << ny << " code " << code << " bg " << bg << ": " << r.summary();
-      if(bg) ASSERT_NEAR(r.area, double(nx * ny), 1e-9) << code;
+      for(std::size_t maxc : {std::size_t(1), std::size_t(2 + 2 * (code % 2))}) {
+        const auto np = P::mesh_background(bg != 0).use_qef(code % 5 != 0).max_cell_size(maxc).approximation_error(1e9);
+        const auto m = LDC::labeled_dual_contouring_2(img, np);
+        const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+        ASSERT_TRUE(r.ok()) << nx << "x" << ny << " code " << code << " bg " << bg << " max " << maxc << ": " << r.summary();
+        if(bg) ASSERT_NEAR(r.area, double(nx * ny), 1e-9) << code;
+      }
     }
 }
 
@@ -72,11 +75,13 @@ TEST(Slow_mesh_2, RandomLargeAdaptive)
     const std::size_t cell = 1 + rng() % 3;
     const std::size_t maxc = cell << (rng() % 6);
     const bool bg = rng() % 2 == 0;
-    const auto np = P::cell_size(cell).max_cell_size(maxc).mesh_background(bg);
+    const double tolerances[3] = {0.5, 2, 1e9};
+    const double tol = tolerances[rng() % 3];
+    const auto np = P::cell_size(cell).max_cell_size(maxc).mesh_background(bg).approximation_error(tol);
     const auto m = LDC::labeled_dual_contouring_2(img, np);
     const auto r = LDC::validate_triangle_mesh_2(m, img, np);
-    ASSERT_TRUE(r.ok()) << "seed " << seed << " " << nx << "x" << ny << " cell " << cell << " max " << maxc << ": " << r.summary();
-    // Adaptive and uniform: the same topology (coarsening only merges one-label blocks).
+    ASSERT_TRUE(r.ok()) << "seed " << seed << " " << nx << "x" << ny << " cell " << cell << " max " << maxc << " tol " << tol << ": " << r.summary();
+    // Adaptive and uniform: the same topology (merges keep every material's topology).
     const auto mu = LDC::labeled_dual_contouring_2(img, P::cell_size(cell).mesh_background(bg));
     const auto ru = LDC::validate_triangle_mesh_2(mu, img, np);
     ASSERT_TRUE(ru.ok()) << "seed " << seed << ru.summary();
@@ -98,7 +103,7 @@ TEST(Slow_mesh_2, EveryThirdSliceOfTheSharedVolumes)
         for(std::size_t j = 0; j < d[1]; ++j)
           for(std::size_t i = 0; i < d[0]; ++i) img.set_label(i, j, vol.label(i, j, z));
         for(std::size_t maxc : {std::size_t(1), std::size_t(16)}) {
-          const auto np = P::max_cell_size(maxc).mesh_background(z % 2 == 0);
+          const auto np = P::max_cell_size(maxc).mesh_background(z % 2 == 0).approximation_error(z % 3 == 0 ? 0.5 : 1e9);
           const auto m = LDC::labeled_dual_contouring_2(img, np);
           const auto r = LDC::validate_triangle_mesh_2(m, img, np);
           ASSERT_TRUE(r.ok()) << file << " z " << z << " max " << maxc << ": " << r.summary();
@@ -106,4 +111,31 @@ TEST(Slow_mesh_2, EveryThirdSliceOfTheSharedVolumes)
       }
     }, any);
   }
+}
+
+TEST(Slow_mesh_2, RandomSmallAdaptiveAllTolerances)
+{
+  // 5x5 to 9x9 random images of 2-4 labels, largest blocks 4 and 8 cells: the merge rule on two
+  // and three levels, every tolerance of the sweeps, background meshed and not.
+  std::size_t coarse = 0;
+  for(unsigned seed = 1; seed <= 20000; ++seed) {
+    std::mt19937 rng(seed);
+    const std::size_t nx = 5 + rng() % 5, ny = 5 + rng() % 5;
+    const int labels = 2 + int(rng() % 3);
+    Image img(nx, ny);
+    // Mostly one label with a few others: the interesting merges are near-homogeneous blocks.
+    const std::uint8_t base = std::uint8_t(rng() % std::uint32_t(labels));
+    const std::uint32_t p = 1 + rng() % 4;
+    for(std::size_t j = 0; j < ny; ++j)
+      for(std::size_t i = 0; i < nx; ++i) img.set_label(i, j, rng() % 8 < p ? std::uint8_t(rng() % std::uint32_t(labels)) : base);
+    for(double tol : {0.5, 2.0, 1e9}) {
+      LDC::Mesh_statistics_2 st;
+      const auto np = P::max_cell_size(4 << (seed % 2)).approximation_error(tol).mesh_background(seed % 3 == 0).statistics(&st);
+      const auto m = LDC::labeled_dual_contouring_2(img, np);
+      const auto r = LDC::validate_triangle_mesh_2(m, img, np);
+      ASSERT_TRUE(r.ok()) << "seed " << seed << " tol " << tol << ": " << r.summary();
+      coarse += st.coarse_interface_leaves;
+    }
+  }
+  EXPECT_GT(coarse, 10000u);
 }

@@ -241,20 +241,43 @@ TEST(Mesh_2, Exhaustive2x2FourLabels)
 
 TEST(Mesh_2, Exhaustive3x3ThreeLabels)
 {
-  for(int bg = 0; bg < 2; ++bg) {
-    std::size_t triangles = 0;
-    for(int code = 0; code < 19683; ++code) {
-      std::vector<int> l(9);
-      for(int k = 0, c = code; k < 9; ++k, c /= 3) l[k] = c % 3;
-      const Image img = make_image(3, 3, l);
-      LDC::Triangle_mesh_2 m;
-      const auto r = mesh_and_check(img, P::mesh_background(bg != 0), &m);
-      ASSERT_TRUE(r.ok()) << "code " << code << " bg " << bg << ": " << r.summary();
-      if(bg) ASSERT_NEAR(r.area, 9.0, 1e-12) << code;
-      triangles += m.triangles.size();
+  // Uniform, and adaptive with one 2x2-cell block that merges whenever the merge rule lets it
+  // (tolerance 1e9): every 9-point pattern of the rule of algorithm.md section 8b.
+  for(std::size_t maxc : {std::size_t(1), std::size_t(2)})
+    for(int bg = 0; bg < 2; ++bg) {
+      std::size_t triangles = 0, merged = 0, interface_merged = 0;
+      for(int code = 0; code < 19683; ++code) {
+        std::vector<int> l(9);
+        for(int k = 0, c = code; k < 9; ++k, c /= 3) l[k] = c % 3;
+        const Image img = make_image(3, 3, l);
+        LDC::Triangle_mesh_2 m;
+        LDC::Mesh_statistics_2 st;
+        const auto r = mesh_and_check(img, P::mesh_background(bg != 0).max_cell_size(maxc).approximation_error(1e9), &m, &st);
+        ASSERT_TRUE(r.ok()) << "code " << code << " bg " << bg << " max " << maxc << ": " << r.summary();
+        if(bg) ASSERT_NEAR(r.area, 9.0, 1e-12) << code;
+        triangles += m.triangles.size();
+        merged += st.leaf_quads == 1;
+        interface_merged += st.coarse_interface_leaves;
+        if(maxc == 1) continue;
+        // The rule written out on the 3x3 labels l[i + 3j]: no cell ambiguous, corners not
+        // ambiguous, side midpoints and centre labelled like an end / a corner.
+        auto amb = [](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+          const std::uint32_t q[4] = {a, b, c, d};
+          return LDC::internal::quad_is_ambiguous_2(q);
+        };
+        auto L = [&l](int i, int j) { return std::uint32_t(l[std::size_t(i + 3 * j)]); };
+        bool rule = !amb(L(0, 0), L(2, 0), L(2, 2), L(0, 2));
+        for(int j = 0; j < 2; ++j)
+          for(int i = 0; i < 2; ++i) rule = rule && !amb(L(i, j), L(i + 1, j), L(i + 1, j + 1), L(i, j + 1));
+        rule = rule && (L(1, 0) == L(0, 0) || L(1, 0) == L(2, 0)) && (L(1, 2) == L(0, 2) || L(1, 2) == L(2, 2)) &&
+               (L(0, 1) == L(0, 0) || L(0, 1) == L(0, 2)) && (L(2, 1) == L(2, 0) || L(2, 1) == L(2, 2)) &&
+               (L(1, 1) == L(0, 0) || L(1, 1) == L(2, 0) || L(1, 1) == L(2, 2) || L(1, 1) == L(0, 2));
+        ASSERT_EQ(st.leaf_quads == 1, rule) << "code " << code;
+      }
+      EXPECT_GT(triangles, 0u);
+      if(maxc == 1) EXPECT_EQ(merged, 0u);
+      else EXPECT_GT(interface_merged, 0u);
     }
-    EXPECT_GT(triangles, 0u);
-  }
 }
 
 TEST(Mesh_2, Exhaustive3x3WithoutQef)
@@ -264,8 +287,10 @@ TEST(Mesh_2, Exhaustive3x3WithoutQef)
     std::vector<int> l(9);
     for(int k = 0, c = code; k < 9; ++k, c /= 3) l[k] = c % 3;
     const Image img = make_image(3, 3, l);
-    const auto r = mesh_and_check(img, P::use_qef(false).mesh_background(code % 2 == 0));
-    ASSERT_TRUE(r.ok()) << "code " << code << ": " << r.summary();
+    for(std::size_t maxc : {std::size_t(1), std::size_t(2)}) {
+      const auto r = mesh_and_check(img, P::use_qef(false).mesh_background(code % 2 == 0).max_cell_size(maxc).approximation_error(1e9));
+      ASSERT_TRUE(r.ok()) << "code " << code << " max " << maxc << ": " << r.summary();
+    }
   }
 }
 
@@ -342,6 +367,138 @@ TEST(Mesh_2, AdaptiveAgreesWithUniformAndCoarsens)
     }
   }
   EXPECT_LT(double(adaptive_tris), 0.8 * double(uniform_tris));
+}
+
+namespace {
+
+// Test images for the interface coarsening: nested rings, Voronoi grains with some one-pixel
+// grains, checkerboards of square size `scale`.
+Image rings_image(std::size_t n, double cx, double cy, double width, int materials)
+{
+  Image img(n, n);
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i)
+      img.set_label(i, j, std::uint8_t(int(std::hypot(double(i) - cx, double(j) - cy) / width) % materials));
+  return img;
+}
+
+Image voronoi_image(std::mt19937& rng, std::size_t nx, std::size_t ny, int materials, int small_grains)
+{
+  Image img(nx, ny);
+  std::vector<std::array<double, 3>> sites(std::size_t(3 + rng() % 12));
+  for(auto& s : sites) s = {double(rng() % nx), double(rng() % ny), double(rng() % std::uint32_t(materials))};
+  for(std::size_t j = 0; j < ny; ++j)
+    for(std::size_t i = 0; i < nx; ++i) {
+      double best = 1e300;
+      std::uint8_t l = 0;
+      for(const auto& s : sites) {
+        const double d = std::hypot(double(i) - s[0], double(j) - s[1]);
+        if(d < best) { best = d; l = std::uint8_t(s[2]); }
+      }
+      img.set_label(i, j, l);
+    }
+  for(int g = 0; g < small_grains; ++g) img.set_label(rng() % nx, rng() % ny, std::uint8_t(rng() % std::uint32_t(materials)));
+  return img;
+}
+
+Image checker_image(std::size_t nx, std::size_t ny, std::size_t scale, int low)
+{
+  Image img(nx, ny);
+  for(std::size_t j = 0; j < ny; ++j)
+    for(std::size_t i = 0; i < nx; ++i) img.set_label(i, j, std::uint8_t(low + int((i / scale + j / scale) % 2)));
+  return img;
+}
+
+// Meshes `img` adaptively at the tolerances of the sweeps, background meshed and not; every mesh
+// must validate against the finest reference. Returns the coarse interface leaves seen.
+std::size_t sweep_tolerances(const Image& img, std::size_t cell, std::size_t maxc, const std::string& what)
+{
+  std::size_t coarse = 0;
+  for(double tol : {0.5, 2.0, 1e9})
+    for(int bg = 0; bg < 2; ++bg) {
+      LDC::Mesh_statistics_2 st;
+      const auto np = P::cell_size(cell).max_cell_size(maxc).approximation_error(tol).mesh_background(bg != 0);
+      const auto r = mesh_and_check(img, np, nullptr, &st);
+      EXPECT_TRUE(r.ok()) << what << " cell " << cell << " max " << maxc << " tol " << tol << " bg " << bg << ": " << r.summary();
+      if(bg) EXPECT_NEAR(r.area, box_area(img.dimensions(), img.spacing()), 1e-9) << what;
+      coarse += st.coarse_interface_leaves;
+    }
+  return coarse;
+}
+
+} // namespace
+
+TEST(Mesh_2, InterfaceCoarseningSweep)
+{
+  std::size_t coarse = 0;
+  for(unsigned seed = 101; seed < 131; ++seed) {
+    std::mt19937 rng(seed);
+    const std::size_t nx = 12 + rng() % 30, ny = 12 + rng() % 30;
+    const std::size_t cell = 1 + rng() % 2, maxc = cell << (2 + rng() % 3);
+    const std::string s = "seed " + std::to_string(seed);
+    coarse += sweep_tolerances(random_image(rng, nx, ny, 2 + int(rng() % 5), true), cell, maxc, "rectangles " + s);
+    coarse += sweep_tolerances(voronoi_image(rng, nx, ny, 2 + int(rng() % 6), int(rng() % 6)), cell, maxc, "voronoi " + s);
+  }
+  for(double width : {1.0, 1.5, 2.5, 4.0})
+    coarse += sweep_tolerances(rings_image(33, 15.3, 17.8, width, 3), 1, 16, "rings " + std::to_string(width));
+  for(std::size_t scale : {1, 2, 3, 4, 5, 8})
+    for(int low : {0, 1}) coarse += sweep_tolerances(checker_image(29, 26, scale, low), 1, 16, "checker " + std::to_string(scale));
+  EXPECT_GT(coarse, 1000u);
+}
+
+TEST(Mesh_2, GrainAtTheCentreOfABlockRefusesItsMerge)
+{
+  // A one-pixel grain of label 2 at the centre point (2,2) of the 4x4-cell block at the origin,
+  // label 1 elsewhere: the four 2x2 blocks around it merge (the grain is their corner), the 4x4
+  // block does not (its centre is labelled like none of its corners), and the mesh keeps the grain.
+  Image img(9, 9);
+  for(std::size_t j = 0; j < 9; ++j)
+    for(std::size_t i = 0; i < 9; ++i) img.set_label(i, j, 1);
+  img.set_label(2, 2, 2);
+  LDC::internal::Grid_2 grid;
+  LDC::internal::sample_grid_2(img, 1, grid);
+  LDC::internal::Quadtree_levels_2 levels;
+  LDC::internal::coarsen_quadtree_2(img, grid, 3, 1e9, 0.1, levels);
+  LDC::internal::Quadtree_2 tree;
+  LDC::internal::build_quadtree_2(grid, levels.level, tree);
+  const auto& leaf = tree.leaves[tree.leaf_at(0, 0)];
+  EXPECT_EQ(leaf.level, 1);
+  EXPECT_EQ(tree.leaves[tree.leaf_at(3, 3)].level, 1);
+  EXPECT_EQ(tree.leaves[tree.leaf_at(5, 5)].level, 2); // the homogeneous block beside merges
+  EXPECT_GE(levels.refused[3], 1u);
+  LDC::Mesh_statistics_2 st;
+  const auto r = mesh_and_check(img, P::max_cell_size(8).approximation_error(1e9), nullptr, &st);
+  EXPECT_TRUE(r.ok()) << r.summary();
+  long euler = 0;
+  EXPECT_EQ(topo(r.mesh_topology, 2, &euler), 1u);
+  EXPECT_EQ(euler, 1);
+  EXPECT_EQ(st.coarse_interface_leaves, 4u);
+}
+
+TEST(Mesh_2, InterfaceLeavesCoarsenOnADisc)
+{
+  // A disc of radius 20 in a 64x64 image: at tolerance 0.5 pixel leaves larger than one cell hold
+  // the interface, and the mesh has far fewer triangles than with a tolerance that refuses every
+  // merge across the curved interface (the homogeneous-only quadtree).
+  struct Disc { std::uint32_t operator()(const CGAL::Epick::Point_2& p) const { return std::hypot(p.x() - 31.7, p.y() - 30.2) < 20 ? 1 : 2; } };
+  const auto oracle = LDC::make_implicit_labeling_oracle_2(Disc{}, {64, 64});
+  LDC::Mesh_statistics_2 coarse, fine;
+  LDC::Triangle_mesh_2 mc, mf;
+  const auto rc = mesh_and_check(oracle, P::max_cell_size(16), &mc, &coarse);
+  const auto rf = mesh_and_check(oracle, P::max_cell_size(16).approximation_error(1e-12), &mf, &fine);
+  EXPECT_TRUE(rc.ok()) << rc.summary();
+  EXPECT_TRUE(rf.ok()) << rf.summary();
+  EXPECT_EQ(rc.mesh_topology, rf.mesh_topology);
+  EXPECT_GT(coarse.coarse_interface_leaves, 20u);
+  EXPECT_LT(fine.coarse_interface_leaves, coarse.coarse_interface_leaves / 4);
+  EXPECT_LT(double(mc.triangles.size()), 0.6 * double(mf.triangles.size()));
+  // The vertices of coarse interface leaves still follow the circle within the tolerance.
+  double worst = 0;
+  for(std::size_t s = 0; s < mc.interface_segments.size(); ++s)
+    if(mc.segment_materials[s][1] == 2)
+      for(auto v : mc.interface_segments[s])
+        worst = std::max(worst, std::abs(std::hypot(mc.points[v].x() - 31.7, mc.points[v].y() - 30.2) - 20));
+  EXPECT_LT(worst, 1.0);
 }
 
 TEST(Quadtree_2, BalancedCoveringAndTopologySafe)
@@ -783,6 +940,17 @@ TEST(Cli_2, Mesh2d)
   EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + " --max-cell-size 4"), 2);
   EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + " --cell-size 0"), 2);
   EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + " --frobnicate"), 2);
+  // --tolerance: the library's approximation_error; refused without --adaptive or when not a
+  // positive number, in one line.
+  ASSERT_EQ(run("mesh2d " + img + " -o " + mesh + " --adaptive --max-cell-size 8 --tolerance 2 --validate --json"), 0) << last_output();
+  const std::string json2 = last_output();
+  EXPECT_NE(json2.find("\"tolerance\": 2,"), std::string::npos) << json2;
+  const auto m2 = LDC::labeled_dual_contouring_2(lib, P::max_cell_size(8).approximation_error(2));
+  EXPECT_NE(json2.find("\"triangles\": " + std::to_string(m2.triangles.size()) + ","), std::string::npos) << json2;
+  for(const char* bad : {" --adaptive --tolerance 0", " --adaptive --tolerance x", " --adaptive --tolerance -1", " --tolerance 2"}) {
+    EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + bad), 2) << bad;
+    EXPECT_EQ(count(last_output(), "\n"), 1u) << bad << ": " << last_output();
+  }
   EXPECT_EQ(run("mesh2d " + dir + "/no_such_image.nrrd -o " + mesh), 1);
   EXPECT_EQ(run("mesh2d --help"), 0);
 }
