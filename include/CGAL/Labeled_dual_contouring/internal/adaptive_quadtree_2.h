@@ -19,22 +19,26 @@ namespace Labeled_dual_contouring {
 namespace internal {
 
 // Levels of the image cells after the bottom-up merge of algorithm.md section 8b, and the QEF
-// minimizer of every block that merged (a leaf that balance splits again falls back to its
-// children, which merged one level lower, so each leaf finds its minimizer here).
+// minimizer of every merged block that holds crossings (a leaf that balance splits again falls
+// back to its children, which merged one level lower, so each leaf finds its minimizer here).
+// Most blocks hold none: per block only a slot number (0: none) into compact arrays, since a
+// QEF per level-1 block (80 bytes) would cost 20 bytes per pixel.
 struct Quadtree_levels_2
 {
-  std::vector<unsigned char> level;                          // per image cell, x fastest; empty: uniform
-  std::vector<std::vector<std::array<double, 2>>> minimizer; // [L][block], L >= 1
-  std::vector<long> blocks_x;                                // [L]: blocks per row
+  std::vector<unsigned char> level;                       // per image cell, x fastest; empty: uniform
+  std::vector<std::vector<std::uint32_t>> slot;           // [L][block], L >= 1
+  std::vector<std::vector<std::array<double, 2>>> minimizer; // [L][slot]; slot 0 unused
+  std::vector<long> blocks_x;                             // [L]: blocks per row
   // Refused merges: a child not a leaf of the level below, protection ring, ambiguous corners,
   // a side midpoint or the centre, the tolerance.
   std::array<std::size_t, 5> refused{{0, 0, 0, 0, 0}};
 
-  // The minimizer of image leaf `leaf` (level > 0), clamped into it.
+  // The minimizer of image leaf `leaf` (level > 0, labels change in it), clamped into it.
   const std::array<double, 2>& coarse_minimizer(const Leaf_2& leaf) const
   {
+    const std::size_t L = std::size_t(leaf.level);
     const long H = 1L << leaf.level;
-    return minimizer[std::size_t(leaf.level)][std::size_t(leaf.x0 / H + blocks_x[std::size_t(leaf.level)] * (leaf.y0 / H))];
+    return minimizer[L][slot[L][std::size_t(leaf.x0 / H + blocks_x[L] * (leaf.y0 / H))]];
   }
 };
 
@@ -63,6 +67,7 @@ void coarsen_quadtree_2(const Oracle& oracle, const Grid_2& grid, int max_level,
   out = Quadtree_levels_2();
   if(max_level <= 0 || icx <= 1 || icy <= 1) return;
   out.level.assign(std::size_t(icx * icy), 0);
+  out.slot.resize(1);
   out.minimizer.resize(1);
   out.blocks_x.assign(1, 0);
   auto cell = [icx](long i, long j) { return std::size_t(i + icx * j); };
@@ -84,15 +89,23 @@ void coarsen_quadtree_2(const Oracle& oracle, const Grid_2& grid, int max_level,
     grid_crossing_2(oracle, grid, i, j, axis, p, n);
     q.add({p[0] - ref[0], p[1] - ref[1]}, n);
   };
-  std::vector<Qef_2> prev, cur;
+  // The QEFs of the merged blocks of the level below and of this level, by slot.
+  std::vector<Qef_2> prev(1), cur;
   long pbx = 0;
   for(int L = 1; L <= max_level; ++L) {
     const long H = 1L << L, h = H / 2;
     const long bx = icx / H, by = icy / H;
     if(bx == 0 || by == 0) break;
-    cur.assign(std::size_t(bx * by), Qef_2());
-    std::vector<std::array<double, 2>> mn(cur.size(), {0, 0});
-    std::vector<unsigned char> ok(cur.size(), 0);
+    std::vector<std::uint32_t> slot(std::size_t(bx * by), 0);
+    std::vector<std::array<double, 2>> mn(1, {0, 0});
+    bool any = false;
+    // Blocks are disjoint and the tests read only the block's own cells: a merge is written at once.
+    auto merge = [&](long x0, long y0) {
+      any = true;
+      for(long j = y0; j < y0 + H; ++j)
+        for(long i = x0; i < x0 + H; ++i) out.level[cell(i, j)] = (unsigned char)L;
+    };
+    cur.assign(1, Qef_2());
     for(long b = 0; b < bx * by; ++b) {
       const long x0 = (b % bx) * H, y0 = (b / bx) * H;
       int why = 0;
@@ -108,7 +121,7 @@ void coarsen_quadtree_2(const Oracle& oracle, const Grid_2& grid, int max_level,
         if(ts) why = 2 + ts;
       }
       if(why) { ++out.refused[std::size_t(why - 1)]; continue; }
-      Qef_2& q = cur[std::size_t(b)];
+      Qef_2 q;
       if(L == 1) {
         for(long j = 0; j <= 2; ++j)
           for(long i = 0; i <= 2; ++i) {
@@ -117,31 +130,24 @@ void coarsen_quadtree_2(const Oracle& oracle, const Grid_2& grid, int max_level,
           }
       } else {
         // Sides the children share are counted twice, as in 3D (Qef_sum_3).
-        for(int c = 0; c < 4; ++c) q.add(prev[std::size_t(2 * (b % bx) + (c & 1) + pbx * (2 * (b / bx) + (c >> 1)))]);
+        const std::vector<std::uint32_t>& ps = out.slot[std::size_t(L - 1)];
+        for(int c = 0; c < 4; ++c) q.add(prev[ps[std::size_t(2 * (b % bx) + (c & 1) + pbx * (2 * (b / bx) + (c >> 1)))]]);
       }
-      std::array<double, 2> x{0.5 * (grid.coordinate(0, x0) + grid.coordinate(0, x0 + H)),
-                              0.5 * (grid.coordinate(1, y0) + grid.coordinate(1, y0 + H))};
-      if(q.size() > 0) {
-        const std::array<double, 2> s = q.solve(svd_threshold);
-        for(int a = 0; a < 2; ++a) {
-          const double lo = grid.coordinate(a, a == 0 ? x0 : y0) - ref[a], hi = grid.coordinate(a, a == 0 ? x0 + H : y0 + H) - ref[a];
-          const double m = minimizer_margin_2 * (hi - lo);
-          x[a] = std::min(std::max(s[a], lo + m), hi - m);
-        }
-        if(!(q.rms_distance(x) <= tolerance)) { ++out.refused[4]; continue; }
-        x = {x[0] + ref[0], x[1] + ref[1]};
+      if(q.size() == 0) { merge(x0, y0); continue; } // one label: nothing to approximate
+      std::array<double, 2> x;
+      const std::array<double, 2> s = q.solve(svd_threshold);
+      for(int a = 0; a < 2; ++a) {
+        const double lo = grid.coordinate(a, a == 0 ? x0 : y0) - ref[a], hi = grid.coordinate(a, a == 0 ? x0 + H : y0 + H) - ref[a];
+        const double m = minimizer_margin_2 * (hi - lo);
+        x[a] = std::min(std::max(s[a], lo + m), hi - m);
       }
-      mn[std::size_t(b)] = x;
-      ok[std::size_t(b)] = 1;
+      if(!(q.rms_distance(x) <= tolerance)) { ++out.refused[4]; continue; }
+      merge(x0, y0);
+      slot[std::size_t(b)] = std::uint32_t(cur.size());
+      cur.push_back(q);
+      mn.push_back({x[0] + ref[0], x[1] + ref[1]});
     }
-    bool any = false;
-    for(long b = 0; b < bx * by; ++b) {
-      if(!ok[std::size_t(b)]) continue;
-      any = true;
-      const long x0 = (b % bx) * H, y0 = (b / bx) * H;
-      for(long j = y0; j < y0 + H; ++j)
-        for(long i = x0; i < x0 + H; ++i) out.level[cell(i, j)] = (unsigned char)L;
-    }
+    out.slot.push_back(std::move(slot));
     out.minimizer.push_back(std::move(mn));
     out.blocks_x.push_back(bx);
     if(!any) break;
