@@ -526,7 +526,8 @@ PYBIND11_MODULE(labeled_dual_contouring, m)
         py::arg("max_cell_size") = 0, py::arg("mesh_background") = false, py::arg("use_qef") = true,
         py::arg("svd_threshold") = 0.1, py::arg("parallel") = true,
         "Triangle mesh of labels[y, x] (or a (1, ny, nx) slice). max_cell_size > cell_size coarsens\n"
-        "homogeneous regions (adaptive quadtree); 0 keeps the uniform grid.");
+        "the adaptive quadtree where no label's topology changes and the interface stays within 0.5\n"
+        "pixel; 0 keeps the uniform grid.");
 
   m.def("check", &check_3, py::arg("mesh"), py::arg("labels"),
         "Validates a Mesh against the labels it was made from (with its spacing, origin, cell_size and\n"
