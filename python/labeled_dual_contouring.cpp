@@ -293,6 +293,7 @@ py::dict statistics_2_dict(const LDC::Mesh_statistics_2& st)
   d["leaf_quads"] = st.leaf_quads;
   d["finest_leaf_quads"] = st.finest_leaf_quads;
   d["largest_leaf"] = st.coarsest_leaf_size;
+  d["coarse_interface_leaves"] = st.coarse_interface_leaves;
   d["pad_cells"] = st.pad_cells;
   d["split_quads"] = st.split_quads;
   d["ambiguous_cells"] = st.ambiguous_cells();
