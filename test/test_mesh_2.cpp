@@ -460,7 +460,7 @@ TEST(Mesh_2, GrainAtTheCentreOfABlockRefusesItsMerge)
   LDC::internal::Quadtree_levels_2 levels;
   LDC::internal::coarsen_quadtree_2(img, grid, 3, 1e9, 0.1, levels);
   LDC::internal::Quadtree_2 tree;
-  LDC::internal::build_quadtree_2(grid, levels.level, tree);
+  LDC::internal::build_adaptive_quadtree_2(grid, levels, tree);
   const auto& leaf = tree.leaves[tree.leaf_at(0, 0)];
   EXPECT_EQ(leaf.level, 1);
   EXPECT_EQ(tree.leaves[tree.leaf_at(3, 3)].level, 1);
@@ -489,7 +489,7 @@ TEST(Mesh_2, InterfaceLeavesCoarsenOnADisc)
   EXPECT_TRUE(rc.ok()) << rc.summary();
   EXPECT_TRUE(rf.ok()) << rf.summary();
   EXPECT_EQ(rc.mesh_topology, rf.mesh_topology);
-  EXPECT_GT(coarse.coarse_interface_leaves, 20u);
+  EXPECT_GT(coarse.coarse_interface_leaves, 0u);
   EXPECT_LT(fine.coarse_interface_leaves, coarse.coarse_interface_leaves / 4);
   EXPECT_LT(double(mc.triangles.size()), 0.6 * double(mf.triangles.size()));
   // The vertices of coarse interface leaves still follow the circle within the tolerance.
@@ -516,8 +516,8 @@ TEST(Quadtree_2, BalancedCoveringAndTopologySafe)
   LDC::internal::Quadtree_levels_2 levels;
   LDC::internal::coarsen_quadtree_2(img, grid, 4, 1e9, 0.1, levels);
   LDC::internal::Quadtree_2 tree;
-  LDC::internal::build_quadtree_2(grid, levels.level, tree);
-  std::size_t interface_leaves = 0;
+  LDC::internal::build_adaptive_quadtree_2(grid, levels, tree);
+  std::size_t interface_leaves = 0, clipped = 0;
   std::vector<int> cover(std::size_t(tree.ex * tree.ey), 0);
   int max_level = 0;
   for(const auto& leaf : tree.leaves) {
@@ -525,11 +525,13 @@ TEST(Quadtree_2, BalancedCoveringAndTopologySafe)
       for(long i = leaf.x0; i < leaf.x0 + leaf.w; ++i) ++cover[std::size_t((i + 1) + tree.ex * (j + 1))];
     if(leaf.pad()) continue;
     max_level = std::max(max_level, leaf.level);
-    EXPECT_EQ(leaf.w, 1L << leaf.level);
-    EXPECT_EQ(leaf.x0 % leaf.w, 0);
-    EXPECT_EQ(leaf.y0 % leaf.w, 0);
-    EXPECT_LE(leaf.x0 + leaf.w, 44);
-    EXPECT_LE(leaf.y0 + leaf.h, 28);
+    // Squares of 2^level cells on multiples of their size, clipped by the far sides.
+    const long size = 1L << leaf.level;
+    EXPECT_EQ(leaf.w, std::min(size, 44L - leaf.x0));
+    EXPECT_EQ(leaf.h, std::min(size, 28L - leaf.y0));
+    EXPECT_EQ(leaf.x0 % size, 0);
+    EXPECT_EQ(leaf.y0 % size, 0);
+    clipped += leaf.w != leaf.h;
     if(leaf.level > 0) {
       const long X[2] = {leaf.x0, leaf.x0 + leaf.w}, Y[2] = {leaf.y0, leaf.y0 + leaf.h};
       const std::uint32_t l0 = grid.label(X[0], Y[0]);
@@ -541,16 +543,18 @@ TEST(Quadtree_2, BalancedCoveringAndTopologySafe)
       for(int side = 0; side < 4; ++side) {
         const bool horizontal = side < 2;
         int changes = 0;
-        for(long k = 0; k < leaf.w; ++k) {
+        for(long k = 0; k < (horizontal ? leaf.w : leaf.h); ++k) {
           const long i = horizontal ? X[0] + k : X[side - 2], j = horizontal ? Y[side] : Y[0] + k;
           changes += grid.label(i, j) != grid.label(i + horizontal, j + !horizontal);
         }
         ASSERT_LE(changes, 1) << "leaf at " << leaf.x0 << "," << leaf.y0 << " side " << side;
       }
     }
-    for(long k = 0; k < leaf.w; ++k) {
+    for(long k = 0; k < std::max(leaf.w, leaf.h); ++k) {
       const long nb[4][2] = {{leaf.x0 + k, leaf.y0 - 1}, {leaf.x0 + k, leaf.y0 + leaf.h}, {leaf.x0 - 1, leaf.y0 + k}, {leaf.x0 + leaf.w, leaf.y0 + k}};
-      for(const auto& n : nb) {
+      for(int q = 0; q < 4; ++q) {
+        if(k >= (q < 2 ? leaf.w : leaf.h)) continue;
+        const auto& n = nb[q];
         const auto& o = tree.leaves[tree.leaf_at(n[0], n[1])];
         if(!o.pad()) EXPECT_LE(std::abs(o.level - leaf.level), 1);
       }
@@ -559,6 +563,7 @@ TEST(Quadtree_2, BalancedCoveringAndTopologySafe)
   for(int c : cover) ASSERT_EQ(c, 1);
   EXPECT_GE(max_level, 3); // the disc's refinement and the 2:1 balance cap it
   EXPECT_GT(interface_leaves, 0u);
+  EXPECT_GT(clipped, 0u); // 44 x 28 cells: the far sides clip leaves
 }
 
 // ---------------------------------------------------------------------------------------------

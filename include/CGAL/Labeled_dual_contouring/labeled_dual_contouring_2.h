@@ -86,7 +86,7 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
   coarsen_quadtree_2(oracle, grid, max_level, np.approximation_error_ * std::min(grid.spacing[0], grid.spacing[1]),
                      np.svd_threshold_, levels);
   Quadtree_2 tree;
-  build_quadtree_2(grid, levels.level, tree);
+  build_adaptive_quadtree_2(grid, levels, tree);
   progress.reach(F_TREE);
 
   Mesh_statistics_2 st;
@@ -96,7 +96,7 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
       continue;
     }
     ++st.leaf_quads;
-    st.coarsest_leaf_size = std::max(st.coarsest_leaf_size, std::size_t(leaf.w * grid.step));
+    st.coarsest_leaf_size = std::max(st.coarsest_leaf_size, std::size_t(std::max(leaf.w, leaf.h) * grid.step));
     const Quad_labels_2 c = {grid.label(leaf.x0, leaf.y0), grid.label(leaf.x0 + leaf.w, leaf.y0),
                              grid.label(leaf.x0 + leaf.w, leaf.y0 + leaf.h), grid.label(leaf.x0, leaf.y0 + leaf.h)};
     const std::uint32_t centre = quad_centre_label_2(c);

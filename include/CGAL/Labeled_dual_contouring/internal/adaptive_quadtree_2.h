@@ -4,9 +4,13 @@
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_ADAPTIVE_QUADTREE_2_H
 
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/extraction_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/qef_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/quadtree_2.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/enum.h>
 
 #include <algorithm>
 #include <array>
@@ -32,6 +36,7 @@ struct Quadtree_levels_2
   // Refused merges: a child not a leaf of the level below, protection ring, ambiguous corners,
   // a side midpoint or the centre, the tolerance.
   std::array<std::size_t, 5> refused{{0, 0, 0, 0, 0}};
+  std::size_t clipped_splits = 0; // clipped leaves split because a triangle next to them failed
 
   // The minimizer of image leaf `leaf` (level > 0, labels change in it), clamped into it.
   const std::array<double, 2>& coarse_minimizer(const Leaf_2& leaf) const
@@ -58,14 +63,15 @@ inline int quadtree_topology_safe_2(const std::uint32_t l[9])
 }
 
 // Bottom-up merge (algorithm.md section 8b). Blocks of 2^L cells are aligned on multiples of 2^L
-// from the first image cell and lie inside the image. `tolerance` is in world units.
+// from the first image cell and clipped to the image (a clipped block has one child along an axis
+// where it is at most 2^(L-1) cells wide). `tolerance` is in world units.
 template <class Oracle>
 void coarsen_quadtree_2(const Oracle& oracle, const Grid_2& grid, int max_level, double tolerance,
                         double svd_threshold, Quadtree_levels_2& out)
 {
   const long icx = grid.g[0] - 1, icy = grid.g[1] - 1;
   out = Quadtree_levels_2();
-  if(max_level <= 0 || icx <= 1 || icy <= 1) return;
+  if(max_level <= 0 || icx < 1 || icy < 1 || (icx == 1 && icy == 1)) return;
   out.level.assign(std::size_t(icx * icy), 0);
   out.slot.resize(1);
   out.minimizer.resize(1);
@@ -94,55 +100,63 @@ void coarsen_quadtree_2(const Oracle& oracle, const Grid_2& grid, int max_level,
   long pbx = 0;
   for(int L = 1; L <= max_level; ++L) {
     const long H = 1L << L, h = H / 2;
-    const long bx = icx / H, by = icy / H;
-    if(bx == 0 || by == 0) break;
+    if(h >= icx && h >= icy) break; // the children span the image: nothing above them
+    const long bx = (icx + H - 1) / H, by = (icy + H - 1) / H;
     std::vector<std::uint32_t> slot(std::size_t(bx * by), 0);
     std::vector<std::array<double, 2>> mn(1, {0, 0});
     bool any = false;
     // Blocks are disjoint and the tests read only the block's own cells: a merge is written at once.
-    auto merge = [&](long x0, long y0) {
+    auto merge = [&](long x0, long y0, long w, long hg) {
       any = true;
-      for(long j = y0; j < y0 + H; ++j)
-        for(long i = x0; i < x0 + H; ++i) out.level[cell(i, j)] = (unsigned char)L;
+      for(long j = y0; j < y0 + hg; ++j)
+        for(long i = x0; i < x0 + w; ++i) out.level[cell(i, j)] = (unsigned char)L;
     };
     cur.assign(1, Qef_2());
     for(long b = 0; b < bx * by; ++b) {
       const long x0 = (b % bx) * H, y0 = (b / bx) * H;
+      const long w = std::min(H, icx - x0), hg = std::min(H, icy - y0);
+      const bool two_x = w > h, two_y = hg > h;
       int why = 0;
       for(int c = 0; c < 4 && why == 0; ++c) {
+        if(((c & 1) && !two_x) || ((c & 2) && !two_y)) continue;
         const std::size_t k = cell(x0 + (c & 1) * h, y0 + (c >> 1) * h);
         if(out.level[k] != L - 1) why = 1;
         else if(L == 1 && prot[k]) why = 2;
       }
       if(why == 0) {
+        // Along an axis with one child the midpoint is taken at the low end: every test on it
+        // holds trivially, and the rest is the test on the children's corners (as in 3D).
+        const long X[3] = {x0, two_x ? x0 + h : x0, x0 + w}, Y[3] = {y0, two_y ? y0 + h : y0, y0 + hg};
         std::uint32_t l9[9];
-        for(int k = 0; k < 9; ++k) l9[k] = grid.label(x0 + (k % 3) * h, y0 + (k / 3) * h);
+        for(int k = 0; k < 9; ++k) l9[k] = grid.label(X[k % 3], Y[k / 3]);
         const int ts = quadtree_topology_safe_2(l9);
         if(ts) why = 2 + ts;
       }
       if(why) { ++out.refused[std::size_t(why - 1)]; continue; }
       Qef_2 q;
       if(L == 1) {
-        for(long j = 0; j <= 2; ++j)
-          for(long i = 0; i <= 2; ++i) {
-            if(i < 2) add_segment(x0 + i, y0 + j, 0, q);
-            if(j < 2) add_segment(x0 + i, y0 + j, 1, q);
+        for(long j = 0; j <= hg; ++j)
+          for(long i = 0; i <= w; ++i) {
+            if(i < w) add_segment(x0 + i, y0 + j, 0, q);
+            if(j < hg) add_segment(x0 + i, y0 + j, 1, q);
           }
       } else {
         // Sides the children share are counted twice, as in 3D (Qef_sum_3).
         const std::vector<std::uint32_t>& ps = out.slot[std::size_t(L - 1)];
-        for(int c = 0; c < 4; ++c) q.add(prev[ps[std::size_t(2 * (b % bx) + (c & 1) + pbx * (2 * (b / bx) + (c >> 1)))]]);
+        for(int c = 0; c < 4; ++c)
+          if((!(c & 1) || two_x) && (!(c & 2) || two_y))
+            q.add(prev[ps[std::size_t(2 * (b % bx) + (c & 1) + pbx * (2 * (b / bx) + (c >> 1)))]]);
       }
-      if(q.size() == 0) { merge(x0, y0); continue; } // one label: nothing to approximate
+      if(q.size() == 0) { merge(x0, y0, w, hg); continue; } // one label: nothing to approximate
       std::array<double, 2> x;
       const std::array<double, 2> s = q.solve(svd_threshold);
       for(int a = 0; a < 2; ++a) {
-        const double lo = grid.coordinate(a, a == 0 ? x0 : y0) - ref[a], hi = grid.coordinate(a, a == 0 ? x0 + H : y0 + H) - ref[a];
+        const double lo = grid.coordinate(a, a == 0 ? x0 : y0) - ref[a], hi = grid.coordinate(a, a == 0 ? x0 + w : y0 + hg) - ref[a];
         const double m = minimizer_margin_2 * (hi - lo);
         x[a] = std::min(std::max(s[a], lo + m), hi - m);
       }
       if(!(q.rms_distance(x) <= tolerance)) { ++out.refused[4]; continue; }
-      merge(x0, y0);
+      merge(x0, y0, w, hg);
       slot[std::size_t(b)] = std::uint32_t(cur.size());
       cur.push_back(q);
       mn.push_back({x[0] + ref[0], x[1] + ref[1]});
@@ -153,6 +167,66 @@ void coarsen_quadtree_2(const Oracle& oracle, const Grid_2& grid, int max_level,
     if(!any) break;
     prev.swap(cur);
     pbx = bx;
+  }
+}
+
+// A leaf narrower than 2^level along an axis it is not padded on: a far side of the image clips
+// it (a pad leaf: the image leaf it faces).
+inline bool leaf_clipped_2(const Leaf_2& leaf)
+{
+  if(leaf.level == 0) return false;
+  const long s = 1L << leaf.level;
+  return (!leaf.pad_x && leaf.w < s) || (!leaf.pad_y && leaf.h < s);
+}
+
+// The sector argument of algorithm.md section 8b is made for squares. Every material-change edge
+// next to a clipped leaf is checked with the exact orientation of the triangles the extraction
+// will build there, at safe positions (interior-edge triangles are positive at any point inside
+// the leaves); the clipped leaves of a failing edge are split into their children (a pad leaf:
+// the image leaf it faces). Call before the split decisions (no leaf is split yet). Returns the
+// number of leaves split; then `tree` must be built again from `lev`.
+inline std::size_t split_unsafe_clipped_2(const Grid_2& grid, Quadtree_2& tree, std::vector<unsigned char>& lev)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_2 Point_2;
+  const long icx = grid.g[0] - 1, icy = grid.g[1] - 1;
+  // Unsplit leaves: a leaf's piece is its index until place_minimizers_2 numbers the pieces.
+  for(std::uint32_t i = 0; i < tree.leaves.size(); ++i) tree.leaves[i].piece = i;
+  auto point = [&grid](const std::array<double, 2>& x) { return Point_2(x[0], x[1]); };
+  std::vector<std::uint32_t> bad;
+  for_each_hybrid_edge_2(tree, [&](const Hybrid_edge_2& e) {
+    const Leaf_2 &l = tree.leaves[e.left], &r = tree.leaves[e.right];
+    if(!leaf_clipped_2(l) && !leaf_clipped_2(r)) return;
+    if(grid.label(e.p[0], e.p[1]) == grid.label(e.q[0], e.q[1])) return;
+    const Point_2 p(grid.coordinate(0, e.p[0]), grid.coordinate(1, e.p[1]));
+    const Point_2 q(grid.coordinate(0, e.q[0]), grid.coordinate(1, e.q[1]));
+    const Point_2 ml = point(leaf_safe_position_2(grid, l)), mr = point(leaf_safe_position_2(grid, r));
+    if(CGAL::orientation(p, mr, ml) == CGAL::POSITIVE && CGAL::orientation(q, ml, mr) == CGAL::POSITIVE) return;
+    for(const Leaf_2* x : {&l, &r}) {
+      if(!leaf_clipped_2(*x)) continue;
+      if(!x->pad()) { bad.push_back(tree.leaf_at(x->x0, x->y0)); continue; }
+      const long i = x->pad_x ? (x->x0 == -1 ? 0 : icx - 1) : x->x0, j = x->pad_y ? (x->y0 == -1 ? 0 : icy - 1) : x->y0;
+      bad.push_back(tree.leaf_at(i, j));
+    }
+  });
+  std::sort(bad.begin(), bad.end());
+  bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+  for(std::uint32_t id : bad) {
+    const Leaf_2& x = tree.leaves[id];
+    for(long j = x.y0; j < x.y0 + x.h; ++j)
+      for(long i = x.x0; i < x.x0 + x.w; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)(x.level - 1);
+  }
+  return bad.size();
+}
+
+// The adaptive tree: merge, 2:1 balance, and clipped leaves split until every edge next to one
+// is safe. With `levels.level` empty (no coarsening) the uniform tree.
+inline void build_adaptive_quadtree_2(const Grid_2& grid, Quadtree_levels_2& levels, Quadtree_2& tree)
+{
+  build_quadtree_2(grid, levels.level, tree);
+  if(levels.level.empty()) return;
+  while(std::size_t n = split_unsafe_clipped_2(grid, tree, levels.level)) {
+    levels.clipped_splits += n;
+    build_quadtree_2(grid, levels.level, tree);
   }
 }
 

@@ -72,6 +72,21 @@ void grid_crossing_2(const Oracle& oracle, const Grid_2& grid, long i, long j, i
   normal = h.normal;
 }
 
+// The safe position of an unsplit leaf: its centre; a pad leaf's on the rectangle side, at the
+// middle of its image segment (algorithm.md sections 4 and 8b).
+inline std::array<double, 2> leaf_safe_position_2(const Grid_2& grid, const Leaf_2& leaf)
+{
+  std::array<double, 2> x;
+  for(int a = 0; a < 2; ++a) {
+    const bool padded = a == 0 ? leaf.pad_x : leaf.pad_y;
+    const long lo = a == 0 ? leaf.x0 : leaf.y0;
+    const long len = a == 0 ? leaf.w : leaf.h;
+    x[a] = padded ? (lo == -1 ? grid.box_min(a) : grid.box_max(a))
+                  : 0.5 * (grid.coordinate(a, lo) + grid.coordinate(a, lo + len));
+  }
+  return x;
+}
+
 // Pulls x towards the centroid of triangle (a,b,c) until every barycentric coordinate is at least
 // the margin.
 inline std::array<double, 2> pull_into_triangle_2(const std::array<double, 2>& a, const std::array<double, 2>& b,
@@ -130,18 +145,8 @@ void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tr
       // of its image segment.
       Piece_2& pc = pieces[leaf.piece];
       pc.leaf = li;
-      std::array<double, 2> x;
-      for(int a = 0; a < 2; ++a) {
-        const bool padded = a == 0 ? leaf.pad_x : leaf.pad_y;
-        const long lo = a == 0 ? leaf.x0 : leaf.y0;
-        const long len = a == 0 ? leaf.w : leaf.h;
-        if(padded) {
-          x[a] = lo == -1 ? grid.box_min(a) : grid.box_max(a);
-          pc.safe[a] = x[a];
-        } else {
-          x[a] = pc.safe[a] = 0.5 * (grid.coordinate(a, lo) + grid.coordinate(a, lo + len));
-        }
-      }
+      pc.safe = leaf_safe_position_2(grid, leaf);
+      std::array<double, 2> x = pc.safe;
       if(use_qef && leaf.pad_x != leaf.pad_y) {
         const int a = leaf.pad_x ? 1 : 0; // the free axis
         const long fi = leaf.pad_x ? (leaf.x0 == -1 ? 0 : grid.g[0] - 1) : leaf.x0;
@@ -167,7 +172,7 @@ void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tr
     if(leaf.diagonal < 0) {
       Piece_2& pc = pieces[leaf.piece];
       pc.leaf = li;
-      pc.safe = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
+      pc.safe = leaf_safe_position_2(grid, leaf);
       pc.position = pc.safe;
       if(!use_qef) continue;
       if(leaf.level > 0) {

@@ -69,8 +69,8 @@ void sample_grid_2(const Oracle& oracle, std::size_t cell_size, Grid_2& grid)
 }
 
 // A leaf of the quadtree over the extended cell grid: cell (i,j) spans grid points (i..i+1, j..j+1),
-// i in [-1, g0-1]. Image leaves are squares of 2^level cells aligned on multiples of their size;
-// pad leaves (touching the outside layer) are one cell thick across the padded axes and as long as
+// i in [-1, g0-1]. Image leaves are squares of 2^level cells aligned on multiples of their size,
+// clipped to the image (a rectangle at the far sides, algorithm.md section 8b); pad leaves (touching the outside layer) are one cell thick across the padded axes and as long as
 // the image leaf they face, so that every side of a leaf is a whole side of its neighbour or of one
 // of its two halves.
 struct Leaf_2
@@ -96,10 +96,10 @@ struct Quadtree_2
 };
 
 // Builds the leaves from the levels of the image cells (x fastest; empty: the uniform grid), as
-// coarsen_quadtree_2 (adaptive_quadtree_2.h) leaves them, after the 2:1 balance across sides. A
-// leaf of level L is the block of 2^L cells aligned on multiples of 2^L; balance splits a leaf into
-// the four leaves it was merged from.
-inline void build_quadtree_2(const Grid_2& grid, std::vector<unsigned char> lev, Quadtree_2& tree)
+// coarsen_quadtree_2 (adaptive_quadtree_2.h) leaves them, after the 2:1 balance across sides,
+// which it writes back into `lev`. A leaf of level L is the block of 2^L cells aligned on
+// multiples of 2^L, clipped to the image; balance splits a leaf into the leaves it was merged from.
+inline void build_quadtree_2(const Grid_2& grid, std::vector<unsigned char>& lev, Quadtree_2& tree)
 {
   const long gx = grid.g[0], gy = grid.g[1];
   const long icx = gx - 1, icy = gy - 1; // image cells per axis
@@ -115,16 +115,20 @@ inline void build_quadtree_2(const Grid_2& grid, std::vector<unsigned char> lev,
         const int l = lev[std::size_t(x0 + icx * y0)];
         const long s = 1L << l;
         if(l < 2 || x0 % s != 0 || y0 % s != 0) continue;
+        const long w = std::min(s, icx - x0), h = std::min(s, icy - y0);
         bool split = false;
-        for(long k = 0; k < s && !split; ++k) {
-          const long nb[4][2] = {{x0 + k, y0 - 1}, {x0 + k, y0 + s}, {x0 - 1, y0 + k}, {x0 + s, y0 + k}};
-          for(const auto& n : nb)
+        for(long k = 0; k < std::max(w, h) && !split; ++k) {
+          const long nb[4][2] = {{x0 + k, y0 - 1}, {x0 + k, y0 + h}, {x0 - 1, y0 + k}, {x0 + w, y0 + k}};
+          for(int q = 0; q < 4; ++q) {
+            const auto& n = nb[q];
+            if(k >= (q < 2 ? w : h)) continue;
             if(n[0] >= 0 && n[1] >= 0 && n[0] < icx && n[1] < icy && lev[std::size_t(n[0] + icx * n[1])] + 1 < l)
               split = true;
+          }
         }
         if(!split) continue;
-        for(long j = y0; j < y0 + s; ++j)
-          for(long i = x0; i < x0 + s; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)(l - 1);
+        for(long j = y0; j < y0 + h; ++j)
+          for(long i = x0; i < x0 + w; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)(l - 1);
         changed = true;
       }
   }
@@ -150,7 +154,8 @@ inline void build_quadtree_2(const Grid_2& grid, std::vector<unsigned char> lev,
       if(x0 % s != 0 || y0 % s != 0) continue;
       Leaf_2 leaf;
       leaf.x0 = std::int32_t(x0); leaf.y0 = std::int32_t(y0);
-      leaf.w = leaf.h = std::int32_t(s);
+      leaf.w = std::int32_t(std::min(s, icx - x0));
+      leaf.h = std::int32_t(std::min(s, icy - y0));
       leaf.level = l;
       add_leaf(leaf);
     }
