@@ -446,6 +446,31 @@ TEST(Mesh_2, InterfaceCoarseningSweep)
   EXPECT_GT(coarse, 1000u);
 }
 
+TEST(Mesh_2, ClippedLeavesFailingAtSafePositionsAreSplit)
+{
+  // Leaves clipped by the far sides are rectangles, for which the safe-position argument does not
+  // hold (algorithm.md section 8b): some fail the exact check and are split, and the meshes of
+  // those images are valid (the mesher throws if a triangle is not positive at safe positions).
+  std::size_t splits = 0;
+  for(unsigned seed = 1; seed < 400 && splits == 0; ++seed) {
+    std::mt19937 rng(seed);
+    const Image img = voronoi_image(rng, 9 + rng() % 40, 9 + rng() % 40, 2 + int(rng() % 6), int(rng() % 4));
+    LDC::internal::Grid_2 grid;
+    LDC::internal::sample_grid_2(img, 1, grid);
+    LDC::internal::Quadtree_levels_2 levels;
+    LDC::internal::coarsen_quadtree_2(img, grid, 5, 1e9, 0.1, levels);
+    LDC::internal::Quadtree_2 tree;
+    LDC::internal::build_adaptive_quadtree_2(grid, levels, tree);
+    if(levels.clipped_splits == 0) continue;
+    splits += levels.clipped_splits;
+    for(int bg = 0; bg < 2; ++bg) {
+      const auto r = mesh_and_check(img, P::max_cell_size(32).approximation_error(1e9).mesh_background(bg != 0).use_qef(false));
+      EXPECT_TRUE(r.ok()) << "seed " << seed << ": " << r.summary();
+    }
+  }
+  EXPECT_GT(splits, 0u);
+}
+
 TEST(Mesh_2, GrainAtTheCentreOfABlockRefusesItsMerge)
 {
   // A one-pixel grain of label 2 at the centre point (2,2) of the 4x4-cell block at the origin,
