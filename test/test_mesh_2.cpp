@@ -409,6 +409,15 @@ Image checker_image(std::size_t nx, std::size_t ny, std::size_t scale, int low)
   return img;
 }
 
+// The adaptive tree of `img` at cell size 1 with every merge the topology rule allows.
+void adaptive_tree(const Image& img, int max_level, LDC::internal::Grid_2& grid, LDC::internal::Quadtree_levels_2& levels,
+                   LDC::internal::Quadtree_2& tree)
+{
+  LDC::internal::sample_grid_2(img, 1, grid);
+  LDC::internal::coarsen_quadtree_2(img, grid, max_level, 1e9, 0.1, levels);
+  LDC::internal::build_adaptive_quadtree_2(grid, levels, tree);
+}
+
 // Meshes `img` adaptively at the tolerances of the sweeps, background meshed and not; every mesh
 // must validate against the finest reference. Returns the coarse interface leaves seen.
 std::size_t sweep_tolerances(const Image& img, std::size_t cell, std::size_t maxc, const std::string& what)
@@ -456,11 +465,9 @@ TEST(Mesh_2, ClippedLeavesFailingAtSafePositionsAreSplit)
     std::mt19937 rng(seed);
     const Image img = voronoi_image(rng, 9 + rng() % 40, 9 + rng() % 40, 2 + int(rng() % 6), int(rng() % 4));
     LDC::internal::Grid_2 grid;
-    LDC::internal::sample_grid_2(img, 1, grid);
     LDC::internal::Quadtree_levels_2 levels;
-    LDC::internal::coarsen_quadtree_2(img, grid, 5, 1e9, 0.1, levels);
     LDC::internal::Quadtree_2 tree;
-    LDC::internal::build_adaptive_quadtree_2(grid, levels, tree);
+    adaptive_tree(img, 5, grid, levels, tree);
     if(levels.clipped_splits == 0) continue;
     splits += levels.clipped_splits;
     for(int bg = 0; bg < 2; ++bg) {
@@ -481,11 +488,9 @@ TEST(Mesh_2, GrainAtTheCentreOfABlockRefusesItsMerge)
     for(std::size_t i = 0; i < 9; ++i) img.set_label(i, j, 1);
   img.set_label(2, 2, 2);
   LDC::internal::Grid_2 grid;
-  LDC::internal::sample_grid_2(img, 1, grid);
   LDC::internal::Quadtree_levels_2 levels;
-  LDC::internal::coarsen_quadtree_2(img, grid, 3, 1e9, 0.1, levels);
   LDC::internal::Quadtree_2 tree;
-  LDC::internal::build_adaptive_quadtree_2(grid, levels, tree);
+  adaptive_tree(img, 3, grid, levels, tree);
   const auto& leaf = tree.leaves[tree.leaf_at(0, 0)];
   EXPECT_EQ(leaf.level, 1);
   EXPECT_EQ(tree.leaves[tree.leaf_at(3, 3)].level, 1);
@@ -537,11 +542,9 @@ TEST(Quadtree_2, BalancedCoveringAndTopologySafe)
   for(std::size_t j = 0; j < 29; ++j)
     for(std::size_t i = 0; i < 45; ++i)
       img.set_label(i, j, (double(i) - 30) * (double(i) - 30) + (double(j) - 12) * (double(j) - 12) < 64 ? 2 : 1);
-  LDC::internal::sample_grid_2(img, 1, grid);
   LDC::internal::Quadtree_levels_2 levels;
-  LDC::internal::coarsen_quadtree_2(img, grid, 4, 1e9, 0.1, levels);
   LDC::internal::Quadtree_2 tree;
-  LDC::internal::build_adaptive_quadtree_2(grid, levels, tree);
+  adaptive_tree(img, 4, grid, levels, tree);
   std::size_t interface_leaves = 0, clipped = 0;
   std::vector<int> cover(std::size_t(tree.ex * tree.ey), 0);
   int max_level = 0;
