@@ -293,6 +293,7 @@ py::dict statistics_2_dict(const LDC::Mesh_statistics_2& st)
   d["leaf_quads"] = st.leaf_quads;
   d["finest_leaf_quads"] = st.finest_leaf_quads;
   d["largest_leaf"] = st.coarsest_leaf_size;
+  d["coarse_interface_leaves"] = st.coarse_interface_leaves;
   d["pad_cells"] = st.pad_cells;
   d["split_quads"] = st.split_quads;
   d["ambiguous_cells"] = st.ambiguous_cells();
@@ -371,14 +372,15 @@ Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, cons
 
 Mesh_2 mesh_2(const py::object& labels, const std::vector<double>& spacing, const std::vector<double>& origin,
               std::size_t cell_size, std::size_t max_cell_size, bool mesh_background, bool use_qef,
-              double svd_threshold, bool parallel)
+              double svd_threshold, bool parallel, double tolerance)
 {
   const py::array a = label_array_2(labels);
   const auto sp = triple<2>(spacing, "spacing");
   const auto org = triple<2>(origin, "origin");
   if(cell_size == 0) throw py::value_error("cell_size must be positive");
+  if(!(tolerance > 0)) throw py::value_error("tolerance must be positive (pixels)");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(mesh_background).use_qef(use_qef)
-              .svd_threshold(svd_threshold).parallel(parallel);
+              .svd_threshold(svd_threshold).parallel(parallel).approximation_error(tolerance);
   if(max_cell_size != 0) {
     if(max_cell_size < cell_size)
       throw py::value_error("max_cell_size " + std::to_string(max_cell_size) + " is below cell_size " +
@@ -524,9 +526,10 @@ PYBIND11_MODULE(labeled_dual_contouring, m)
   m.def("mesh_2d", &mesh_2, py::arg("labels"), py::arg("spacing") = std::vector<double>{1, 1},
         py::arg("origin") = std::vector<double>{0, 0}, py::kw_only(), py::arg("cell_size") = 1,
         py::arg("max_cell_size") = 0, py::arg("mesh_background") = false, py::arg("use_qef") = true,
-        py::arg("svd_threshold") = 0.1, py::arg("parallel") = true,
+        py::arg("svd_threshold") = 0.1, py::arg("parallel") = true, py::arg("tolerance") = 0.5,
         "Triangle mesh of labels[y, x] (or a (1, ny, nx) slice). max_cell_size > cell_size coarsens\n"
-        "homogeneous regions (adaptive quadtree); 0 keeps the uniform grid.");
+        "the adaptive quadtree where no label's topology changes and the interface stays within\n"
+        "tolerance pixels (RMS, default 0.5); 0 keeps the uniform grid.");
 
   m.def("check", &check_3, py::arg("mesh"), py::arg("labels"),
         "Validates a Mesh against the labels it was made from (with its spacing, origin, cell_size and\n"

@@ -260,6 +260,24 @@ class Mesh2D(unittest.TestCase):
         m.triangles = t
         self.assertFalse(ldc.check(m, labels)["valid"])
 
+    def test_2d_tolerance(self):
+        # A disc: a looser tolerance coarsens its interface more, and every mesh is valid. (Even at
+        # 1e-4 some 2x2 leaves merge: two crossing lines meet exactly, a zero residual.)
+        y, x = np.mgrid[0:64, 0:64]
+        labels = (1 + ((x - 31.3) ** 2 + (y - 30.8) ** 2 < 20.0 ** 2)).astype(np.uint8)
+        triangles = []
+        for tol in (1e-4, 0.5, 1e9):
+            m = ldc.mesh_2d(labels, max_cell_size=16, tolerance=tol)
+            r = ldc.check(m, labels)
+            self.assertTrue(r["valid"], r["errors"])
+            self.assertGreater(m.statistics["coarse_interface_leaves"], 0)
+            triangles.append(len(m.triangles))
+        self.assertGreater(triangles[0], 2 * triangles[1])
+        self.assertGreater(triangles[1], triangles[2])
+        self.assertEqual(len(ldc.mesh_2d(labels, max_cell_size=16).triangles), triangles[1])
+        with self.assertRaises(ValueError):
+            ldc.mesh_2d(labels, max_cell_size=16, tolerance=0)
+
 
 class Meshio(unittest.TestCase):
     def test_to_meshio_round_trip(self):

@@ -72,6 +72,21 @@ void grid_crossing_2(const Oracle& oracle, const Grid_2& grid, long i, long j, i
   normal = h.normal;
 }
 
+// The safe position of an unsplit leaf: its centre; a pad leaf's on the rectangle side, at the
+// middle of its image segment (algorithm.md sections 4 and 8b).
+inline std::array<double, 2> leaf_safe_position_2(const Grid_2& grid, const Leaf_2& leaf)
+{
+  std::array<double, 2> x;
+  for(int a = 0; a < 2; ++a) {
+    const bool padded = a == 0 ? leaf.pad_x : leaf.pad_y;
+    const long lo = a == 0 ? leaf.x0 : leaf.y0;
+    const long len = a == 0 ? leaf.w : leaf.h;
+    x[a] = padded ? (lo == -1 ? grid.box_min(a) : grid.box_max(a))
+                  : 0.5 * (grid.coordinate(a, lo) + grid.coordinate(a, lo + len));
+  }
+  return x;
+}
+
 // Pulls x towards the centroid of triangle (a,b,c) until every barycentric coordinate is at least
 // the margin.
 inline std::array<double, 2> pull_into_triangle_2(const std::array<double, 2>& a, const std::array<double, 2>& b,
@@ -91,9 +106,11 @@ inline std::array<double, 2> pull_into_triangle_2(const std::array<double, 2>& a
 }
 
 // Assigns pieces to the leaves (after the split decisions) and places every minimizer.
-template <class Oracle>
+// `coarse_minimizer(leaf)`: the QEF minimizer of an image leaf of level > 0 over all the crossings
+// it covers, clamped into it (adaptive_quadtree_2.h made it while merging).
+template <class Oracle, class CoarseMinimizer>
 void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tree, bool use_qef,
-                        double svd_threshold, std::vector<Piece_2>& pieces)
+                        double svd_threshold, const CoarseMinimizer& coarse_minimizer, std::vector<Piece_2>& pieces)
 {
   std::size_t n = 0;
   for(Leaf_2& leaf : tree.leaves) {
@@ -128,30 +145,24 @@ void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tr
       // of its image segment.
       Piece_2& pc = pieces[leaf.piece];
       pc.leaf = li;
-      std::array<double, 2> x;
-      for(int a = 0; a < 2; ++a) {
-        const bool padded = a == 0 ? leaf.pad_x : leaf.pad_y;
-        const long lo = a == 0 ? leaf.x0 : leaf.y0;
-        const long len = a == 0 ? leaf.w : leaf.h;
-        if(padded) {
-          x[a] = lo == -1 ? grid.box_min(a) : grid.box_max(a);
-          pc.safe[a] = x[a];
-        } else {
-          x[a] = pc.safe[a] = 0.5 * (grid.coordinate(a, lo) + grid.coordinate(a, lo + len));
-        }
-      }
+      pc.safe = leaf_safe_position_2(grid, leaf);
+      std::array<double, 2> x = pc.safe;
       if(use_qef && leaf.pad_x != leaf.pad_y) {
         const int a = leaf.pad_x ? 1 : 0; // the free axis
         const long fi = leaf.pad_x ? (leaf.x0 == -1 ? 0 : grid.g[0] - 1) : leaf.x0;
         const long fj = leaf.pad_y ? (leaf.y0 == -1 ? 0 : grid.g[1] - 1) : leaf.y0;
         const long len = a == 0 ? leaf.w : leaf.h;
-        const long fi1 = fi + (a == 0), fj1 = fj + (a == 1);
-        if(len == 1 && grid.label(fi, fj) != grid.label(fi1, fj1)) {
+        // The image segment is a side of the image leaf: its labels change at most once
+        // (algorithm.md section 8b), so the first change is the crossing.
+        for(long k = 0; k < len; ++k) {
+          const long si = fi + (a == 0 ? k : 0), sj = fj + (a == 1 ? k : 0);
+          if(grid.label(si, sj) == grid.label(si + (a == 0), sj + (a == 1))) continue;
           std::array<double, 2> p, nrm;
-          grid_crossing_2(oracle, grid, fi, fj, a, p, nrm);
-          const double lo = grid.coordinate(a, a == 0 ? fi : fj), hi = grid.coordinate(a, a == 0 ? fi1 : fj1);
+          grid_crossing_2(oracle, grid, si, sj, a, p, nrm);
+          const double lo = grid.coordinate(a, a == 0 ? fi : fj), hi = grid.coordinate(a, (a == 0 ? fi : fj) + len);
           const double m = minimizer_margin_2 * (hi - lo);
           x[a] = std::min(std::max(p[a], lo + m), hi - m);
+          break;
         }
       }
       pc.position = x;
@@ -161,9 +172,17 @@ void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tr
     if(leaf.diagonal < 0) {
       Piece_2& pc = pieces[leaf.piece];
       pc.leaf = li;
-      pc.safe = {0.5 * (lo[0] + hi[0]), 0.5 * (lo[1] + hi[1])};
+      pc.safe = leaf_safe_position_2(grid, leaf);
       pc.position = pc.safe;
       if(!use_qef) continue;
+      if(leaf.level > 0) {
+        // One label at the corners: one label inside, no crossing; the centre stays.
+        const std::uint32_t l0 = grid.label(leaf.x0, leaf.y0);
+        if(grid.label(leaf.x0 + leaf.w, leaf.y0) != l0 || grid.label(leaf.x0, leaf.y0 + leaf.h) != l0 ||
+           grid.label(leaf.x0 + leaf.w, leaf.y0 + leaf.h) != l0)
+          pc.position = coarse_minimizer(leaf);
+        continue;
+      }
       Qef_2 qef;
       for(int s = 0; s < 4; ++s) add_side(leaf, s, qef);
       if(qef.size() == 0) continue;

@@ -6,6 +6,7 @@
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/internal/grid_geometry.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -68,8 +69,8 @@ void sample_grid_2(const Oracle& oracle, std::size_t cell_size, Grid_2& grid)
 }
 
 // A leaf of the quadtree over the extended cell grid: cell (i,j) spans grid points (i..i+1, j..j+1),
-// i in [-1, g0-1]. Image leaves are squares of 2^level cells aligned on multiples of their size;
-// pad leaves (touching the outside layer) are one cell thick across the padded axes and as long as
+// i in [-1, g0-1]. Image leaves are squares of 2^level cells aligned on multiples of their size,
+// clipped to the image (a rectangle at the far sides, algorithm.md section 8b); pad leaves (touching the outside layer) are one cell thick across the padded axes and as long as
 // the image leaf they face, so that every side of a leaf is a whole side of its neighbour or of one
 // of its two halves.
 struct Leaf_2
@@ -94,69 +95,42 @@ struct Quadtree_2
   bool has_cell(long i, long j) const { return i >= -1 && j >= -1 && i < ex - 1 && j < ey - 1; }
 };
 
-namespace quadtree_detail {
-
-inline bool block_homogeneous(const Grid_2& grid, long x0, long y0, long size)
-{
-  const std::uint32_t l = grid.label(x0, y0);
-  for(long j = y0; j <= y0 + size; ++j)
-    for(long i = x0; i <= x0 + size; ++i)
-      if(grid.labels[std::size_t(i + grid.g[0] * j)] != l) return false;
-  return true;
-}
-
-// Coarsest leaves first: a block becomes a leaf when it lies in the image and all its grid points
-// (sides included) carry one label, so coarsening never removes a material change.
-inline void subdivide(const Grid_2& grid, long icx, long icy, long x0, long y0, int level,
-                      std::vector<unsigned char>& lev)
-{
-  if(x0 >= icx || y0 >= icy) return;
-  const long size = 1L << level;
-  if(level == 0 || (x0 + size <= icx && y0 + size <= icy && block_homogeneous(grid, x0, y0, size))) {
-    for(long j = y0; j < y0 + size && j < icy; ++j)
-      for(long i = x0; i < x0 + size && i < icx; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)level;
-    return;
-  }
-  const long half = size / 2;
-  for(int c = 0; c < 4; ++c) subdivide(grid, icx, icy, x0 + (c & 1) * half, y0 + (c >> 1) * half, level - 1, lev);
-}
-
-} // namespace quadtree_detail
-
-// Builds the leaves. max_level = 0 gives the uniform grid.
-inline void build_quadtree_2(const Grid_2& grid, int max_level, Quadtree_2& tree)
+// Builds the leaves from the levels of the image cells (x fastest; empty: the uniform grid), as
+// coarsen_quadtree_2 (adaptive_quadtree_2.h) leaves them, after the 2:1 balance across sides,
+// which it writes back into `lev`. A leaf of level L is the block of 2^L cells aligned on
+// multiples of 2^L, clipped to the image; balance splits a leaf into the leaves it was merged from.
+inline void build_quadtree_2(const Grid_2& grid, std::vector<unsigned char>& lev, Quadtree_2& tree)
 {
   const long gx = grid.g[0], gy = grid.g[1];
   const long icx = gx - 1, icy = gy - 1; // image cells per axis
   tree.ex = gx + 1;
   tree.ey = gy + 1;
   tree.leaves.clear();
-  std::vector<unsigned char> lev(std::size_t(icx * icy), 0);
-  if(max_level > 0 && icx > 0 && icy > 0) {
-    const long root = 1L << max_level;
-    for(long y0 = 0; y0 < icy; y0 += root)
-      for(long x0 = 0; x0 < icx; x0 += root) quadtree_detail::subdivide(grid, icx, icy, x0, y0, max_level, lev);
-    // 2:1 balance across sides: split a leaf while a side neighbour is more than one level finer.
-    for(bool changed = true; changed;) {
-      changed = false;
-      for(long y0 = 0; y0 < icy; ++y0)
-        for(long x0 = 0; x0 < icx; ++x0) {
-          const int l = lev[std::size_t(x0 + icx * y0)];
-          const long s = 1L << l;
-          if(l < 2 || x0 % s != 0 || y0 % s != 0) continue;
-          bool split = false;
-          for(long k = 0; k < s && !split; ++k) {
-            const long nb[4][2] = {{x0 + k, y0 - 1}, {x0 + k, y0 + s}, {x0 - 1, y0 + k}, {x0 + s, y0 + k}};
-            for(const auto& n : nb)
-              if(n[0] >= 0 && n[1] >= 0 && n[0] < icx && n[1] < icy && lev[std::size_t(n[0] + icx * n[1])] + 1 < l)
-                split = true;
+  if(lev.empty()) lev.assign(std::size_t(std::max(0L, icx) * std::max(0L, icy)), 0);
+  // 2:1 balance across sides: split a leaf while a side neighbour is more than one level finer.
+  for(bool changed = true; changed;) {
+    changed = false;
+    for(long y0 = 0; y0 < icy; ++y0)
+      for(long x0 = 0; x0 < icx; ++x0) {
+        const int l = lev[std::size_t(x0 + icx * y0)];
+        const long s = 1L << l;
+        if(l < 2 || x0 % s != 0 || y0 % s != 0) continue;
+        const long w = std::min(s, icx - x0), h = std::min(s, icy - y0);
+        bool split = false;
+        for(long k = 0; k < std::max(w, h) && !split; ++k) {
+          const long nb[4][2] = {{x0 + k, y0 - 1}, {x0 + k, y0 + h}, {x0 - 1, y0 + k}, {x0 + w, y0 + k}};
+          for(int q = 0; q < 4; ++q) {
+            const auto& n = nb[q];
+            if(k >= (q < 2 ? w : h)) continue;
+            if(n[0] >= 0 && n[1] >= 0 && n[0] < icx && n[1] < icy && lev[std::size_t(n[0] + icx * n[1])] + 1 < l)
+              split = true;
           }
-          if(!split) continue;
-          for(long j = y0; j < y0 + s; ++j)
-            for(long i = x0; i < x0 + s; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)(l - 1);
-          changed = true;
         }
-    }
+        if(!split) continue;
+        for(long j = y0; j < y0 + h; ++j)
+          for(long i = x0; i < x0 + w; ++i) lev[std::size_t(i + icx * j)] = (unsigned char)(l - 1);
+        changed = true;
+      }
   }
   if(gx > (1L << 30) || gy > (1L << 30)) throw std::invalid_argument("labeled_dual_contouring_2: image too large");
   tree.cell_leaf.assign(std::size_t(tree.ex * tree.ey), 0);
@@ -180,7 +154,8 @@ inline void build_quadtree_2(const Grid_2& grid, int max_level, Quadtree_2& tree
       if(x0 % s != 0 || y0 % s != 0) continue;
       Leaf_2 leaf;
       leaf.x0 = std::int32_t(x0); leaf.y0 = std::int32_t(y0);
-      leaf.w = leaf.h = std::int32_t(s);
+      leaf.w = std::int32_t(std::min(s, icx - x0));
+      leaf.h = std::int32_t(std::min(s, icy - y0));
       leaf.level = l;
       add_leaf(leaf);
     }
