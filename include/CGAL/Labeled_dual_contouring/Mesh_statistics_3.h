@@ -68,7 +68,7 @@ struct Mesh_statistics_3
   /// Adaptive octree diagnostics (bench_adaptive_3): why merges were refused, how many leaves
   /// balance split, cells per leaf level ("cells_level_L"), as (name, count).
   std::vector<std::pair<std::string, std::size_t>> adaptive_counts;
-  std::size_t minimizers_reset = 0;     ///< reset to their safe position by the orientation repair
+  std::size_t minimizers_reset = 0;     ///< moved towards their safe position by the orientation repair
   std::size_t repair_rounds = 0;
   /// The mesher's prediction of its peak memory (bytes; the mesh and one write of it included),
   /// made before the large allocations; what `parameters::max_memory` is compared with.

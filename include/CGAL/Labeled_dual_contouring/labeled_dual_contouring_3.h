@@ -459,6 +459,9 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // safe + repair_fraction[step] (qef - safe); the last step is the safe position.
   static const double repair_fraction[] = {1.0, 0.8, 0.6, 0.4, 0.2, 0.0};
   const std::uint8_t safe_step = std::uint8_t(sizeof repair_fraction / sizeof repair_fraction[0] - 1);
+  // coarse: the piece is a leaf above one cell (its steps are gradual; a finest piece's safe
+  // position is at most half a cell away, and jumping there gives the better tets).
+  std::vector<std::uint8_t> coarse(adaptive ? n_used_pieces : 0, 0);
   auto place_pieces = [&](std::size_t K, bool qef, const std::vector<std::uint8_t>* only,
                           const std::vector<std::uint8_t>* step = nullptr) {
     for(std::size_t J = 0; J < ncy; ++J)
@@ -470,9 +473,9 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
           if(v == no_vertex_3) continue;
           if(only && (*only)[v - piece_base] != 1) continue;
           const std::size_t C[3] = {I, J, K};
-          auto at = [&](bool q) {
-            return (adaptive && adapt.level(cid) > 0) ? adapt.coarse_piece(C, q) : mins.piece(I, J, K, int(pc - f), q);
-          };
+          const bool is_coarse = adaptive && adapt.level(cid) > 0;
+          if(is_coarse && !step) coarse[v - piece_base] = 1;
+          auto at = [&](bool q) { return is_coarse ? adapt.coarse_piece(C, q) : mins.piece(I, J, K, int(pc - f), q); };
           Vec_3 x = at(qef);
           if(step && (*step)[v - piece_base] < safe_step) {
             const Vec_3 y = at(true);
@@ -527,10 +530,10 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   times.emplace_back("extraction", secs(t3, t4));
 
   // --- Orientation repair (algorithm.md section 4) --------------------------------------------
-  // Only the minimizers (tet slots 2 and 3) move, one step per round towards their safe
-  // positions, so that a minimizer stays as close to its QEF position as the tets around it allow
-  // (jumping straight to the centre of a large leaf cost a grain of quadDomainCube 22% of its
-  // volume, 9.5% now). A tet whose minimizers are both at their safe positions is positive, and
+  // Only the minimizers (tet slots 2 and 3) move towards their safe positions: those of coarse
+  // leaves one step per round, so that they stay as close to their QEF positions as the tets
+  // around them allow (jumping straight to the centre of a large leaf cost a grain of
+  // quadDomainCube 22% of its volume, 9.5% with the steps), those of finest cells straight there. A tet whose minimizers are both at their safe positions is positive, and
   // every round advances at least one minimizer, so the loop ends.
   // step: how far towards the safe position (0 = QEF, safe_step = safe); moved: in this round.
   std::vector<std::uint8_t> step(n_used_pieces, np.use_qef_ ? 0 : safe_step), moved(n_used_pieces, 0);
@@ -565,7 +568,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
       if(moved[v - piece_base]) return true;
       if(st == safe_step) return false;
       n_reset += (st == 0);
-      ++st;
+      st = (!coarse.empty() && coarse[v - piece_base]) ? std::uint8_t(st + 1) : safe_step;
       moved[v - piece_base] = 1;
       ++newly;
       return true;

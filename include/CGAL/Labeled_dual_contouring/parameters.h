@@ -36,8 +36,9 @@ struct Named_parameters
   /// Seconds a stage runs before it reports to `progress_` (default 1: short stages stay silent).
   double progress_delay_ = 1.0;
   /// 2D: largest leaf of the adaptive quadtree, in voxels (`cell_size` times a power of two,
-  /// rounded down to one); homogeneous regions coarsen up to it. At most `cell_size` (the default)
-  /// gives the uniform grid.
+  /// rounded down to one); leaves coarsen up to it where no label's topology changes and the
+  /// interface stays within `approximation_error`. At most `cell_size` (the default) gives the
+  /// uniform grid.
   /// 3D (with `adaptive`): largest leaf edge in voxels; 0 (the default): no limit but the image.
   std::size_t max_cell_size_ = 0;
   /// 3D only: sweeps of the optional quality improvement (Zhang & Qian section 6, geometric
@@ -50,8 +51,9 @@ struct Named_parameters
   /// locality radius grows by each element's extent; pass `adaptive(false)` to hold a uniform
   /// mesh to the strict one-cell radius.
   bool adaptive_ = true;
-  /// 3D adaptive: largest RMS distance, in voxels, from a merged leaf's minimizer to the
-  /// interface planes (Hermite data) inside it.
+  /// Adaptive octree (3D) and quadtree (2D, with `max_cell_size` > `cell_size`): largest RMS
+  /// distance, in voxels (pixels) of the finest spacing, from a merged leaf's minimizer to the
+  /// interface planes (lines; Hermite data) inside it.
   double approximation_error_ = 0.5;
   /// Refuse (throw `Memory_limit_error`) when the predicted peak of the memory the mesher
   /// allocates, the returned mesh and one write of it included, exceeds this many bytes.
