@@ -251,7 +251,7 @@ public:
     if(balance) balance_levels(M);
     project_pads();
     // Clipped leaves are boxes: their rings are checked at safe positions, failing leaves split.
-    while(split_unsafe_clipped() != 0) {
+    while(split_unsafe_clipped(loop) != 0) {
       if(balance) balance_levels(M);
       project_pads();
     }
@@ -460,13 +460,17 @@ private:
   // segment) holding a clipped leaf is checked with the exact orientation at safe positions, as
   // the extraction will build it; the clipped leaves of a failing ring are split into their
   // children (image leaves; a pad leaf's image leaf behind it). Returns the number split.
-  std::size_t split_unsafe_clipped()
+  // Layers in parallel (sequential, it was 12% of the profile of a 256^3 adaptive run); the split
+  // set is sorted afterwards, so the result does not depend on the schedule.
+  template <class Loop>
+  std::size_t split_unsafe_clipped(const Loop& loop)
   {
     typedef Tetrahedral_mesh_3::Point_3 Point_3;
-    std::vector<std::size_t> bad; // image cells whose leaf is split
     const std::size_t ne[3] = {t_.ext_points(0), t_.ext_points(1), t_.ext_points(2)};
+    std::vector<std::vector<std::size_t>> bad_in(ne[2]); // per layer: image cells whose leaf is split
     static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
-    for(std::size_t K = 0; K < ne[2]; ++K)
+    loop(0, ne[2], [&](std::size_t K) {
+      std::vector<std::size_t>& bad = bad_in[K];
       for(std::size_t J = 0; J < ne[1]; ++J)
         for(std::size_t I = 0; I < ne[0]; ++I)
           for(int a = 0; a < 3; ++a) {
@@ -479,10 +483,10 @@ private:
               for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
               cells[q][b] -= db[q];
               cells[q][c] -= dc[q];
-              any |= clipped(cells[q]);
-              lv[q] = leaf(cells[q][0], cells[q][1], cells[q][2]);
+              any = any || clipped(cells[q]);
             }
             if(!any) continue;
+            for(int q = 0; q < 4; ++q) lv[q] = leaf(cells[q][0], cells[q][1], cells[q][2]);
             int n = 0;
             for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
             if(n < 3) continue;
@@ -509,6 +513,9 @@ private:
               bad.push_back(leaf(C[0], C[1], C[2]));
             }
           }
+    });
+    std::vector<std::size_t> bad;
+    for(const auto& b : bad_in) bad.insert(bad.end(), b.begin(), b.end());
     std::sort(bad.begin(), bad.end());
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
     std::size_t n = 0;
