@@ -281,14 +281,13 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   const std::size_t chunks = quality_chunks_3(nt);
   struct Chunk
   {
-    Measure_accumulator_3 er, jl, mind, maxd, ta;
-    std::vector<Measure_accumulator_3> vol; // after the first pass, which finds the bins' range
+    Measure_accumulator_3 er, jl, mind, maxd, ta, vol; // vol: binned again after the first pass
     double vmax = 0;
     std::vector<std::pair<std::uint32_t, std::pair<double, std::size_t>>> mats; // runs of one material
   };
   std::vector<Chunk> ch(chunks, Chunk{Measure_accumulator_3(s.edge_ratio), Measure_accumulator_3(s.joe_liu),
                                       Measure_accumulator_3(s.min_dihedral), Measure_accumulator_3(s.max_dihedral),
-                                      Measure_accumulator_3(s.triangle_aspect), {}, 0, {}});
+                                      Measure_accumulator_3(s.triangle_aspect), Measure_accumulator_3(s.volume), 0, {}});
   auto volume_of = [&](std::size_t t) {
     const auto& T = mesh.tetrahedra[t];
     const auto &a = mesh.points[T[0]], &b = mesh.points[T[1]], &c = mesh.points[T[2]], &d = mesh.points[T[3]];
@@ -321,9 +320,9 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   for(const auto& c : ch) vmax = std::max(vmax, c.vmax);
   // Volumes are binned relative to the largest tetrahedron, since the scale is the image's.
   s.volume.hi = vmax > 0 ? vmax : 1;
-  for(auto& c : ch) c.vol.assign(1, Measure_accumulator_3(s.volume));
+  for(auto& c : ch) c.vol = Measure_accumulator_3(s.volume);
   for_each_chunk_3(chunks, [&](std::size_t k) {
-    Measure_accumulator_3& vol = ch[k].vol[0];
+    Measure_accumulator_3& vol = ch[k].vol;
     for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) vol.add(volume_of(t));
     if(chunk_done) chunk_done();
   });
@@ -338,7 +337,7 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
     c.jl.merge_into(s.joe_liu);
     c.mind.merge_into(s.min_dihedral);
     c.maxd.merge_into(s.max_dihedral);
-    c.vol[0].merge_into(s.volume);
+    c.vol.merge_into(s.volume);
     c.ta.merge_into(s.triangle_aspect);
     for(const auto& r : c.mats) {
       auto it = index.find(r.first);

@@ -52,15 +52,15 @@ inline double triangle_aspect_ratio_2(const std::array<double, 2>& p, const std:
 ///
 /// The quadtree is uniform at `cell_size` unless `max_cell_size` is larger: then blocks coarsen
 /// up to it (2:1 balanced) where no material's topology changes and the interface inside stays
-/// within `approximation_error` pixels of the leaf's vertex (algorithm.md section 8b). Ambiguous quads are split into
-/// two triangles along the diagonal of the material at their centre. One minimizer per piece; the
+/// within `approximation_error` pixels of the leaf's vertex (algorithm.md section 8b). Ambiguous
+/// quads are split into two triangles along the diagonal of the material at their centre. One minimizer per piece; the
 /// mesh is built edge by edge and fills the image rectangle, whose sides are straight.
 ///
 /// \tparam LabeledImageOracle_2 a model of `LabeledImageOracle_2` (`dimensions()`, `spacing()`,
 ///         `origin()`, `label(i,j)`, `crossing(i,j,axis)`).
 /// \param oracle the labeled image.
-/// \param np `cell_size`, `max_cell_size`, `approximation_error`, `mesh_background`, `use_qef`, `svd_threshold`,
-///         `statistics(Mesh_statistics_2*)`, `max_memory` (throws `Memory_limit_error` before the
+/// \param np `cell_size`, `max_cell_size`, `approximation_error`, `mesh_background`, `use_qef`,
+///         `svd_threshold`, `statistics(Mesh_statistics_2*)`, `max_memory` (throws `Memory_limit_error` before the
 ///         pieces and the mesh are allocated when the predicted peak exceeds it).
 /// Throws `std::invalid_argument` for a grid outside the rule of algorithm.md section 1.
 template <class LabeledImageOracle_2>

@@ -99,7 +99,8 @@ bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
 ///
 /// Named parameters: `adaptive` (default true: the topology-safe adaptive octree, with
 /// `approximation_error` in voxels and `max_cell_size`; false: one cell per voxel),
-/// `cell_size` (finest leaf edge in voxels; above 1 small grains can be lost), `mesh_background`, `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
+/// `cell_size` (finest leaf edge in voxels; above 1 small grains can be lost), `mesh_background`,
+/// `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
 /// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off),
 /// `improve_quality` (run `improve_tetrahedral_mesh_3()` on the result; default off) with its
 /// `improvement_rounds`, `improvement_threshold`, `improvement_statistics`,
@@ -460,7 +461,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   static const double repair_fraction[] = {1.0, 0.8, 0.6, 0.4, 0.2, 0.0};
   const std::uint8_t safe_step = std::uint8_t(sizeof repair_fraction / sizeof repair_fraction[0] - 1);
   // coarse: the piece is a leaf above one cell (its steps are gradual; a finest piece's safe
-  // position is at most half a cell away, and jumping there gives the better tets).
+  // position is at most half a cell away, and jumping there gives the better tets). Recorded by
+  // the first placement, which visits every piece anyway.
   std::vector<std::uint8_t> coarse(adaptive ? n_used_pieces : 0, 0);
   auto place_pieces = [&](std::size_t K, bool qef, const std::vector<std::uint8_t>* only,
                           const std::vector<std::uint8_t>* step = nullptr) {
@@ -533,8 +535,9 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // Only the minimizers (tet slots 2 and 3) move towards their safe positions: those of coarse
   // leaves one step per round, so that they stay as close to their QEF positions as the tets
   // around them allow (jumping straight to the centre of a large leaf cost a grain of
-  // quadDomainCube 22% of its volume, 9.5% with the steps), those of finest cells straight there. A tet whose minimizers are both at their safe positions is positive, and
-  // every round advances at least one minimizer, so the loop ends.
+  // quadDomainCube 22% of its volume, 9.5% with the steps), those of finest cells straight there.
+  // A tet whose minimizers are both at their safe positions is positive, and every round advances
+  // at least one minimizer, so the loop ends.
   // step: how far towards the safe position (0 = QEF, safe_step = safe); moved: in this round.
   std::vector<std::uint8_t> step(n_used_pieces, np.use_qef_ ? 0 : safe_step), moved(n_used_pieces, 0);
   std::size_t n_reset = 0, rounds = 0;

@@ -38,12 +38,14 @@ struct Quadtree_levels_2
   std::array<std::size_t, 5> refused{{0, 0, 0, 0, 0}};
   std::size_t clipped_splits = 0; // clipped leaves split because a triangle next to them failed
 
-  // The minimizer of image leaf `leaf` (level > 0, labels change in it), clamped into it.
-  const std::array<double, 2>& coarse_minimizer(const Leaf_2& leaf) const
+  // The minimizer of image leaf `leaf` (level > 0), clamped into it; null for a block merged
+  // without crossings (slot 0: one label inside).
+  const std::array<double, 2>* coarse_minimizer(const Leaf_2& leaf) const
   {
     const std::size_t L = std::size_t(leaf.level);
     const long H = 1L << leaf.level;
-    return minimizer[L][slot[L][std::size_t(leaf.x0 / H + blocks_x[L] * (leaf.y0 / H))]];
+    const std::uint32_t s = slot[L][std::size_t(leaf.x0 / H + blocks_x[L] * (leaf.y0 / H))];
+    return s == 0 ? nullptr : &minimizer[L][s];
   }
 };
 

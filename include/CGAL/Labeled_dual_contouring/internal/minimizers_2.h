@@ -106,8 +106,9 @@ inline std::array<double, 2> pull_into_triangle_2(const std::array<double, 2>& a
 }
 
 // Assigns pieces to the leaves (after the split decisions) and places every minimizer.
-// `coarse_minimizer(leaf)`: the QEF minimizer of an image leaf of level > 0 over all the crossings
-// it covers, clamped into it (adaptive_quadtree_2.h made it while merging).
+// `coarse_minimizer(leaf)`: a pointer to the QEF minimizer of an image leaf of level > 0 over all
+// the crossings it covers, clamped into it (adaptive_quadtree_2.h made it while merging), or null
+// when the leaf holds one label.
 template <class Oracle, class CoarseMinimizer>
 void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tree, bool use_qef,
                         double svd_threshold, const CoarseMinimizer& coarse_minimizer, std::vector<Piece_2>& pieces)
@@ -176,11 +177,7 @@ void place_minimizers_2(const Oracle& oracle, const Grid_2& grid, Quadtree_2& tr
       pc.position = pc.safe;
       if(!use_qef) continue;
       if(leaf.level > 0) {
-        // One label at the corners: one label inside, no crossing; the centre stays.
-        const std::uint32_t l0 = grid.label(leaf.x0, leaf.y0);
-        if(grid.label(leaf.x0 + leaf.w, leaf.y0) != l0 || grid.label(leaf.x0, leaf.y0 + leaf.h) != l0 ||
-           grid.label(leaf.x0 + leaf.w, leaf.y0 + leaf.h) != l0)
-          pc.position = coarse_minimizer(leaf);
+        if(const std::array<double, 2>* x = coarse_minimizer(leaf)) pc.position = *x; // else the centre stays
         continue;
       }
       Qef_2 qef;

@@ -70,9 +70,10 @@ void sample_grid_2(const Oracle& oracle, std::size_t cell_size, Grid_2& grid)
 
 // A leaf of the quadtree over the extended cell grid: cell (i,j) spans grid points (i..i+1, j..j+1),
 // i in [-1, g0-1]. Image leaves are squares of 2^level cells aligned on multiples of their size,
-// clipped to the image (a rectangle at the far sides, algorithm.md section 8b); pad leaves (touching the outside layer) are one cell thick across the padded axes and as long as
-// the image leaf they face, so that every side of a leaf is a whole side of its neighbour or of one
-// of its two halves.
+// clipped to the image (a rectangle at the far sides, algorithm.md section 8b); pad leaves
+// (touching the outside layer) are one cell thick across the padded axes and as long as the image
+// leaf they face, so that every side of a leaf is a whole side of its neighbour or of one of its
+// two halves.
 struct Leaf_2
 {
   // 32-bit fields keep a leaf at 24 bytes: a uniform tree has one leaf per pixel.
