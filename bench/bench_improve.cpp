@@ -123,12 +123,12 @@ void print(const char* what, const Figures& f, double secs, const std::string& v
 }
 
 template <class Oracle>
-void run(const std::string& name, const Oracle& oracle)
+void run(const std::string& name, const Oracle& oracle, bool adaptive)
 {
   std::printf("%s\n", name.c_str());
   auto t0 = std::chrono::steady_clock::now();
-  // The uniform mesh, as in the figures of bench/README.md.
-  const Mesh m = LDC::labeled_dual_contouring_3(oracle, LDC::parameters::adaptive(false));
+  // The uniform mesh unless --adaptive, as in the figures of bench/README.md.
+  const Mesh m = LDC::labeled_dual_contouring_3(oracle, LDC::parameters::adaptive(adaptive));
   auto t1 = std::chrono::steady_clock::now();
   LDC::Improvement_statistics_3 st;
   const Mesh im = LDC::improve_tetrahedral_mesh_3(m, LDC::parameters::improvement_statistics(&st));
@@ -136,7 +136,7 @@ void run(const std::string& name, const Oracle& oracle)
   const double mesh_s = std::chrono::duration<double>(t1 - t0).count(), imp_s = std::chrono::duration<double>(t2 - t1).count();
   // The mesher-neutral validator (default set); the lattice checks only for the unimproved mesh.
   auto verdict = [&](const Mesh& x, bool lattice) {
-    const auto r = LDC::validate_tetrahedral_mesh_3(x, oracle, LDC::parameters::adaptive(false).lattice_checks(lattice));
+    const auto r = LDC::validate_tetrahedral_mesh_3(x, oracle, LDC::parameters::adaptive(adaptive).lattice_checks(lattice));
     return std::string(r.ok() ? "VALID" : "INVALID (" + std::to_string(r.number_of_failures()) + " failures)") +
            (lattice ? " incl. lattice checks" : " (neutral checks)");
   };
@@ -180,19 +180,24 @@ void run(const std::string& name, const Oracle& oracle)
 int main(int argc, char** argv)
 {
   std::vector<std::string> inputs(argv + 1, argv + argc);
+  bool adaptive = false;
+  if(!inputs.empty() && inputs.front() == "--adaptive") {
+    adaptive = true;
+    inputs.erase(inputs.begin());
+  }
   if(inputs.empty()) {
-    std::cerr << "usage: bench_improve IMAGE|voronoi:N:GRAINS ...\n";
+    std::cerr << "usage: bench_improve [--adaptive] IMAGE|voronoi:N:GRAINS ...\n";
     return 2;
   }
   for(const std::string& in : inputs) {
     if(in.rfind("voronoi:", 0) == 0) {
       std::size_t n = 0, g = 0;
       std::sscanf(in.c_str(), "voronoi:%zu:%zu", &n, &g);
-      run(in, LDC::voronoi_polycrystal_3({n, n, n}, g, 1));
+      run(in, LDC::voronoi_polycrystal_3({n, n, n}, g, 1), adaptive);
       continue;
     }
     const auto image = LDC::IO::read_label_image(in);
-    std::visit([&](const auto& im) { run(in, im); }, image);
+    std::visit([&](const auto& im) { run(in, im, adaptive); }, image);
   }
   return 0;
 }

@@ -195,6 +195,25 @@ TEST(Improvement, VolumeBudgetBoundsEveryMaterialsChange)
   EXPECT_EQ(neutral_failures(tight, img), 0u);
 }
 
+TEST(Improvement, VolumeBudgetAlsoChargesMovesAgainstTheBackground)
+{
+  // The outer sheet of the ball's shell lies against the unmeshed background: its vertices' stars
+  // hold one material only, yet moving them changes the shell's volume. The budget must hold there
+  // too (it did not when one-material stars were exempt), and nothing may move without limit.
+  const auto o = ball_oracle();
+  const Mesh m = LDC::labeled_dual_contouring_3(o);
+  const auto v0 = volumes(m);
+  auto change = [&](const Mesh& im, std::uint32_t material) {
+    return std::abs(volumes(im).at(material) - v0.at(material)) / v0.at(material);
+  };
+  const Mesh loose = LDC::improve_tetrahedral_mesh_3(m, params::improvement_volume_tolerance(1.0));
+  EXPECT_GT(change(loose, 1), 1e-4);
+  const Mesh tight = LDC::improve_tetrahedral_mesh_3(m, params::improvement_volume_tolerance(1e-4));
+  for(const std::uint32_t material : {1u, 2u}) EXPECT_LE(change(tight, material), 1e-4 * (1 + 1e-9)) << material;
+  EXPECT_EQ(count_not_positive_epeck(tight), 0u);
+  EXPECT_EQ(neutral_failures(tight, o), 0u);
+}
+
 TEST(Improvement, BackgroundAndDeterminism)
 {
   const auto o = ball_oracle();

@@ -132,12 +132,14 @@ public:
       for(int i = 0; i < 4; ++i)
         if(c->vertex(i) != vh) lmin = std::min(lmin, std::sqrt(CGAL::squared_distance(c->vertex(i)->point(), vh->point())));
     if(!(lmin > 0)) return false;
-    double best = star_quality();
+    m_q.resize(m_finite.size());
+    for(std::size_t i = 0; i < m_finite.size(); ++i) m_q[i] = cell_quality(m_finite[i]);
+    double best = *std::min_element(m_q.begin(), m_q.end());
     const double start = best;
     const Material_volume_budget_3::Volumes before =
         m_budget ? m_budget->star_volumes(m_finite) : Material_volume_budget_3::Volumes();
     // Most vertices lie inside one material: no volume to charge, none to recompute per trial.
-    Material_volume_budget_3* const budget = Material_volume_budget_3::charged(before) ? m_budget : nullptr;
+    Material_volume_budget_3* const budget = m_budget && m_budget->charged(before, m_star) ? m_budget : nullptr;
     for(int it = 0; it < max_iterations; ++it) {
       const Improvement_vector_3 x = vec(vh->point());
       // Directions: gradient of the worst, summed unit gradients of the near-worst, centroid.
@@ -145,8 +147,9 @@ public:
       Improvement_vector_3 sum = {0, 0, 0};
       Improvement_vector_3 worst_g = {0, 0, 0};
       double worst = std::numeric_limits<double>::infinity();
-      for(Cell_handle c : m_finite) {
-        const double q = cell_quality(c);
+      for(std::size_t i = 0; i < m_finite.size(); ++i) {
+        const Cell_handle c = m_finite[i];
+        const double q = m_q[i];
         if(q > best + 1.0) continue;
         const Improvement_vector_3 g = gradient(c, vh, 1e-5 * lmin);
         const double l = std::sqrt(iv_dot(g, g));
@@ -182,11 +185,12 @@ public:
               ok = false;
               break;
             }
-          double q = ok ? star_quality() : -1;
+          double q = ok ? star_quality_above(best) : -1;
           if(ok && q > best && budget && !budget->allows(before, budget->star_volumes(m_finite))) ok = false;
           if(ok && q > best) {
             best = q;
             moved = true;
+            m_q.swap(m_trial_q);
           } else
             vh->set_point(old);
         }
@@ -224,10 +228,26 @@ public:
 private:
   static Improvement_vector_3 vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-  double star_quality() const
+  // The star's worst quality if it is above `floor` (the qualities then in m_trial_q), else some
+  // value <= floor. Most trial positions fail: the cell that was worst fails first, so it is
+  // tried first and the rest are not evaluated.
+  double star_quality_above(double floor)
   {
-    double q = std::numeric_limits<double>::infinity();
-    for(Cell_handle c : m_finite) q = std::min(q, cell_quality(c));
+    const std::size_t n = m_finite.size();
+    m_trial_q.resize(n);
+    std::size_t w = 0;
+    for(std::size_t i = 1; i < n; ++i)
+      if(m_q[i] < m_q[w]) w = i;
+    const double qw = cell_quality(m_finite[w]);
+    if(!(qw > floor)) return qw;
+    m_trial_q[w] = qw;
+    double q = qw;
+    for(std::size_t i = 0; i < n; ++i) {
+      if(i == w) continue;
+      m_trial_q[i] = cell_quality(m_finite[i]);
+      if(!(m_trial_q[i] > floor)) return m_trial_q[i];
+      q = std::min(q, m_trial_q[i]);
+    }
     return q;
   }
 
@@ -343,6 +363,7 @@ private:
   const Improvement_reference_3& m_r;
   Material_volume_budget_3* m_budget;
   std::vector<Cell_handle> m_star, m_finite;
+  std::vector<double> m_q, m_trial_q; // qualities of m_finite at the vertex's position, at a trial
 };
 
 } // namespace internal

@@ -51,9 +51,18 @@ public:
     return v;
   }
 
-  /// Whether moving a vertex whose star has these volumes can change a material's volume: not
-  /// inside one material, whose volume is the star's, which a move inside the star keeps.
-  static bool charged(const Volumes& before) { return before.size() >= 2; }
+  /// Whether moving a vertex whose star (`cells`, infinite ones included) has these volumes can
+  /// change a material's volume. Not inside one material, whose volume is the star's, which a move
+  /// inside the star keeps; nor on the box, where moves stay in the box planes. But a star of one
+  /// material against the unmeshed background (an infinite cell of label 0) can: the background's
+  /// side of the move is not in the star.
+  bool charged(const Volumes& before, const std::vector<Cell_handle>& cells) const
+  {
+    if(before.size() >= 2) return true;
+    for(Cell_handle c : cells)
+      if(m_c.is_infinite(c) && c->info() != outside_label) return true;
+    return false;
+  }
 
   /// Whether the change from `before` to `after` (same materials: a move never changes a
   /// tetrahedron's material) keeps every material within its budget.
