@@ -98,6 +98,14 @@ void mesh_one(const Image& image, const Setting& s, bool validate, const std::st
   for(const auto& c : st.adaptive_counts)
     if(c.first.rfind("level_", 0) != 0 && c.first.rfind("cells_", 0) != 0) why += " " + c.first + " " + std::to_string(c.second);
   r.put("why", why);
+  // Where the meshing time goes, stage by stage (as `ldcmesh mesh --json` reports it).
+  std::string stages;
+  for(const auto& x : st.stage_seconds) {
+    char buf[96];
+    std::snprintf(buf, sizeof buf, " %s %.2f", x.first.c_str(), x.second);
+    stages += buf;
+  }
+  r.put("stages", stages);
   if(validate) {
     auto vp = LDC::parameters::adaptive(s.adaptive);
     const LDC::Validation_report_3 v = LDC::validate_tetrahedral_mesh_3(mesh, image, vp);
@@ -187,6 +195,7 @@ int main(int argc, char** argv)
                   r.num("peak_kb") / 1024, r.num("min_dihedral"), r.num("mean_min_dihedral"),
                   100 * r.num("volume_error"), r.str("bad_topology").c_str(), r.str("valid", "not run").c_str());
       if(s.adaptive) std::printf("%-28s %-13s  %s\n", "", "", r.str("why").c_str());
+      std::printf("%-28s %-13s  stages [s]:%s\n", "", "", r.str("stages").c_str());
       std::printf("%-28s %-13s  statistics %.2f s", "", "", r.num("statistics"));
       if(r.has("write"))
         std::printf(", write .vtu %.2f s (%.0f MB, peak with writing %.1f MB)", r.num("write"), r.num("write_mb"),

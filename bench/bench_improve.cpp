@@ -169,7 +169,17 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
     std::sort(w.begin(), w.end());
     for(std::size_t k = 0; k < 12 && k < w.size(); ++k) {
       const auto& T = im.tetrahedra[w[k].second];
-      std::printf("    q %.2f groups %d %d %d %d\n", w[k].first, S[T[0]].group, S[T[1]].group, S[T[2]].group, S[T[3]].group);
+      // How many of its faces lie on an interface or the box (a tetrahedron with two or more is
+      // folded onto them: no edge through one material is left to split).
+      int faces = -1;
+      Improvement_complex_3::Cell_handle c;
+      int i0, i1, i2, i3;
+      if(C.tds.is_cell(C.vertices[T[0]], C.vertices[T[1]], C.vertices[T[2]], C.vertices[T[3]], c, i0, i1, i2, i3)) {
+        faces = 0;
+        for(int i = 0; i < 4; ++i) faces += c->neighbor(i)->info() != c->info();
+      }
+      std::printf("    q %.2f groups %d %d %d %d, faces on interfaces or the box %d\n", w[k].first, S[T[0]].group, S[T[1]].group,
+                  S[T[2]].group, S[T[3]].group, faces);
     }
   }
   std::fflush(stdout);

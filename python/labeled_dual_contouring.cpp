@@ -307,6 +307,10 @@ py::dict statistics_2_dict(const LDC::Mesh_statistics_2& st)
   aspect["best"] = st.best_aspect_ratio;
   aspect["histogram"] = std::vector<std::size_t>(st.aspect_histogram.begin(), st.aspect_histogram.end());
   d["aspect_ratio"] = aspect;
+  py::dict angle;
+  angle["worst"] = st.worst_min_angle;
+  angle["mean"] = st.mean_min_angle;
+  d["min_angle_deg"] = angle;
   d["minimizers_reset"] = st.minimizers_reset;
   d["seconds"] = st.seconds;
   return d;
@@ -372,7 +376,7 @@ Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, cons
 
 Mesh_2 mesh_2(const py::object& labels, const std::vector<double>& spacing, const std::vector<double>& origin,
               std::size_t cell_size, std::size_t max_cell_size, bool mesh_background, bool use_qef,
-              double svd_threshold, bool parallel, double tolerance)
+              double svd_threshold, bool parallel, double tolerance, bool improve)
 {
   const py::array a = label_array_2(labels);
   const auto sp = triple<2>(spacing, "spacing");
@@ -380,7 +384,7 @@ Mesh_2 mesh_2(const py::object& labels, const std::vector<double>& spacing, cons
   if(cell_size == 0) throw py::value_error("cell_size must be positive");
   if(!(tolerance > 0)) throw py::value_error("tolerance must be positive (pixels)");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(mesh_background).use_qef(use_qef)
-              .svd_threshold(svd_threshold).parallel(parallel).approximation_error(tolerance);
+              .svd_threshold(svd_threshold).parallel(parallel).approximation_error(tolerance).improve_quality(improve);
   if(max_cell_size != 0) {
     if(max_cell_size < cell_size)
       throw py::value_error("max_cell_size " + std::to_string(max_cell_size) + " is below cell_size " +
@@ -527,9 +531,11 @@ PYBIND11_MODULE(labeled_dual_contouring, m)
         py::arg("origin") = std::vector<double>{0, 0}, py::kw_only(), py::arg("cell_size") = 1,
         py::arg("max_cell_size") = 0, py::arg("mesh_background") = false, py::arg("use_qef") = true,
         py::arg("svd_threshold") = 0.1, py::arg("parallel") = true, py::arg("tolerance") = 0.5,
+        py::arg("improve") = false,
         "Triangle mesh of labels[y, x] (or a (1, ny, nx) slice). max_cell_size > cell_size coarsens\n"
         "the adaptive quadtree where no label's topology changes and the interface stays within\n"
-        "tolerance pixels (RMS, default 0.5); 0 keeps the uniform grid.");
+        "tolerance pixels (RMS, default 0.5); 0 keeps the uniform grid. improve: quality improvement\n"
+        "(improve_triangle_mesh_2: flips and smoothing; statistics['min_angle_deg'] says how far).");
 
   m.def("check", &check_3, py::arg("mesh"), py::arg("labels"),
         "Validates a Mesh against the labels it was made from (with its spacing, origin, cell_size and\n"

@@ -31,7 +31,7 @@ inline void mesh_2_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh2d IMAGE -o OUT.{mesh,vtu,svg} [-o more] [--cell-size N]\n"
          "                      [--adaptive [--max-cell-size N] [--tolerance E]] [--mesh-background]\n"
-         "                      [--no-qef] [--validate] [--max-memory SIZE] [--json]\n"
+         "                      [--no-qef] [--improve] [--validate] [--max-memory SIZE] [--json]\n"
          "Triangle mesh of a 2D label image (nz = 1): one region per label, conforming across\n"
          "interfaces, filling the pixel rectangle. Label 0 is background and left out unless\n"
          "--mesh-background.\n"
@@ -49,6 +49,9 @@ inline void mesh_2_usage(std::ostream& out)
          "                      interface inside it (default 0.5)\n"
          "  --mesh-background   mesh label 0 too (default off: label 0 is background)\n"
          "  --no-qef            minimizers at cell centres instead of the QEF (default: QEF)\n"
+         "  --improve, --no-improve\n"
+         "                      quality improvement (edge flips inside a material, smoothing along\n"
+         "                      interfaces and sides: improve_triangle_mesh_2) on or off (default off)\n"
          "  --validate          check the mesh (orientation, conformity, interfaces, topology per\n"
          "                      label against the image); exit 1 if it fails (default off)\n"
          "  --max-memory SIZE   refuse, before the large allocations, when the predicted peak of the\n"
@@ -76,7 +79,7 @@ inline int cmd_mesh_2(int argc, char** argv)
   std::string image_path;
   std::vector<std::string> outputs;
   std::size_t cell_size = 1, max_cell_size = 0;
-  bool adaptive = false, background = false, json = false, qef = true, validate = false;
+  bool adaptive = false, background = false, json = false, qef = true, validate = false, improve = false;
   bool max_memory_given = false, tolerance_given = false;
   double tolerance = 0.5;
   std::size_t max_memory = 0;
@@ -101,6 +104,8 @@ inline int cmd_mesh_2(int argc, char** argv)
     else if(arg == "--mesh-background") background = true;
     else if(arg == "--no-qef") qef = false;
     else if(arg == "--validate") validate = true;
+    else if(arg == "--improve") improve = true;
+    else if(arg == "--no-improve") improve = false;
     else if(arg == "--json") json = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh mesh2d --help')");
     else if(image_path.empty()) image_path = arg;
@@ -119,7 +124,7 @@ inline int cmd_mesh_2(int argc, char** argv)
   display.begin("read");
   const IO::Any_label_image_3 image = IO::read_label_image(image_path, with_progress(display, "read", IO::Read_options()));
   display.begin("mesh");
-  auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef);
+  auto np = LDC::parameters::cell_size(cell_size).mesh_background(background).use_qef(qef).improve_quality(improve);
   if(adaptive) np.max_cell_size(max_cell_size).approximation_error(tolerance);
   const std::size_t in_use = resident_memory_bytes();
   if(!max_memory_given) max_memory = available_memory_bytes();
@@ -180,7 +185,7 @@ inline int cmd_mesh_2(int argc, char** argv)
       << ", \"cell_size\": " << cell_size << ", \"adaptive\": " << (adaptive ? "true" : "false")
       << ", \"max_cell_size\": " << (adaptive ? max_cell_size : cell_size)
       << ", \"tolerance\": " << (adaptive ? num(tolerance) : std::string("null"))
-      << ", \"mesh_background\": " << (background ? "true" : "false")
+      << ", \"mesh_background\": " << (background ? "true" : "false") << ", \"improved\": " << (improve ? "true" : "false")
       << ", \"vertices\": " << st.vertices << ", \"triangles\": " << st.triangles
       << ", \"interface_segments\": " << st.interface_segments << ", \"materials\": " << st.materials
       << ", \"leaf_quads\": " << st.leaf_quads << ", \"finest_leaf_quads\": " << st.finest_leaf_quads
@@ -193,7 +198,8 @@ inline int cmd_mesh_2(int argc, char** argv)
     o << "}, \"aspect_ratio\": {\"worst\": " << num(st.worst_aspect_ratio) << ", \"mean\": " << num(st.mean_aspect_ratio)
       << ", \"best\": " << num(st.best_aspect_ratio) << ", \"histogram\": [";
     for(std::size_t b = 0; b < 10; ++b) o << (b ? ", " : "") << st.aspect_histogram[b];
-    o << "]}, \"minimizers_reset\": " << st.minimizers_reset << ", \"seconds\": " << num(st.seconds);
+    o << "]}, \"min_angle_deg\": {\"worst\": " << num(st.worst_min_angle) << ", \"mean\": " << num(st.mean_min_angle)
+      << "}, \"minimizers_reset\": " << st.minimizers_reset << ", \"seconds\": " << num(st.seconds);
     if(validate) o << ", \"valid\": " << (report.ok() ? "true" : "false") << ", \"errors\": " << report.number_of_errors;
     o << ", \"outputs\": [";
     for(std::size_t k = 0; k < outputs.size(); ++k) o << (k ? ", " : "") << json_string(outputs[k]);
@@ -212,6 +218,8 @@ inline int cmd_mesh_2(int argc, char** argv)
       << " interface segments, " << st.materials << " materials\n"
       << "aspect ratio: worst " << num(st.worst_aspect_ratio) << ", mean " << num(st.mean_aspect_ratio) << ", best "
       << num(st.best_aspect_ratio) << " (2 r_in / r_out)\n"
+      << "min angle:    worst " << num(st.worst_min_angle) << ", mean " << num(st.mean_min_angle) << " degrees"
+      << (improve ? " (improved)" : "") << "\n"
       << "histogram:   ";
     for(std::size_t b = 0; b < 10; ++b) o << " [" << bins[b] << ",): " << st.aspect_histogram[b];
     o << "\ntime:         " << num(st.seconds) << " s\n";

@@ -5,6 +5,7 @@
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_2.h>
 #include <CGAL/Labeled_dual_contouring/Labeled_image_2.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
+#include <CGAL/Labeled_dual_contouring/improve_triangle_mesh_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/adaptive_quadtree_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/quadtree_2.h>
@@ -22,6 +23,7 @@
 #include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <set>
 #include <sys/wait.h>
 #include <random>
@@ -984,6 +986,18 @@ TEST(Cli_2, Mesh2d)
     EXPECT_EQ(run("mesh2d " + img + " -o " + mesh + bad), 2) << bad;
     EXPECT_EQ(count(last_output(), "\n"), 1u) << bad << ": " << last_output();
   }
+  // --improve: the library's improve_quality; the report's smallest angle is the improved mesh's.
+  ASSERT_EQ(run("mesh2d " + img + " -o " + mesh + " --adaptive --max-cell-size 8 --improve --validate --json"), 0) << last_output();
+  const std::string json3 = last_output();
+  EXPECT_NE(json3.find("\"improved\": true"), std::string::npos) << json3;
+  EXPECT_NE(json3.find("\"valid\": true"), std::string::npos) << json3;
+  LDC::Mesh_statistics_2 st0, st1;
+  LDC::labeled_dual_contouring_2(lib, P::max_cell_size(8).statistics(&st0));
+  LDC::labeled_dual_contouring_2(lib, P::max_cell_size(8).improve_quality(true).statistics(&st1));
+  EXPECT_GT(st1.worst_min_angle, st0.worst_min_angle);
+  char worst[64];
+  std::snprintf(worst, sizeof worst, "\"min_angle_deg\": {\"worst\": %.6g,", st1.worst_min_angle);
+  EXPECT_NE(json3.find(worst), std::string::npos) << worst << " in " << json3;
   EXPECT_EQ(run("mesh2d " + dir + "/no_such_image.nrrd -o " + mesh), 1);
   EXPECT_EQ(run("mesh2d --help"), 0);
 }
@@ -1138,4 +1152,79 @@ TEST(Mesh_2, MeshAndValidateReportRisingFractionsThenOneEnd)
   EXPECT_TRUE(r.ok()) << r.summary();
   EXPECT_EQ(progress_stages(events), (std::vector<std::string>{"mesh", "validate"}));
   EXPECT_GT(events.size(), 4u); // fractions on the way, not only the end
+}
+
+// improve_triangle_mesh_2 (issue 9 item 7).
+namespace {
+double worst_min_angle_2(const LDC::Triangle_mesh_2& m)
+{
+  double w = 180;
+  for(const auto& t : m.triangles) w = std::min(w, LDC::internal::triangle_min_angle_2(m.points[t[0]], m.points[t[1]], m.points[t[2]]));
+  return w;
+}
+std::map<std::uint32_t, double> material_areas_2(const LDC::Triangle_mesh_2& m)
+{
+  std::map<std::uint32_t, double> a;
+  for(std::size_t t = 0; t < m.triangles.size(); ++t)
+    a[m.triangle_materials[t]] += CGAL::area(m.points[m.triangles[t][0]], m.points[m.triangles[t][1]], m.points[m.triangles[t][2]]);
+  return a;
+}
+} // namespace
+
+TEST(Improvement_2, AdaptiveGrainsReachTwentyDegreesWithInterfacesAreasAndRectangleKept)
+{
+  const auto grains = LDC::IO::read_label_image(LDC_SOURCE_DIR "/examples/data/grains_2d.nrrd");
+  std::visit([](const auto& im) {
+    const auto img = LDC::to_labeled_image_2(im);
+    const auto np = P::max_cell_size(64);
+    const LDC::Triangle_mesh_2 m = LDC::labeled_dual_contouring_2(img, np);
+    const LDC::Triangle_mesh_2 b = LDC::improve_triangle_mesh_2(m);
+    // The coarse leaves leave slivers (under 2 degrees); the issue's 2D target is 20.
+    EXPECT_LT(worst_min_angle_2(m), 5.0);
+    EXPECT_GE(worst_min_angle_2(b), 20.0);
+    const auto r = LDC::validate_triangle_mesh_2(b, img, np);
+    EXPECT_TRUE(r.ok()) << r.summary();
+    EXPECT_EQ(r.mesh_topology, r.reference_topology);
+    // No triangle gained or lost, interfaces are the same vertex pairs with the same materials.
+    EXPECT_EQ(b.triangles.size(), m.triangles.size());
+    EXPECT_EQ(b.interface_segments, m.interface_segments);
+    EXPECT_EQ(b.segment_materials, m.segment_materials);
+    for(std::size_t t = 0; t < b.triangles.size(); ++t)
+      EXPECT_EQ(CGAL::orientation(b.points[b.triangles[t][0]], b.points[b.triangles[t][1]], b.points[b.triangles[t][2]]), CGAL::LEFT_TURN);
+    // Areas within the default budget (0.4% of each material), and something did move.
+    const auto a0 = material_areas_2(m), a1 = material_areas_2(b);
+    double worst = 0;
+    for(const auto& e : a0) worst = std::max(worst, std::abs(a1.at(e.first) - e.second) / e.second);
+    EXPECT_LE(worst, 0.004 * (1 + 1e-9));
+    EXPECT_NE(b.points, m.points);
+    // Vertices on the rectangle stay exactly on their sides.
+    double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+    for(const auto& p : m.points)
+      for(int a = 0; a < 2; ++a) { lo[a] = std::min(lo[a], p[a]); hi[a] = std::max(hi[a], p[a]); }
+    for(std::size_t v = 0; v < m.points.size(); ++v)
+      for(int a = 0; a < 2; ++a)
+        if(m.points[v][a] == lo[a] || m.points[v][a] == hi[a]) EXPECT_EQ(b.points[v][a], m.points[v][a]) << v;
+  }, grains);
+}
+
+TEST(Improvement_2, RandomImagesStayValidNeverWorseAndDeterministic)
+{
+  // Uniform and adaptive (tolerance 0.5 and topology only), background meshed and not.
+  std::mt19937 rng(11);
+  std::size_t improved = 0;
+  for(int k = 0; k < 160; ++k) {
+    const Image img = random_image(rng, 4 + rng() % 28, 4 + rng() % 28, 2 + int(rng() % 4), k % 3 != 0);
+    auto np = P::mesh_background(k % 2 == 1);
+    if(k % 4 >= 2) np.max_cell_size(16).approximation_error(k % 8 >= 4 ? 1e9 : 0.5);
+    const LDC::Triangle_mesh_2 m = LDC::labeled_dual_contouring_2(img, np);
+    const LDC::Triangle_mesh_2 b = LDC::improve_triangle_mesh_2(m, np);
+    const auto r = LDC::validate_triangle_mesh_2(b, img, np);
+    ASSERT_TRUE(r.ok()) << "image " << k << ": " << r.summary();
+    EXPECT_GE(worst_min_angle_2(b), worst_min_angle_2(m)) << k;
+    improved += worst_min_angle_2(b) > worst_min_angle_2(m);
+    const LDC::Triangle_mesh_2 c = LDC::improve_triangle_mesh_2(m, np);
+    EXPECT_EQ(b.points, c.points) << k;
+    EXPECT_EQ(b.triangles, c.triangles) << k;
+  }
+  EXPECT_GT(improved, 20u);
 }

@@ -278,6 +278,19 @@ class Mesh2D(unittest.TestCase):
         with self.assertRaises(ValueError):
             ldc.mesh_2d(labels, max_cell_size=16, tolerance=0)
 
+    def test_2d_improve(self):
+        # The coarse disc has thin triangles; improve=True raises its smallest angle, keeps the
+        # triangle count and the interface segments, and stays valid.
+        y, x = np.mgrid[0:64, 0:64]
+        labels = (1 + ((x - 31.3) ** 2 + (y - 30.8) ** 2 < 20.0 ** 2)).astype(np.uint8)
+        a = ldc.mesh_2d(labels, max_cell_size=16)
+        b = ldc.mesh_2d(labels, max_cell_size=16, improve=True)
+        r = ldc.check(b, labels)
+        self.assertTrue(r["valid"], r["errors"])
+        self.assertGreater(b.statistics["min_angle_deg"]["worst"], a.statistics["min_angle_deg"]["worst"] + 5)
+        self.assertEqual(len(b.triangles), len(a.triangles))
+        self.assertTrue(np.array_equal(b.interface_segments, a.interface_segments))
+
 
 class Meshio(unittest.TestCase):
     def test_to_meshio_round_trip(self):

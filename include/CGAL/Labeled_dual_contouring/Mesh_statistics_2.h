@@ -51,6 +51,9 @@ struct Mesh_statistics_2
   double mean_aspect_ratio = 0;
   /// aspect_histogram[b] counts triangles with ratio in [b/10, (b+1)/10) (the last bin includes 1).
   std::array<std::size_t, 10> aspect_histogram{};
+  /// Smallest angle of each triangle, in degrees (60 for an equilateral triangle): worst and mean.
+  double worst_min_angle = 0;
+  double mean_min_angle = 0;
 
   double seconds = 0;
 

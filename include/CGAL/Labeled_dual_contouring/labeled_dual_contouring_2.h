@@ -7,6 +7,7 @@
 #include <CGAL/Labeled_dual_contouring/Memory_limit_error.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
 #include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
+#include <CGAL/Labeled_dual_contouring/improve_triangle_mesh_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/adaptive_quadtree_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/ambiguity_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/extraction_2.h>
@@ -61,7 +62,9 @@ inline double triangle_aspect_ratio_2(const std::array<double, 2>& p, const std:
 /// \param oracle the labeled image.
 /// \param np `cell_size`, `max_cell_size`, `approximation_error`, `mesh_background`, `use_qef`,
 ///         `svd_threshold`, `statistics(Mesh_statistics_2*)`, `max_memory` (throws `Memory_limit_error` before the
-///         pieces and the mesh are allocated when the predicted peak exceeds it).
+///         pieces and the mesh are allocated when the predicted peak exceeds it), `improve_quality`
+///         (run `improve_triangle_mesh_2()` on the result, with its `improvement_*` parameters;
+///         default off; the statistics are those of the improved mesh).
 /// Throws `std::invalid_argument` for a grid outside the rule of algorithm.md section 1.
 template <class LabeledImageOracle_2>
 Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
@@ -190,6 +193,7 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
   for(auto& s : mesh.interface_segments) s = {use(s[0]), use(s[1])};
   mesh.segment_materials = std::move(raw.segment_materials);
   progress.reach(F_VERTICES);
+  if(np.improve_quality_) mesh = improve_triangle_mesh_2(mesh, np);
 
   if(np.statistics_2_) {
     st.vertices = mesh.points.size();
@@ -205,7 +209,7 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
       if(it == mats.end() || *it != m) mats.insert(it, m);
     }
     st.materials = mats.size();
-    double worst = 1, best = 0, sum = 0;
+    double worst = 1, best = 0, sum = 0, worst_angle = 180, angle_sum = 0;
     for(const auto& t : mesh.triangles) {
       auto pt = [&](std::uint32_t v) { return std::array<double, 2>{mesh.points[v].x(), mesh.points[v].y()}; };
       const double q = triangle_aspect_ratio_2(pt(t[0]), pt(t[1]), pt(t[2]));
@@ -213,11 +217,16 @@ Triangle_mesh_2 labeled_dual_contouring_2(const LabeledImageOracle_2& oracle,
       best = std::max(best, q);
       sum += q;
       ++st.aspect_histogram[std::min<std::size_t>(9, std::size_t(std::max(0.0, q) * 10))];
+      const double a = triangle_min_angle_2(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]]);
+      worst_angle = std::min(worst_angle, a);
+      angle_sum += a;
     }
     if(!mesh.triangles.empty()) {
       st.worst_aspect_ratio = worst;
       st.best_aspect_ratio = best;
       st.mean_aspect_ratio = sum / double(mesh.triangles.size());
+      st.worst_min_angle = worst_angle;
+      st.mean_min_angle = angle_sum / double(mesh.triangles.size());
     }
     st.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     *np.statistics_2_ = st;

@@ -469,10 +469,18 @@ private:
     const std::size_t ne[3] = {t_.ext_points(0), t_.ext_points(1), t_.ext_points(2)};
     std::vector<std::vector<std::size_t>> bad_in(ne[2]); // per layer: image cells whose leaf is split
     static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
+    // A leaf of level L is clipped along a only in the last, partial block of 2^L cells, which
+    // starts at or after the last whole block of the coarsest level present, at thr[a]. The four
+    // cells around an edge at point P have coordinates <= P: below thr on every axis, none is
+    // clipped, so only the slabs at the far faces are looked at.
+    int top = 0;
+    for(std::uint8_t l : level_) top = std::max(top, int(l));
+    std::size_t thr[3];
+    for(int a = 0; a < 3; ++a) thr[a] = 1 + ((M_[a] >> top) << top);
     loop(0, ne[2], [&](std::size_t K) {
       std::vector<std::size_t>& bad = bad_in[K];
       for(std::size_t J = 0; J < ne[1]; ++J)
-        for(std::size_t I = 0; I < ne[0]; ++I)
+        for(std::size_t I = (K < thr[2] && J < thr[1]) ? thr[0] : 0; I < ne[0]; ++I)
           for(int a = 0; a < 3; ++a) {
             const std::size_t P[3] = {I, J, K};
             const int b = (a + 1) % 3, c = (a + 2) % 3;

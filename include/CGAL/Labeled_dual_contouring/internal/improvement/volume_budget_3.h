@@ -10,6 +10,7 @@
 // and refused once a material's net change would pass `tolerance` of its volume. Flips, edge
 // removals and splits inside one material change no material's volume and are not charged.
 
+#include <CGAL/Labeled_dual_contouring/internal/improvement/material_budget.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 
 #include <CGAL/Kernel/global_functions.h>
@@ -17,7 +18,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -25,16 +25,16 @@ namespace CGAL {
 namespace Labeled_dual_contouring {
 namespace internal {
 
-class Material_volume_budget_3
+class Material_volume_budget_3 : public Material_budget
 {
 public:
   typedef Improvement_complex_3::Cell_handle Cell_handle;
-  typedef std::vector<std::pair<std::uint32_t, double>> Volumes;
+  typedef Measures Volumes;
 
-  Material_volume_budget_3(const Improvement_complex_3& C, double tolerance) : m_c(C), m_tolerance(tolerance)
+  Material_volume_budget_3(const Improvement_complex_3& C, double tolerance) : Material_budget(tolerance), m_c(C)
   {
     for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it)
-      if(!C.is_infinite(it)) m_material[it->info()].first += volume(Cell_handle(it));
+      if(!C.is_infinite(it)) add_to_total(it->info(), volume(Cell_handle(it)));
   }
 
   /// The volume of each material among `cells` (finite ones), sorted by material.
@@ -64,22 +64,6 @@ public:
     return false;
   }
 
-  /// Whether the change from `before` to `after` (same materials: a move never changes a
-  /// tetrahedron's material) keeps every material within its budget.
-  bool allows(const Volumes& before, const Volumes& after) const
-  {
-    for(std::size_t i = 0; i < before.size(); ++i) {
-      const auto& m = m_material.at(before[i].first);
-      if(std::abs(m.second + after[i].second - before[i].second) > m_tolerance * m.first) return false;
-    }
-    return true;
-  }
-
-  void charge(const Volumes& before, const Volumes& after)
-  {
-    for(std::size_t i = 0; i < before.size(); ++i) m_material[before[i].first].second += after[i].second - before[i].second;
-  }
-
 private:
   static double volume(Cell_handle c)
   {
@@ -87,8 +71,6 @@ private:
   }
 
   const Improvement_complex_3& m_c;
-  double m_tolerance;
-  std::unordered_map<std::uint32_t, std::pair<double, double>> m_material; // volume at the start, net change
 };
 
 } // namespace internal

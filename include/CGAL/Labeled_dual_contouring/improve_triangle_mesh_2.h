@@ -1,0 +1,106 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_IMPROVE_TRIANGLE_MESH_2_H
+#define CGAL_LABELED_DUAL_CONTOURING_IMPROVE_TRIANGLE_MESH_2_H
+
+#include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/triangle_complex_2.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_2.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
+
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+
+/// \ingroup PkgLabeledDualContouringRef
+/// Quality improvement of a labelled triangle mesh (the 2D part of Zhang & Qian 2012, section 6):
+/// rounds over the triangles whose smallest angle is below `improvement_threshold` (degrees,
+/// default 20), worst first; per triangle the best edge flip across one of its edges inside one
+/// material, else smoothing of its three vertices within their strata (internal/improvement/
+/// vertex_strata_2.h). Every operation is legal only if all new triangles are counterclockwise
+/// under the exact `CGAL::orientation` and the smallest angle of what it touches strictly rises.
+/// Interface segments and the image rectangle are never changed: the topology per material is the
+/// input's, the interface vertices stay on the unimproved interface polylines, and each material's
+/// area changes by at most `improvement_volume_tolerance` (default 0.004) of it.
+/// Named parameters: `improvement_rounds` (default 6), `improvement_threshold`,
+/// `improvement_volume_tolerance`. Sequential: the output depends on the input only.
+inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
+                                               const parameters::Named_parameters& np = parameters::default_values())
+{
+  using namespace internal;
+  Triangle_complex_2 C(mesh);
+  const std::vector<Vertex_stratum_2> strata = compute_vertex_strata_2(C);
+  Vertex_smoother_2 smoother(C, strata, np.improvement_volume_tolerance_);
+  const double threshold = np.improvement_threshold_;
+  struct Bad { double q; std::array<std::uint32_t, 3> v; std::uint32_t t; };
+  std::vector<Bad> bad;
+  // Round of the last change around each vertex: a triangle whose vertices saw no change since the
+  // previous round failed everything then and would fail again.
+  std::vector<int> changed(C.points.size(), 0);
+  auto mark = [&](std::uint32_t t, int round) {
+    for(std::uint32_t w : C.tris[t]) changed[w] = round + 1;
+  };
+  for(int round = 0; round < np.improvement_rounds_; ++round) {
+    bad.clear();
+    for(std::uint32_t t = 0; t < C.tris.size(); ++t) {
+      const auto& T = C.tris[t];
+      if(round > 0 && changed[T[0]] < round && changed[T[1]] < round && changed[T[2]] < round) continue;
+      const double q = C.quality(t);
+      if(q >= threshold) continue;
+      Bad b{q, T, t};
+      std::sort(b.v.begin(), b.v.end());
+      bad.push_back(b);
+    }
+    if(bad.empty()) break;
+    std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.q != b.q ? a.q < b.q : a.v < b.v; });
+    std::size_t changes = 0;
+    for(const Bad& b : bad) {
+      // The slot may hold another triangle since a flip.
+      std::array<std::uint32_t, 3> now = C.tris[b.t];
+      std::sort(now.begin(), now.end());
+      if(now != b.v) continue;
+      const double q = C.quality(b.t);
+      if(q >= threshold) continue;
+      // The best flip across one of its edges, if it raises the worst of the two triangles.
+      int bi = -1;
+      double bq = q;
+      for(int i = 0; i < 3; ++i) {
+        if(!C.flippable(b.t, i)) continue;
+        const double before = std::min(q, C.quality(C.across[b.t][i]));
+        const double after = C.flipped_quality(b.t, i);
+        if(after > before && after > bq) { bq = after; bi = i; }
+      }
+      if(bi >= 0) {
+        const std::uint32_t u = C.across[b.t][bi];
+        C.flip(b.t, bi);
+        mark(b.t, round);
+        mark(u, round);
+        ++changes;
+        continue;
+      }
+      for(std::uint32_t v : b.v)
+        if(smoother.smooth(v)) {
+          ++changes;
+          for(std::uint32_t t : C.star[v]) mark(t, round);
+        }
+    }
+    if(changes == 0) break;
+  }
+  Triangle_mesh_2 out;
+  out.points = C.points;
+  out.triangles = C.tris;
+  out.triangle_materials = C.material;
+  out.interface_segments = mesh.interface_segments;
+  out.segment_materials = mesh.segment_materials;
+  return out;
+}
+
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif // CGAL_LABELED_DUAL_CONTOURING_IMPROVE_TRIANGLE_MESH_2_H

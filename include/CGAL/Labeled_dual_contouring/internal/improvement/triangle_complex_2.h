@@ -1,0 +1,162 @@
+// Copyright (c) 2026 The Labeled_dual_contouring authors.
+// SPDX-License-Identifier: GPL-3.0-or-later
+#ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_TRIANGLE_COMPLEX_2_H
+#define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_TRIANGLE_COMPLEX_2_H
+
+// Connectivity of a triangle mesh for the 2D quality improvement: the triangle across each edge,
+// the triangles around each vertex, and the edge flip. A flip is made only across an edge between
+// two triangles of one material, so interfaces (and the image rectangle) never change; it is
+// legal only if both new triangles are counterclockwise under the exact `CGAL::orientation`.
+
+#include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
+
+#include <CGAL/Kernel/global_functions.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <limits>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Labeled_dual_contouring {
+namespace internal {
+
+/// The smallest angle of triangle (a, b, c) in degrees; -1 unless it is counterclockwise and not
+/// flat in floating point (legality is the exact test, this only ranks).
+inline double triangle_min_angle_2(const Triangle_mesh_2::Point_2& a, const Triangle_mesh_2::Point_2& b,
+                                   const Triangle_mesh_2::Point_2& c)
+{
+  const double P[3][2] = {{a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}};
+  const double cross = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
+  if(!(cross > 0)) return -1.0;
+  // The smallest angle is opposite the shortest edge.
+  int k = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for(int i = 0; i < 3; ++i) {
+    const double* u = P[(i + 1) % 3];
+    const double* w = P[(i + 2) % 3];
+    const double l2 = (u[0] - w[0]) * (u[0] - w[0]) + (u[1] - w[1]) * (u[1] - w[1]);
+    if(l2 < best) { best = l2; k = i; }
+  }
+  const double* o = P[k];
+  const double* u = P[(k + 1) % 3];
+  const double* w = P[(k + 2) % 3];
+  const double dot = (u[0] - o[0]) * (w[0] - o[0]) + (u[1] - o[1]) * (w[1] - o[1]);
+  return std::atan2(cross, dot) * (180.0 / 3.14159265358979323846);
+}
+
+struct Triangle_complex_2
+{
+  typedef Triangle_mesh_2::Point_2 Point_2;
+  static constexpr std::uint32_t none = std::numeric_limits<std::uint32_t>::max();
+
+  std::vector<Point_2> points;
+  std::vector<std::array<std::uint32_t, 3>> tris;
+  std::vector<std::uint32_t> material;
+  std::vector<std::array<std::uint32_t, 3>> across; // triangle across the edge opposite vertex i, or none
+  std::vector<std::vector<std::uint32_t>> star;     // triangles around each vertex
+
+  explicit Triangle_complex_2(const Triangle_mesh_2& m)
+    : points(m.points), tris(m.triangles), material(m.triangle_materials), across(m.triangles.size()), star(m.points.size())
+  {
+    struct Half { std::uint64_t key; std::uint32_t t; int i; };
+    std::vector<Half> h;
+    h.reserve(3 * tris.size());
+    for(std::uint32_t t = 0; t < tris.size(); ++t)
+      for(int i = 0; i < 3; ++i) {
+        std::uint64_t a = tris[t][(i + 1) % 3], b = tris[t][(i + 2) % 3];
+        if(a > b) std::swap(a, b);
+        h.push_back({(a << 32) | b, t, i});
+        across[t][i] = none;
+      }
+    std::sort(h.begin(), h.end(), [](const Half& x, const Half& y) { return x.key != y.key ? x.key < y.key : x.t < y.t; });
+    for(std::size_t s = 0; s < h.size();) {
+      std::size_t e = s + 1;
+      while(e < h.size() && h[e].key == h[s].key) ++e;
+      if(e - s > 2) throw std::invalid_argument("improve: an edge is shared by " + std::to_string(e - s) + " triangles");
+      if(e - s == 2) {
+        across[h[s].t][h[s].i] = h[s + 1].t;
+        across[h[s + 1].t][h[s + 1].i] = h[s].t;
+      }
+      s = e;
+    }
+    for(std::uint32_t t = 0; t < tris.size(); ++t)
+      for(std::uint32_t v : tris[t]) star[v].push_back(t);
+  }
+
+  double quality(std::uint32_t t) const { return triangle_min_angle_2(points[tris[t][0]], points[tris[t][1]], points[tris[t][2]]); }
+
+  /// Whether the edge opposite vertex i of t lies between two triangles of one material.
+  bool flippable(std::uint32_t t, int i) const { return across[t][i] != none && material[across[t][i]] == material[t]; }
+
+  /// The quality after flipping the edge opposite vertex i of t (-1 if illegal), and the new pair.
+  double flipped_quality(std::uint32_t t, int i) const
+  {
+    std::uint32_t r, p, q, s;
+    corners(t, i, r, p, q, s);
+    if(CGAL::orientation(points[r], points[p], points[s]) != CGAL::LEFT_TURN ||
+       CGAL::orientation(points[r], points[s], points[q]) != CGAL::LEFT_TURN)
+      return -1;
+    return std::min(triangle_min_angle_2(points[r], points[p], points[s]), triangle_min_angle_2(points[r], points[s], points[q]));
+  }
+
+  /// Flips the edge opposite vertex i of t: t = (r, p, q), u = (s, q, p) become (r, p, s), (r, s, q)
+  /// in the same two slots.
+  void flip(std::uint32_t t, int i)
+  {
+    const std::uint32_t u = across[t][i];
+    const int j = index_of_apex(u, t);
+    std::uint32_t r, p, q, s;
+    corners(t, i, r, p, q, s);
+    const std::uint32_t A = across[t][(i + 1) % 3], B = across[t][(i + 2) % 3];
+    const std::uint32_t Cn = across[u][(j + 1) % 3], D = across[u][(j + 2) % 3];
+    tris[t] = {r, p, s};
+    across[t] = {Cn, u, B};
+    tris[u] = {r, s, q};
+    across[u] = {D, A, t};
+    if(Cn != none) repoint(Cn, u, t);
+    if(A != none) repoint(A, t, u);
+    drop(p, u);
+    drop(q, t);
+    star[r].push_back(u);
+    star[s].push_back(t);
+  }
+
+private:
+  // t = (r, p, q) with r at index i; s the apex of the triangle across pq.
+  void corners(std::uint32_t t, int i, std::uint32_t& r, std::uint32_t& p, std::uint32_t& q, std::uint32_t& s) const
+  {
+    r = tris[t][i];
+    p = tris[t][(i + 1) % 3];
+    q = tris[t][(i + 2) % 3];
+    const std::uint32_t u = across[t][i];
+    s = tris[u][index_of_apex(u, t)];
+  }
+  int index_of_apex(std::uint32_t u, std::uint32_t t) const
+  {
+    for(int j = 0; j < 3; ++j)
+      if(across[u][j] == t) return j;
+    throw std::logic_error("improve: inconsistent adjacency");
+  }
+  void repoint(std::uint32_t n, std::uint32_t from, std::uint32_t to)
+  {
+    for(int k = 0; k < 3; ++k)
+      if(across[n][k] == from) { across[n][k] = to; return; }
+  }
+  void drop(std::uint32_t v, std::uint32_t t)
+  {
+    auto& s = star[v];
+    s.erase(std::find(s.begin(), s.end(), t));
+  }
+};
+
+} // namespace internal
+} // namespace Labeled_dual_contouring
+} // namespace CGAL
+
+#endif // CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_TRIANGLE_COMPLEX_2_H
