@@ -3,8 +3,12 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_MESH_STATISTICS_2_H
 #define CGAL_LABELED_DUAL_CONTOURING_MESH_STATISTICS_2_H
 
+#include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
+
 #include <array>
+#include <cmath>
 #include <cstddef>
+#include <limits>
 
 namespace CGAL {
 namespace Labeled_dual_contouring {
@@ -62,6 +66,35 @@ struct Mesh_statistics_2
     return cells_by_case[2] + cells_by_case[3] + cells_by_case[5] + cells_by_case[6];
   }
 };
+
+namespace internal {
+
+/// The smallest angle of triangle (a, b, c) in degrees (`Mesh_statistics_2::worst_min_angle`, and
+/// the measure improve_triangle_mesh_2() raises); -1 unless it is counterclockwise and not flat in
+/// floating point (legality is the exact test, this only ranks).
+inline double triangle_min_angle_2(const Triangle_mesh_2::Point_2& a, const Triangle_mesh_2::Point_2& b,
+                                   const Triangle_mesh_2::Point_2& c)
+{
+  const double P[3][2] = {{a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}};
+  const double cross = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
+  if(!(cross > 0)) return -1.0;
+  // The smallest angle is opposite the shortest edge.
+  int k = 0;
+  double best = std::numeric_limits<double>::infinity();
+  for(int i = 0; i < 3; ++i) {
+    const double* u = P[(i + 1) % 3];
+    const double* w = P[(i + 2) % 3];
+    const double l2 = (u[0] - w[0]) * (u[0] - w[0]) + (u[1] - w[1]) * (u[1] - w[1]);
+    if(l2 < best) { best = l2; k = i; }
+  }
+  const double* o = P[k];
+  const double* u = P[(k + 1) % 3];
+  const double* w = P[(k + 2) % 3];
+  const double dot = (u[0] - o[0]) * (w[0] - o[0]) + (u[1] - o[1]) * (w[1] - o[1]);
+  return std::atan2(cross, dot) * (180.0 / 3.14159265358979323846);
+}
+
+} // namespace internal
 
 } // namespace Labeled_dual_contouring
 } // namespace CGAL

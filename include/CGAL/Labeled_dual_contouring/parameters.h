@@ -61,13 +61,17 @@ struct Named_parameters
   std::size_t max_memory_ = 0;
   Mesh_statistics_3* statistics_3_ = nullptr;
   Mesh_statistics_2* statistics_2_ = nullptr;
-  // --- Quality improvement (improve_tetrahedral_mesh_3.h) ---
-  /// 3D: run improve_tetrahedral_mesh_3() as the last stage of labeled_dual_contouring_3().
+  // --- Quality improvement (improve_tetrahedral_mesh_3.h, improve_triangle_mesh_2.h) ---
+  /// Run improve_tetrahedral_mesh_3() (improve_triangle_mesh_2()) as the last stage of
+  /// labeled_dual_contouring_3() (labeled_dual_contouring_2()).
   bool improve_quality_ = false;
   /// Worst-first rounds of the improvement.
   int improvement_rounds_ = 6;
-  /// Tetrahedra of a lower quality min(min dihedral, 0.6 (180 - max dihedral)), in degrees, are worked on.
+  /// Elements of a lower quality, in degrees, are worked on: tetrahedra by
+  /// min(min dihedral, 0.6 (180 - max dihedral)), triangles by their smallest angle.
   double improvement_threshold_ = 20;
+  /// Largest net change of each material's volume (area in 2D) that interface moves may make, as
+  /// a fraction of it.
   double improvement_volume_tolerance_ = 0.004;
   Improvement_statistics_3* improvement_statistics_ = nullptr;
   Named_parameters& improve_quality(bool v) { improve_quality_ = v; return *this; }

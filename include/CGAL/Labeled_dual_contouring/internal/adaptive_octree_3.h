@@ -137,6 +137,7 @@ public:
     const std::size_t ncell = t_.number_of_cells();
     thr_ = svd_threshold;
     level_.assign(ncell, 0);
+    merged_top_ = 0;
     std::array<std::size_t, 3>& M = M_; // image cells per axis
     for(int a = 0; a < 3; ++a) M[a] = t_.grid_points(a) >= 2 ? t_.grid_points(a) - 1 : 0;
     if(M[0] == 0 || M[1] == 0 || M[2] == 0) { level_.clear(); return; }
@@ -240,6 +241,7 @@ public:
           for(std::size_t bi = 0; bi < nb[0]; ++bi) {
             if(!ok[bi + nb[0] * (bj + nb[1] * bk)]) continue;
             any = true;
+            merged_top_ = L;
             set_block_level(1 + bi * H, 1 + bj * H, 1 + bk * H, H, L);
           }
       mins_.push_back(std::move(mn));
@@ -473,8 +475,7 @@ private:
     // starts at or after the last whole block of the coarsest level present, at thr[a]. The four
     // cells around an edge at point P have coordinates <= P: below thr on every axis, none is
     // clipped, so only the slabs at the far faces are looked at.
-    int top = 0;
-    for(std::uint8_t l : level_) top = std::max(top, int(l));
+    const int top = merged_top_; // splits since only lowered levels: still an upper bound
     std::size_t thr[3];
     for(int a = 0; a < 3; ++a) thr[a] = 1 + ((M_[a] >> top) << top);
     loop(0, ne[2], [&](std::size_t K) {
@@ -633,6 +634,7 @@ private:
   double thr_ = 0.1;
   std::vector<std::uint8_t> level_, corner_;
   std::array<std::size_t, 3> M_{{0, 0, 0}};
+  int merged_top_ = 0; // highest level any block merged to
   std::vector<std::vector<Vec_3>> mins_;               // per level, per block: QEF minimizer
   std::vector<std::array<std::size_t, 3>> nb_;         // per level: blocks per axis
   std::size_t coarse_leaves_ = 0, refused_topology_ = 0;

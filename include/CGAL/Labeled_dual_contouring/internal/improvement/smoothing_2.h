@@ -12,6 +12,7 @@
 // exactly; as a curve vertex's move changes the areas on both sides, it is charged to an area
 // budget per material (`improvement_volume_tolerance` of each material's area).
 
+#include <CGAL/Labeled_dual_contouring/internal/improvement/gradient.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/material_budget.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/triangle_complex_2.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_2.h>
@@ -148,19 +149,10 @@ private:
       p[i] = m_c.points[m_c.tris[t][i]];
       if(m_c.tris[t][i] == v) iv = i;
     }
-    const V2 x = vec(p[iv]);
-    V2 g;
-    for(int d = 0; d < 2; ++d) {
-      V2 a = x, b = x;
-      a[d] += h;
-      b[d] -= h;
-      p[iv] = Point_2(a[0], a[1]);
-      const double qa = triangle_min_angle_2(p[0], p[1], p[2]);
-      p[iv] = Point_2(b[0], b[1]);
-      const double qb = triangle_min_angle_2(p[0], p[1], p[2]);
-      g[d] = (qa - qb) / (2 * h);
-    }
-    return g;
+    return central_difference_gradient<2>(vec(p[iv]), h, [&](const V2& y) {
+      p[iv] = Point_2(y[0], y[1]);
+      return triangle_min_angle_2(p[0], p[1], p[2]);
+    });
   }
 
   V2 tangent(std::uint32_t v, V2 d) const

@@ -12,6 +12,7 @@
 // stay where the mesher put them; box vertices get their plane coordinates assigned exactly.
 
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/gradient.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
@@ -256,19 +257,10 @@ private:
     const int iv = c->index(vh);
     Point_3 p[4];
     for(int i = 0; i < 4; ++i) p[i] = c->vertex(i)->point();
-    Improvement_vector_3 g;
-    const Improvement_vector_3 x = vec(p[iv]);
-    for(int d = 0; d < 3; ++d) {
-      Improvement_vector_3 a = x, b = x;
-      a[d] += h;
-      b[d] -= h;
-      p[iv] = Point_3(a[0], a[1], a[2]);
-      const double qa = improvement_quality_3(p[0], p[1], p[2], p[3]);
-      p[iv] = Point_3(b[0], b[1], b[2]);
-      const double qb = improvement_quality_3(p[0], p[1], p[2], p[3]);
-      g[d] = (qa - qb) / (2 * h);
-    }
-    return g;
+    return central_difference_gradient<3>(vec(p[iv]), h, [&](const Improvement_vector_3& y) {
+      p[iv] = Point_3(y[0], y[1], y[2]);
+      return improvement_quality_3(p[0], p[1], p[2], p[3]);
+    });
   }
 
   // The part of d the stratum allows.

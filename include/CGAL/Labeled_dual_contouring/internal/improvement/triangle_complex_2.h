@@ -8,13 +8,13 @@
 // two triangles of one material, so interfaces (and the image rectangle) never change; it is
 // legal only if both new triangles are counterclockwise under the exact `CGAL::orientation`.
 
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
 #include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
 
 #include <CGAL/Kernel/global_functions.h>
 
 #include <algorithm>
 #include <array>
-#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -25,30 +25,6 @@
 namespace CGAL {
 namespace Labeled_dual_contouring {
 namespace internal {
-
-/// The smallest angle of triangle (a, b, c) in degrees; -1 unless it is counterclockwise and not
-/// flat in floating point (legality is the exact test, this only ranks).
-inline double triangle_min_angle_2(const Triangle_mesh_2::Point_2& a, const Triangle_mesh_2::Point_2& b,
-                                   const Triangle_mesh_2::Point_2& c)
-{
-  const double P[3][2] = {{a.x(), a.y()}, {b.x(), b.y()}, {c.x(), c.y()}};
-  const double cross = (P[1][0] - P[0][0]) * (P[2][1] - P[0][1]) - (P[1][1] - P[0][1]) * (P[2][0] - P[0][0]);
-  if(!(cross > 0)) return -1.0;
-  // The smallest angle is opposite the shortest edge.
-  int k = 0;
-  double best = std::numeric_limits<double>::infinity();
-  for(int i = 0; i < 3; ++i) {
-    const double* u = P[(i + 1) % 3];
-    const double* w = P[(i + 2) % 3];
-    const double l2 = (u[0] - w[0]) * (u[0] - w[0]) + (u[1] - w[1]) * (u[1] - w[1]);
-    if(l2 < best) { best = l2; k = i; }
-  }
-  const double* o = P[k];
-  const double* u = P[(k + 1) % 3];
-  const double* w = P[(k + 2) % 3];
-  const double dot = (u[0] - o[0]) * (w[0] - o[0]) + (u[1] - o[1]) * (w[1] - o[1]);
-  return std::atan2(cross, dot) * (180.0 / 3.14159265358979323846);
-}
 
 struct Triangle_complex_2
 {

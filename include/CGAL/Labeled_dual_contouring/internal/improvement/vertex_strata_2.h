@@ -62,7 +62,6 @@ inline std::vector<Vertex_stratum_2> compute_vertex_strata_2(const Triangle_comp
     std::sort(edges.begin(), edges.end(), [](const Edge& a, const Edge& b) { return a.w < b.w; });
     std::size_t distinct = 0, boundary = 0;
     iface.clear();
-    bool off_rectangle_boundary = false;
     for(std::size_t i = 0; i < edges.size(); ++i) {
       if(i > 0 && edges[i].w == edges[i - 1].w) continue;
       ++distinct;
@@ -71,7 +70,7 @@ inline std::vector<Vertex_stratum_2> compute_vertex_strata_2(const Triangle_comp
         ++boundary;
         const bool rect = (on_side(v, 0) && on_side(w, 0) && C.points[v][0] == C.points[w][0]) ||
                           (on_side(v, 1) && on_side(w, 1) && C.points[v][1] == C.points[w][1]);
-        if(!rect) { iface.push_back(w); off_rectangle_boundary = true; }
+        if(!rect) iface.push_back(w); // against the background
       } else if(edges[i].interface)
         iface.push_back(w);
     }
@@ -83,7 +82,7 @@ inline std::vector<Vertex_stratum_2> compute_vertex_strata_2(const Triangle_comp
     const bool sx = on_side(v, 0), sy = on_side(v, 1);
     if(sx && sy) continue;
     if(sx || sy) {
-      if(!iface.empty() || off_rectangle_boundary) continue;
+      if(!iface.empty()) continue;
       s.kind = Move_kind_2::side;
       s.axis = sx ? 0 : 1;
       s.value = C.points[v][s.axis];
