@@ -131,7 +131,10 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
   const Mesh m = LDC::labeled_dual_contouring_3(oracle, LDC::parameters::adaptive(adaptive));
   auto t1 = std::chrono::steady_clock::now();
   LDC::Improvement_statistics_3 st;
-  const Mesh im = LDC::improve_tetrahedral_mesh_3(m, LDC::parameters::improvement_statistics(&st));
+  // LDC_BENCH_ROUNDS: another number of rounds than the default 6 (to see whether more would help).
+  const char* rounds = std::getenv("LDC_BENCH_ROUNDS");
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(
+      m, LDC::parameters::improvement_statistics(&st).improvement_rounds(rounds ? std::atoi(rounds) : 6));
   auto t2 = std::chrono::steady_clock::now();
   const double mesh_s = std::chrono::duration<double>(t1 - t0).count(), imp_s = std::chrono::duration<double>(t2 - t1).count();
   // The mesher-neutral validator (default set); the lattice checks only for the unimproved mesh.
@@ -149,8 +152,8 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
     const double a = it == v1.end() ? 0 : it->second;
     worst = std::max(worst, std::abs(a - e.second) / e.second);
   }
-  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals, %zu edge splits; time %.2fx meshing\n",
-              st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, imp_s / mesh_s);
+  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals, %zu edge splits, %zu tents removed, %zu interface flips; time %.2fx meshing\n",
+              st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.tent_removals, st.interface_flips, imp_s / mesh_s);
   std::printf("  groups (vertices/movable):");
   for(int g = 1; g <= 7; ++g) std::printf(" %d: %zu/%zu", g, st.group_vertices[g], st.group_movable[g]);
   std::printf("\n  worst material volume change %.4f%%, interface displacement %.4f voxel, box faces planar: %s\n",
@@ -180,6 +183,26 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
       }
       std::printf("    q %.2f groups %d %d %d %d, faces on interfaces or the box %d\n", w[k].first, S[T[0]].group, S[T[1]].group,
                   S[T[2]].group, S[T[3]].group, faces);
+      if(faces >= 0) {
+        // Its label, the labels beyond its faces, and its angles: a tetrahedron folded over an
+        // interface shows the interface's bends as its large dihedral angles.
+        std::printf("      label %u nb", (unsigned)c->info());
+        for(int i = 0; i < 4; ++i) std::printf(" %u", (unsigned)c->neighbor(i)->info());
+        std::printf(" | groups(c order)");
+        for(int i = 0; i < 4; ++i) std::printf(" %d", S[c->vertex(i)->info()].group);
+        std::printf(" | dihedrals");
+        for(int i = 0; i < 4; ++i)
+          for(int j = i + 1; j < 4; ++j) {
+            int o[2], n = 0;
+            for(int m = 0; m < 4; ++m)
+              if(m != i && m != j) o[n++] = m;
+            const auto &p = c->vertex(i)->point(), &q = c->vertex(j)->point();
+            std::printf(" e%d%d=%.1f(len %.2f)", i, j,
+                        std::abs(CGAL::approximate_dihedral_angle(p, q, c->vertex(o[0])->point(), c->vertex(o[1])->point())),
+                        std::sqrt(CGAL::squared_distance(p, q)));
+          }
+        std::printf("\n");
+      }
     }
   }
   std::fflush(stdout);

@@ -28,8 +28,9 @@ inline void improve_usage(std::ostream& out)
   out << "usage: ldcmesh improve IN.mesh -o OUT.{mesh,vtu} [-o more] [--rounds N] [--threshold DEG] [--quiet]\n"
          "Improves the worst tetrahedra of a labelled medit mesh (ours or another mesher's): vertex\n"
          "groups of Zhang & Qian section 6, smoothing within each group, 2-3 / 3-2 flips and edge\n"
-         "removal inside one material. Materials, interface triangles and box planes are kept; every\n"
-         "tetrahedron stays positive under the exact orientation test.\n"
+         "removal inside one material, tetrahedra folded over an interface moved across it. Every\n"
+         "material's topology, the interface vertices and the box planes are kept; every tetrahedron\n"
+         "stays positive under the exact orientation test.\n"
          "options:\n"
          "  -o OUT              .mesh or .vtu; repeatable\n"
          "  --rounds N          worst-first rounds (default 6)\n"
@@ -115,8 +116,10 @@ inline int cmd_improve(int argc, char** argv)
     std::printf("max dihedral: worst %.3f -> %.3f\n", before.max_dihedral.max, after.max_dihedral.max);
     std::printf("joe_liu: worst %.4f -> %.4f; edge ratio: worst %.3f -> %.3f\n", before.joe_liu.min, after.joe_liu.min,
                 before.edge_ratio.max, after.edge_ratio.max);
-    std::printf("%zu rounds, %zu vertex moves, %zu 2-3 flips, %zu 3-2 flips, %zu edge removals, %.2f s\n", st.rounds,
-                st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.seconds);
+    std::printf("%zu rounds, %zu vertex moves, %zu 2-3 flips, %zu 3-2 flips, %zu edge removals, %zu edge splits, "
+                "%zu tents removed, %zu interface flips, %.2f s\n",
+                st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.tent_removals,
+                st.interface_flips, st.seconds);
   }
   return 0;
 }

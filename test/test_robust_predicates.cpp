@@ -161,8 +161,15 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
   EXPECT_GT(st.vertex_moves, 0u);
   EXPECT_EQ(count_not_positive_epeck(im), 0u);
   EXPECT_EQ(neutral_failures(im, img), 0u);
-  // Interfaces: the same triangles (vertex ids, orientation, pairs); flips never touch them.
-  EXPECT_EQ(triangle_set(im), triangle_set(m));
+  // Interfaces: flips, smoothing and splits never touch them; only a tetrahedron moved across one
+  // does: a tent's three triangles become its base, an interface flip exchanges two for two. No
+  // interface vertex is new.
+  EXPECT_GT(st.tent_removals + st.interface_flips, 0u);
+  EXPECT_EQ(im.interface_triangles.size() + 2 * st.tent_removals, m.interface_triangles.size());
+  std::set<std::uint32_t> on_interface;
+  for(const auto& t : m.interface_triangles) on_interface.insert(t.begin(), t.end());
+  for(const auto& t : im.interface_triangles)
+    for(std::uint32_t v : t) EXPECT_TRUE(on_interface.count(v)) << "new interface vertex " << v;
   const auto v0 = volumes(m), v1 = volumes(im);
   ASSERT_EQ(v0.size(), v1.size());
   for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 0.005 * e.second) << "material " << e.first;
@@ -229,6 +236,197 @@ TEST(Improvement, BackgroundAndDeterminism)
   EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(a.tetrahedra, b.tetrahedra);
   EXPECT_EQ(a.interface_triangles, b.interface_triangles);
+}
+
+namespace {
+
+// A mesh of hand-placed tetrahedra, each turned positive by the exact predicate.
+Mesh hand_mesh(const std::vector<Point_3>& points, const std::vector<std::array<std::uint32_t, 4>>& tets,
+               const std::vector<std::uint32_t>& labels)
+{
+  Mesh m;
+  m.points = points;
+  for(std::size_t t = 0; t < tets.size(); ++t) {
+    auto T = tets[t];
+    if(CGAL::orientation(points[T[0]], points[T[1]], points[T[2]], points[T[3]]) == CGAL::NEGATIVE) std::swap(T[0], T[1]);
+    EXPECT_EQ(CGAL::orientation(points[T[0]], points[T[1]], points[T[2]], points[T[3]]), CGAL::POSITIVE);
+    m.tetrahedra.push_back(T);
+    m.tetrahedron_materials.push_back(labels[t]);
+  }
+  return m;
+}
+
+// The interface triangles between materials (not against the background 0 around a hand-made
+// mesh), as sorted vertex triples with their sorted pair.
+std::set<std::array<std::uint32_t, 5>> unoriented_interfaces(const Mesh& m)
+{
+  std::set<std::array<std::uint32_t, 5>> s;
+  for(std::size_t f = 0; f < m.interface_triangles.size(); ++f) {
+    auto v = m.interface_triangles[f];
+    auto p = m.triangle_materials[f];
+    std::sort(v.begin(), v.end());
+    if(p[0] > p[1]) std::swap(p[0], p[1]);
+    if(p[0] == 0) continue;
+    s.insert({v[0], v[1], v[2], p[0], p[1]});
+  }
+  return s;
+}
+
+} // namespace
+
+// A bipyramid over triangle abc: below it one tetrahedron of material 1, above it material 2 split
+// at v, just over abc's centre, except the flat tetrahedron abcv, which is of material 1 too: a tent
+// whose three faces on material 2 bend the interface at v, so that no tangential move of v fixes it.
+// Moved to material 2 (v's removal from the interface), the interface is abc and v is free.
+TEST(Improvement, TentOverAnInterfaceJoinsTheMaterialAboveIt)
+{
+  using namespace LDC::internal;
+  const std::vector<Point_3> P = {{0, 0, 0}, {2, 0, 0}, {1, 2, 0}, {1, 2.0 / 3, -1}, {1, 2.0 / 3, 1}, {1, 2.0 / 3, 0.04}};
+  enum { a, b, c, d, e, v };
+  const Mesh m = hand_mesh(P, {{a, b, c, d}, {a, b, c, v}, {a, b, v, e}, {b, c, v, e}, {c, a, v, e}}, {1, 1, 2, 2, 2});
+  const double tent_volume = std::abs(CGAL::volume(P[a], P[b], P[c], P[v])), below = std::abs(CGAL::volume(P[a], P[b], P[c], P[d]));
+  const auto tent_faces = std::set<std::array<std::uint32_t, 5>>{{a, b, v, 1, 2}, {a, c, v, 1, 2}, {b, c, v, 1, 2}};
+  ASSERT_EQ(unoriented_interfaces(LDC::improve_tetrahedral_mesh_3(m, params::improvement_rounds(0))), tent_faces);
+  for(const double tolerance : {0.1, 0.004}) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(m, C);
+    auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
+    ASSERT_EQ(strata[v].kind, Move_kind_3::surface);
+    Material_volume_budget_3 budget(C, tolerance);
+    Cell_relabeler_3 relabeler(C, strata, &budget);
+    const auto* V = &C.vertices[0];
+    Improvement_complex_3::Cell_handle tent, under;
+    int i0, i1, i2, i3;
+    ASSERT_TRUE(C.tds.is_cell(V[a], V[b], V[c], V[v], tent, i0, i1, i2, i3));
+    ASSERT_TRUE(C.tds.is_cell(V[a], V[b], V[c], V[d], under, i0, i1, i2, i3));
+    Cell_relabeler_3::Change change;
+    EXPECT_FALSE(relabeler.relabel(under, change)); // against the background
+    if(tolerance < 0.01) {
+      // The tent holds 4% of material 1: a budget of 0.4% refuses to move it, and nothing changes.
+      EXPECT_FALSE(relabeler.relabel(tent, change));
+      EXPECT_EQ(tent->info(), 1u);
+      EXPECT_EQ(unoriented_interfaces(improvement_complex_to_mesh_3(C)), tent_faces);
+      continue;
+    }
+    ASSERT_TRUE(relabeler.relabel(tent, change));
+    EXPECT_TRUE(change.tent);
+    EXPECT_EQ(change.apex, std::uint32_t(v));
+    EXPECT_EQ(strata[v].kind, Move_kind_3::free);
+    const Mesh moved = improvement_complex_to_mesh_3(C);
+    EXPECT_EQ(unoriented_interfaces(moved), (std::set<std::array<std::uint32_t, 5>>{{a, b, c, 1, 2}}));
+    const auto vol = volumes(moved);
+    EXPECT_NEAR(vol.at(1), below, 1e-12);
+    EXPECT_NEAR(vol.at(2), below, 1e-12); // the upper half abce, all of v's star
+    // Free inside material 2, v can rise: the tent's worst quality goes up.
+    Improvement_reference_3 reference;
+    reference.build(m);
+    Vertex_smoother_3 smoother(C, strata, reference, &budget);
+    const double q0 = smoother.cell_quality(tent);
+    EXPECT_TRUE(smoother.smooth(v));
+    EXPECT_GT(smoother.cell_quality(tent), q0 + 10);
+    EXPECT_EQ(count_not_positive_epeck(improvement_complex_to_mesh_3(C)), 0u);
+    relabeler.undo(change);
+    EXPECT_EQ(tent->info(), 1u);
+    EXPECT_EQ(strata[v].kind, Move_kind_3::surface);
+    EXPECT_EQ(relabeler.tents, 0u);
+  }
+}
+
+// A sliver vwxy folded over the interface: its faces on material 2 (below) meet along vw, its faces on
+// material 1 (above) along xy. Moved to material 2, it flips the interface edge vw to xy; vw is then
+// inside material 2, and the 3-2 flip that removes it is legal.
+TEST(Improvement, SliverOverAnInterfaceFlipsTheInterfaceEdge)
+{
+  using namespace LDC::internal;
+  const double h = 0.1;
+  const std::vector<Point_3> P = {{0, 0, 0}, {2, 0, 0}, {1, -1, h}, {1, 1, h}, {1, 0, -1.5}, {1, 0, 1.5 + h}};
+  enum { v, w, x, y, bot, top };
+  const Mesh m = hand_mesh(P, {{v, w, x, y}, {v, w, y, bot}, {v, w, bot, x}, {x, y, w, top}, {x, y, top, v}}, {1, 2, 2, 1, 1});
+  ASSERT_EQ(unoriented_interfaces(LDC::improve_tetrahedral_mesh_3(m, params::improvement_rounds(0))),
+            (std::set<std::array<std::uint32_t, 5>>{{v, w, x, 1, 2}, {v, w, y, 1, 2}}));
+  Improvement_complex_3 C;
+  build_improvement_complex_3(m, C);
+  auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
+  Material_volume_budget_3 budget(C, 0.5);
+  Cell_relabeler_3 relabeler(C, strata, &budget);
+  Cell_flipper_3 flipper(C);
+  const auto* V = &C.vertices[0];
+  Improvement_complex_3::Cell_handle sliver;
+  int i0, i1, i2, i3;
+  ASSERT_TRUE(C.tds.is_cell(V[v], V[w], V[x], V[y], sliver, i0, i1, i2, i3));
+  const auto before = strata;
+  Cell_relabeler_3::Change change;
+  ASSERT_TRUE(relabeler.relabel(sliver, change));
+  EXPECT_FALSE(change.tent);
+  EXPECT_EQ(relabeler.edge_flips, 1u);
+  for(std::size_t i = 0; i < strata.size(); ++i) EXPECT_EQ(strata[i].kind, before[i].kind) << i;
+  EXPECT_EQ(unoriented_interfaces(improvement_complex_to_mesh_3(C)), (std::set<std::array<std::uint32_t, 5>>{{v, x, y, 1, 2}, {w, x, y, 1, 2}}));
+  const double q0 = Cell_flipper_3::quality(sliver);
+  ASSERT_TRUE(flipper.improve(sliver));
+  const Mesh im = improvement_complex_to_mesh_3(C);
+  EXPECT_EQ(im.tetrahedra.size(), 4u);
+  EXPECT_GT(worst_min_dihedral(im), q0 + 10);
+  EXPECT_EQ(count_not_positive_epeck(im), 0u);
+  for(const auto& T : im.tetrahedra)
+    EXPECT_FALSE(std::count(T.begin(), T.end(), std::uint32_t(v)) && std::count(T.begin(), T.end(), std::uint32_t(w)));
+  EXPECT_EQ(unoriented_interfaces(im), (std::set<std::array<std::uint32_t, 5>>{{v, x, y, 1, 2}, {w, x, y, 1, 2}}));
+}
+
+// The same sliver where moving it would join pieces of one material: a separate piece of material
+// 2 touches xy from above (moved, the sliver would join it to material 2 below through xy), or a
+// separate piece of material 1 touches vw from below. Both are refused, and nothing changes.
+TEST(Improvement, SliverMovesOnlyWhereBothMaterialsMeetItInADisc)
+{
+  using namespace LDC::internal;
+  const double h = 0.1;
+  const std::vector<Point_3> P = {{0, 0, 0}, {2, 0, 0}, {1, -1, h}, {1, 1, h}, {1, 0, -1.5}, {1, 0, 1.5 + h},
+                                  {1.6, 0, 1.6}, {0.4, 0, 1.6}, {1, 0.6, -1.5}, {1, -0.6, -1.5}};
+  enum { v, w, x, y, bot, top, t1, t2, b1, b2 };
+  const Mesh above = hand_mesh(P, {{v, w, x, y}, {v, w, y, bot}, {v, w, bot, x}, {x, y, w, t1}, {x, y, t1, t2}, {x, y, t2, v}},
+                               {1, 2, 2, 1, 2, 1});
+  const Mesh below = hand_mesh(P, {{v, w, x, y}, {v, w, y, b1}, {v, w, b1, b2}, {v, w, b2, x}, {x, y, w, top}, {x, y, top, v}},
+                               {1, 2, 1, 2, 1, 1});
+  for(const Mesh* m : {&above, &below}) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(*m, C);
+    auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
+    Cell_relabeler_3 relabeler(C, strata, nullptr);
+    const auto* V = &C.vertices[0];
+    Improvement_complex_3::Cell_handle sliver;
+    int i0, i1, i2, i3;
+    ASSERT_TRUE(C.tds.is_cell(V[v], V[w], V[x], V[y], sliver, i0, i1, i2, i3));
+    Cell_relabeler_3::Change change;
+    EXPECT_FALSE(relabeler.relabel(sliver, change)) << (m == &above ? "material 2 above xy" : "material 1 below vw");
+    EXPECT_EQ(sliver->info(), 1u);
+  }
+}
+
+// Moving tetrahedra across interfaces must keep every material's topology: random polycrystals and
+// shells, with a threshold high enough that most interface tetrahedra are tried and a volume budget
+// that never refuses; judged by the mesher-neutral validator against the image. (About 400 moves;
+// the conditions that refuse a move are exercised by the hand-made meshes above, which these
+// images never needed.)
+TEST(Improvement, TetrahedraMovedAcrossInterfacesKeepEveryMaterialsTopology)
+{
+  std::size_t moved = 0;
+  const auto np = [](LDC::Improvement_statistics_3* st) {
+    return params::improvement_threshold(35).improvement_volume_tolerance(1e9).improvement_statistics(st);
+  };
+  for(std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const auto img = LDC::voronoi_polycrystal_3({10, 9, 11}, 4 + 3 * seed, seed);
+    const Mesh m = LDC::labeled_dual_contouring_3(img);
+    LDC::Improvement_statistics_3 st;
+    const Mesh im = LDC::improve_tetrahedral_mesh_3(m, np(&st));
+    moved += st.tent_removals + st.interface_flips;
+    EXPECT_EQ(count_not_positive_epeck(im), 0u) << seed;
+    EXPECT_EQ(neutral_failures(im, img), 0u) << seed;
+  }
+  const auto o = ball_oracle();
+  LDC::Improvement_statistics_3 st;
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(LDC::labeled_dual_contouring_3(o), np(&st));
+  moved += st.tent_removals + st.interface_flips;
+  EXPECT_EQ(neutral_failures(im, o), 0u);
+  EXPECT_GT(moved, 100u);
 }
 
 // A 2-3 flip whose new tetrahedron (a, b, w, u) is nearly flat: u and w are placed so that

@@ -9,6 +9,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/relabel_cells_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
@@ -32,6 +33,8 @@ struct Improvement_statistics_3
   std::size_t vertex_moves = 0;
   std::size_t flips_2_3 = 0, flips_3_2 = 0, edge_removals = 0;
   std::size_t edge_splits = 0; ///< vertices inserted
+  std::size_t tent_removals = 0;   ///< valence-3 interface vertices taken off their interface
+  std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
   std::array<std::size_t, 8> group_vertices{}, group_movable{};
   double worst_quality_before = 0, worst_quality_after = 0; ///< min(min dihedral, 0.6 (180 - max dihedral))
@@ -43,12 +46,16 @@ struct Improvement_statistics_3
 /// after Zhang & Qian 2012, section 6: vertices are classified into the paper's seven groups, then
 /// the worst tetrahedra are treated first, round after round: the best 2-3 flip, 3-2 flip or edge
 /// removal (Shewchuk's optimal ring triangulation) inside one material, else optimization-based
-/// smoothing of their vertices within their group, else, when none of its vertices may move
-/// freely, the split of an edge through its material (a new material-interior vertex). Every accepted operation keeps all touched
+/// smoothing of their vertices within their group, else the move of a tetrahedron folded over an
+/// interface across it (the paper's removal of valence-3 interface vertices, or a 2-2 flip of an
+/// interface edge), else, when none of its vertices may move freely, the split of an edge through
+/// its material (a new material-interior vertex). Every accepted operation keeps all touched
 /// tetrahedra positive under the exact `CGAL::orientation` and strictly raises the worst quality
-/// it touches; no tetrahedron changes material, no interface face changes, interface vertices
-/// stay on the unimproved interfaces and box vertices exactly on their planes. So the returned mesh
-/// has the materials, interfaces and topology of the input.
+/// it touches; interface vertices stay on the unimproved interfaces and box vertices exactly on
+/// their planes; a tetrahedron changes material only across an interface it is folded over, where
+/// each of the two materials meets it in one disc. So the returned mesh has the materials and the
+/// topology of the input, and its interfaces (the same vertices) within a tetrahedron's height of
+/// the input's.
 ///
 /// Named parameters: `improvement_rounds` (default 6), `improvement_threshold` (tetrahedra of a
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
@@ -87,6 +94,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   Material_volume_budget_3 volume_budget(C, np.improvement_volume_tolerance_);
   Vertex_smoother_3 smoother(C, strata, reference, &volume_budget);
   Edge_splitter_3 splitter(C, strata, reference);
+  Cell_relabeler_3 relabeler(C, strata, &volume_budget);
   // Tetrahedra below this quality are worked on (the target is 15).
   const double threshold = np.improvement_threshold_;
   struct Bad { double q; std::array<std::uint32_t, 4> v; };
@@ -147,6 +155,27 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
           C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
           for(Cell_handle n : star) mark_cell(n, round);
         }
+      // Folded over an interface: across it, if a flip or a move then helps.
+      Cell_relabeler_3::Change across;
+      if(Cell_flipper_3::quality(c) < threshold && relabeler.relabel(c, across)) {
+        if(flipper.improve(c)) {
+          ++changes;
+          for(std::uint32_t v : b.v) changed[v] = round + 1;
+          for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
+          continue;
+        }
+        bool moved = false;
+        for(std::uint32_t v : b.v)
+          if(smoother.smooth(v)) {
+            moved = true;
+            ++stats.vertex_moves;
+            star.clear();
+            C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
+            for(Cell_handle n : star) mark_cell(n, round);
+          }
+        if(moved) ++changes;
+        else relabeler.undo(across);
+      }
       // Four vertices that may not move freely: split an edge through the material instead.
       bool pinned = true;
       for(std::uint32_t v : b.v) pinned &= strata[v].kind != Move_kind_3::free;
@@ -165,6 +194,8 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   stats.flips_3_2 = flipper.counts.flips_3_2;
   stats.edge_removals = flipper.counts.edge_removals;
   stats.edge_splits = splitter.splits;
+  stats.tent_removals = relabeler.tents;
+  stats.interface_flips = relabeler.edge_flips;
   progress.reach(rounds_end);
   stats.worst_quality_after = worst_quality();
   Tetrahedral_mesh_3 out = improvement_complex_to_mesh_3(C);

@@ -4,9 +4,10 @@
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_SMOOTHING_2_H
 
 // Optimization-based smoothing of one vertex of a triangle mesh, the 2D counterpart of
-// smoothing_3.h: the vertex moves along the gradient of the worst triangle of its star (or of the
-// near-worst together, or towards the star's centroid), restricted to its stratum, with a halving
-// line search. A position is taken only if every triangle of the star is counterclockwise under
+// smoothing_3.h: the vertex moves along the steepest ascent of the worst angle of its star (from the
+// near-worst triangles' gradients, gradient.h), else along the gradient of the worst triangle, of
+// the near-worst together, or towards the star's centroid, restricted to its stratum, with a
+// halving line search. A position is taken only if every triangle of the star is counterclockwise under
 // the exact `CGAL::orientation` and the star's smallest angle strictly rises. Curve vertices are
 // projected back onto the unimproved interface polyline, side vertices keep their coordinate
 // exactly; as a curve vertex's move changes the areas on both sides, it is charged to an area
@@ -62,6 +63,7 @@ public:
       const V2 x = vec(m_c.points[v]);
       V2 worst_g = {0, 0}, sum = {0, 0}, cen = {0, 0};
       double worst = std::numeric_limits<double>::infinity();
+      m_active.clear();
       for(std::uint32_t t : star) {
         const double q = m_c.quality(t);
         if(q > best + 1.0) continue;
@@ -69,6 +71,7 @@ public:
         const double l = std::hypot(g[0], g[1]);
         if(l > 0) { sum[0] += g[0] / l; sum[1] += g[1] / l; }
         if(q < worst) { worst = q; worst_g = g; }
+        m_active.push_back(tangent(v, g));
       }
       double nc = 0;
       for(std::uint32_t t : star)
@@ -77,14 +80,15 @@ public:
           cen[1] += m_c.points[w].y();
           nc += 1;
         }
-      const V2 dirs[3] = {worst_g, sum, {cen[0] / nc - x[0], cen[1] / nc - x[1]}};
+      const V2 dirs[4] = {m_active.size() > 1 ? min_norm_point<2>(m_active) : V2{0, 0}, worst_g, sum,
+                          {cen[0] / nc - x[0], cen[1] / nc - x[1]}};
       bool moved = false;
-      for(int k = 0; k < 3 && !moved; ++k) {
+      for(int k = 0; k < 4 && !moved; ++k) {
         V2 d = tangent(v, dirs[k]);
         const double l = std::hypot(d[0], d[1]);
         if(!(l > 1e-12 * lmin)) continue;
         d = {d[0] / l, d[1] / l};
-        double step = k == 2 ? std::min(l, 0.5 * lmin) : 0.25 * lmin;
+        double step = k == 3 ? std::min(l, 0.5 * lmin) : 0.25 * lmin;
         for(int h = 0; h < 5 && !moved; ++h, step *= 0.5) {
           const V2 y = constrain(v, {x[0] + step * d[0], x[1] + step * d[1]});
           const Point_2 py(y[0], y[1]);
@@ -210,6 +214,7 @@ private:
   const std::vector<Vertex_stratum_2>& m_s;
   const std::vector<Point_2> m_ref; // unimproved positions
   Material_budget m_budget;
+  std::vector<V2> m_active; // tangential gradients of the near-worst qualities
 };
 
 } // namespace internal

@@ -3,9 +3,11 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_SMOOTHING_3_H
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_SMOOTHING_3_H
 
-// Optimization-based smoothing of one vertex (Freitag-style, simplified): the vertex moves along
-// the gradient of the worst tetrahedron of its star (or of the near-worst ones together, or towards
-// the star's centroid), restricted to its stratum, with a halving line search. A position is taken
+// Optimization-based smoothing of one vertex (after Freitag & Ollivier-Gooch): the vertex moves along
+// the steepest ascent of the worst quality of its star (the point nearest the origin of the convex
+// hull of the near-worst tetrahedra's gradients, restricted to its stratum), else along the gradient
+// of the worst, the summed unit gradients of the near-worst, or towards the star's centroid, with a
+// halving line search. A position is taken
 // only if every finite tetrahedron of the star is positive under the exact `CGAL::orientation` and
 // the star's worst quality strictly rises. Interface vertices move in their tangent plane or along
 // their curve and are then projected back onto the interface of the unimproved mesh, so interfaces
@@ -148,6 +150,7 @@ public:
       Improvement_vector_3 sum = {0, 0, 0};
       Improvement_vector_3 worst_g = {0, 0, 0};
       double worst = std::numeric_limits<double>::infinity();
+      m_active.clear();
       for(std::size_t i = 0; i < m_finite.size(); ++i) {
         const Cell_handle c = m_finite[i];
         const double q = m_q[i];
@@ -156,7 +159,9 @@ public:
         const double l = std::sqrt(iv_dot(g, g));
         if(l > 0) sum = iv_add(sum, iv_mul(g, 1.0 / l));
         if(q < worst) { worst = q; worst_g = g; }
+        m_active.push_back(tangent(v, g));
       }
+      if(m_active.size() > 1) dirs.push_back(min_norm_point<3>(m_active));
       dirs.push_back(worst_g);
       dirs.push_back(sum);
       Improvement_vector_3 cen = {0, 0, 0};
@@ -173,7 +178,7 @@ public:
         const double l = std::sqrt(iv_dot(d, d));
         if(!(l > 1e-12 * lmin)) continue;
         d = iv_mul(d, 1.0 / l);
-        double step = k == 2 ? std::min(l, 0.5 * lmin) : 0.25 * lmin;
+        double step = k + 1 == dirs.size() ? std::min(l, 0.5 * lmin) : 0.25 * lmin;
         for(int h = 0; h < 5 && !moved; ++h, step *= 0.5) {
           const Improvement_vector_3 y = constrain(v, iv_add(x, iv_mul(d, step)));
           const Point_3 py(y[0], y[1], y[2]);
@@ -355,6 +360,7 @@ private:
   const Improvement_reference_3& m_r;
   Material_volume_budget_3* m_budget;
   std::vector<Cell_handle> m_star, m_finite;
+  std::vector<Improvement_vector_3> m_active; // tangential gradients of the near-worst qualities
   std::vector<double> m_q, m_trial_q; // qualities of m_finite at the vertex's position, at a trial
 };
 
