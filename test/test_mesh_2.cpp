@@ -1228,3 +1228,56 @@ TEST(Improvement_2, RandomImagesStayValidNeverWorseAndDeterministic)
   }
   EXPECT_GT(improved, 20u);
 }
+
+// The 2D counterpart of RobustPredicates.FlipRefusesWhatTheExactPredicateRejects (3D): a flip of
+// pq in the quadrilateral r p s q where s lies within rounding error of the line through r and p,
+// so the new triangle (r, p, s) is nearly flat. A flip the exact predicate rejects must be refused,
+// also where the naive double determinant accepts it; what improve_triangle_mesh_2 returns
+// for such meshes has every triangle counterclockwise by the exact predicate.
+TEST(RobustPredicates_2, FlipRefusesWhatTheExactPredicateRejects)
+{
+  using LDC::internal::Triangle_complex_2;
+  typedef LDC::Triangle_mesh_2::Point_2 Point_2;
+  auto naive = [](const Point_2& a, const Point_2& b, const Point_2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  };
+  std::uint64_t seed = 2026;
+  auto uniform = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) * (1.0 / 9007199254740992.0);
+  };
+  std::size_t trials = 0, accepted = 0, mismatches = 0, refused_mismatches = 0;
+  for(int t = 0; t < 4000; ++t) {
+    const Point_2 r(0.1 + 1e-3 * uniform(), 0.3 + 1e-3 * uniform()), p(1.7 + 1e-3 * uniform(), 0.9 + 1e-3 * uniform());
+    const Point_2 q(0.8, 2.5);
+    // s beyond p on the line r p, then moved by a few units in the last place.
+    const double k = 1.2 + 0.6 * uniform();
+    const Point_2 s(r.x() + k * (p.x() - r.x()) + (uniform() - 0.5) * 4e-15, r.y() + k * (p.y() - r.y()) + (uniform() - 0.5) * 4e-15);
+    LDC::Triangle_mesh_2 m;
+    m.points = {r, p, q, s};
+    m.triangles = {{0, 1, 2}, {3, 2, 1}};
+    m.triangle_materials = {1, 1};
+    if(CGAL::orientation(r, p, q) != CGAL::LEFT_TURN || CGAL::orientation(s, q, p) != CGAL::LEFT_TURN) continue;
+    ++trials;
+    Triangle_complex_2 C(m);
+    // Vertex 0 (r) of triangle 0 is opposite pq: the flip makes (r, p, s) and (r, s, q).
+    const bool exact = CGAL::orientation(r, p, s) == CGAL::LEFT_TURN && CGAL::orientation(r, s, q) == CGAL::LEFT_TURN;
+    const bool by_double = naive(r, p, s) > 0 && naive(r, s, q) > 0;
+    // Legal: a quality, not -1. A triangle the exact test calls counterclockwise but the double
+    // one does not also gets -1 (triangle_min_angle_2), which only refuses more.
+    const bool legal = C.flipped_quality(0, 0) >= 0;
+    if(!exact) EXPECT_FALSE(legal);
+    accepted += legal;
+    if(by_double != exact) {
+      ++mismatches;
+      refused_mismatches += !legal && by_double;
+    }
+    const LDC::Triangle_mesh_2 out = LDC::improve_triangle_mesh_2(m, LDC::parameters::improvement_threshold(60));
+    ASSERT_EQ(out.triangles.size(), 2u);
+    for(const auto& T : out.triangles) EXPECT_EQ(CGAL::orientation(out.points[T[0]], out.points[T[1]], out.points[T[2]]), CGAL::LEFT_TURN);
+  }
+  EXPECT_GT(trials, 3000u);
+  EXPECT_GT(accepted, 0u);
+  EXPECT_GT(mismatches, 0u) << "no configuration where the double orientation is wrong";
+  EXPECT_GT(refused_mismatches, 0u) << "no flip the double test would have accepted wrongly";
+}
