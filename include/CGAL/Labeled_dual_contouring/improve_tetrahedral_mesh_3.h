@@ -114,7 +114,29 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       if(c->vertex(i) != C.infinite) changed[c->vertex(i)->info()] = round + 1;
   };
   std::vector<Cell_handle> star;
-  for(int round = 0; round < np.improvement_rounds_; ++round) {
+  int round = 0;
+  // The best flip of c; its cells and b's vertices are marked changed.
+  auto flipped = [&](Cell_handle c, const Bad& b) {
+    if(!flipper.improve(c)) return false;
+    for(std::uint32_t v : b.v) changed[v] = round + 1;
+    for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
+    return true;
+  };
+  // Smoothing of b's four vertices; the stars of those that moved are marked changed (their other
+  // vertices see new neighbours' positions).
+  auto smoothed = [&](const Bad& b) {
+    bool moved = false;
+    for(std::uint32_t v : b.v)
+      if(smoother.smooth(v)) {
+        moved = true;
+        ++stats.vertex_moves;
+        star.clear();
+        C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
+        for(Cell_handle n : star) mark_cell(n, round);
+      }
+    return moved;
+  };
+  for(; round < np.improvement_rounds_; ++round) {
     bad.clear();
     for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
       if(C.is_infinite(it)) continue;
@@ -140,40 +162,19 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       const Vertex_handle* V = &C.vertices[0];
       if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
       if(Cell_flipper_3::quality(c) >= threshold) continue;
-      if(flipper.improve(c)) {
+      if(flipped(c, b)) {
         ++changes;
-        for(std::uint32_t v : b.v) changed[v] = round + 1;
-        for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
         continue;
       }
-      for(std::uint32_t v : b.v)
-        if(smoother.smooth(v)) {
-          ++changes;
-          ++stats.vertex_moves;
-          // The star's other vertices see new neighbours' positions.
-          star.clear();
-          C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
-          for(Cell_handle n : star) mark_cell(n, round);
-        }
+      changes += smoothed(b);
       // Folded over an interface: across it, if a flip or a move then helps.
       Cell_relabeler_3::Change across;
       if(Cell_flipper_3::quality(c) < threshold && relabeler.relabel(c, across)) {
-        if(flipper.improve(c)) {
+        if(flipped(c, b)) {
           ++changes;
-          for(std::uint32_t v : b.v) changed[v] = round + 1;
-          for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
           continue;
         }
-        bool moved = false;
-        for(std::uint32_t v : b.v)
-          if(smoother.smooth(v)) {
-            moved = true;
-            ++stats.vertex_moves;
-            star.clear();
-            C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
-            for(Cell_handle n : star) mark_cell(n, round);
-          }
-        if(moved) ++changes;
+        if(smoothed(b)) ++changes;
         else relabeler.undo(across);
       }
       // Four vertices that may not move freely: split an edge through the material instead.

@@ -66,14 +66,14 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
       if(now != b.v) continue;
       const double q = C.quality(b.t);
       if(q >= threshold) continue;
-      // The best flip across one of its edges, if it raises the worst of the two triangles.
+      // The best flip across one of its edges, if it raises the worst of the two triangles (which is
+      // at most q: above q is above it).
       int bi = -1;
       double bq = q;
       for(int i = 0; i < 3; ++i) {
         if(!C.flippable(b.t, i)) continue;
-        const double before = std::min(q, C.quality(C.across[b.t][i]));
         const double after = C.flipped_quality(b.t, i);
-        if(after > before && after > bq) { bq = after; bi = i; }
+        if(after > bq) { bq = after; bi = i; }
       }
       if(bi >= 0) {
         const std::uint32_t u = C.across[b.t][bi];

@@ -151,6 +151,7 @@ public:
       Improvement_vector_3 worst_g = {0, 0, 0};
       double worst = std::numeric_limits<double>::infinity();
       m_active.clear();
+      const Improvement_vector_3 normal = s.kind == Move_kind_3::surface ? surface_normal(v) : Improvement_vector_3{0, 0, 0};
       for(std::size_t i = 0; i < m_finite.size(); ++i) {
         const Cell_handle c = m_finite[i];
         const double q = m_q[i];
@@ -159,7 +160,7 @@ public:
         const double l = std::sqrt(iv_dot(g, g));
         if(l > 0) sum = iv_add(sum, iv_mul(g, 1.0 / l));
         if(q < worst) { worst = q; worst_g = g; }
-        m_active.push_back(tangent(v, g));
+        m_active.push_back(tangent(v, g, normal));
       }
       if(m_active.size() > 1) dirs.push_back(min_norm_point<3>(m_active));
       dirs.push_back(worst_g);
@@ -174,7 +175,7 @@ public:
       dirs.push_back(iv_sub(iv_mul(cen, 1.0 / nc), x));
       bool moved = false;
       for(std::size_t k = 0; k < dirs.size() && !moved; ++k) {
-        Improvement_vector_3 d = tangent(v, dirs[k]);
+        Improvement_vector_3 d = tangent(v, dirs[k], normal);
         const double l = std::sqrt(iv_dot(d, d));
         if(!(l > 1e-12 * lmin)) continue;
         d = iv_mul(d, 1.0 / l);
@@ -268,8 +269,30 @@ private:
     });
   }
 
-  // The part of d the stratum allows.
-  Improvement_vector_3 tangent(std::uint32_t v, Improvement_vector_3 d) const
+  // Area-weighted normal of the current interface faces at a sheet vertex (from the lower label's
+  // side); computed once per smoothing iteration, as every direction of it is projected with it.
+  Improvement_vector_3 surface_normal(std::uint32_t v) const
+  {
+    const Vertex_stratum_3& s = m_s[v];
+    Improvement_vector_3 n = {0, 0, 0};
+    const Vertex_handle vh = m_c.vertices[v];
+    for(Cell_handle c : m_star) {
+      if(m_c.is_infinite(c) || (c->info() != s.pair[0] && c->info() != s.pair[1])) continue;
+      const std::uint32_t other = c->info() == s.pair[0] ? s.pair[1] : s.pair[0];
+      const double sign = c->info() == s.pair[0] ? 1.0 : -1.0;
+      const int iv = c->index(vh);
+      for(int i = 0; i < 4; ++i) {
+        if(i == iv || c->neighbor(i)->info() != other) continue;
+        const auto a = vec(c->vertex(improvement_face_3[i][0])->point()), b = vec(c->vertex(improvement_face_3[i][1])->point()),
+                   cc = vec(c->vertex(improvement_face_3[i][2])->point());
+        n = iv_add(n, iv_mul(iv_cross(iv_sub(b, a), iv_sub(cc, a)), sign));
+      }
+    }
+    return n;
+  }
+
+  // The part of d the stratum allows (n: surface_normal(v) for a sheet vertex).
+  Improvement_vector_3 tangent(std::uint32_t v, Improvement_vector_3 d, const Improvement_vector_3& n) const
   {
     const Vertex_stratum_3& s = m_s[v];
     switch(s.kind) {
@@ -287,21 +310,6 @@ private:
       return iv_mul(t, iv_dot(d, t) / l2);
     }
     case Move_kind_3::surface: {
-      // Area-weighted normal of the current interface faces at v (from the lower label's side).
-      Improvement_vector_3 n = {0, 0, 0};
-      const Vertex_handle vh = m_c.vertices[v];
-      for(Cell_handle c : m_star) {
-        if(m_c.is_infinite(c) || (c->info() != s.pair[0] && c->info() != s.pair[1])) continue;
-        const std::uint32_t other = c->info() == s.pair[0] ? s.pair[1] : s.pair[0];
-        const double sign = c->info() == s.pair[0] ? 1.0 : -1.0;
-        const int iv = c->index(vh);
-        for(int i = 0; i < 4; ++i) {
-          if(i == iv || c->neighbor(i)->info() != other) continue;
-          const auto a = vec(c->vertex(improvement_face_3[i][0])->point()), b = vec(c->vertex(improvement_face_3[i][1])->point()),
-                     cc = vec(c->vertex(improvement_face_3[i][2])->point());
-          n = iv_add(n, iv_mul(iv_cross(iv_sub(b, a), iv_sub(cc, a)), sign));
-        }
-      }
       const double l2 = iv_dot(n, n);
       if(!(l2 > 0)) return {0, 0, 0};
       return iv_sub(d, iv_mul(n, iv_dot(d, n) / l2));
