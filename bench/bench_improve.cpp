@@ -132,9 +132,13 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
   auto t1 = std::chrono::steady_clock::now();
   LDC::Improvement_statistics_3 st;
   // LDC_BENCH_ROUNDS: another number of rounds than the default 6 (to see whether more would help).
+  // LDC_BENCH_THRESHOLD: another threshold (degrees) than the default 20.
   const char* rounds = std::getenv("LDC_BENCH_ROUNDS");
+  const char* threshold = std::getenv("LDC_BENCH_THRESHOLD");
   const Mesh im = LDC::improve_tetrahedral_mesh_3(
-      m, LDC::parameters::improvement_statistics(&st).improvement_rounds(rounds ? std::atoi(rounds) : 6));
+      m, LDC::parameters::improvement_statistics(&st)
+             .improvement_rounds(rounds ? std::atoi(rounds) : 6)
+             .improvement_threshold(threshold ? std::atof(threshold) : 20.0));
   auto t2 = std::chrono::steady_clock::now();
   const double mesh_s = std::chrono::duration<double>(t1 - t0).count(), imp_s = std::chrono::duration<double>(t2 - t1).count();
   // The mesher-neutral validator (default set); the lattice checks only for the unimproved mesh.

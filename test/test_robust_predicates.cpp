@@ -20,6 +20,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -117,7 +118,46 @@ TEST(Improvement, ComplexRoundTripKeepsTetsAndInterfaces)
     EXPECT_EQ(back.points, m->points);
     EXPECT_EQ(tet_set(back), tet_set(*m));
     EXPECT_EQ(triangle_set(back), triangle_set(*m));
+    // Canonical order: by sorted vertices, whatever the order of the complex's cells.
+    std::vector<std::array<std::uint32_t, 4>> keys;
+    for(auto T : back.tetrahedra) {
+      std::sort(T.begin(), T.end());
+      keys.push_back(T);
+    }
+    EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+    EXPECT_EQ(std::adjacent_find(keys.begin(), keys.end()), keys.end());
   }
+}
+
+// The smoother rejects most trial positions from cosines alone; that must never reject a
+// tetrahedron whose quality is above the floor, and must reject those clearly below it.
+TEST(Improvement, QualityFloorRejectsExactlyWhatTheQualityRejects)
+{
+  using namespace LDC::internal;
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::size_t rejected = 0, tested = 0;
+  for(int n = 0; n < 20000; ++n) {
+    // Random tetrahedra, every fourth one flattened towards its base (slivers and caps).
+    Point_3 p[4];
+    for(auto& x : p) x = Point_3(u(rng), u(rng), u(rng));
+    if(n % 4 == 0) p[3] = Point_3(p[3].x(), p[3].y(), 0.01 * p[3].z());
+    if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) std::swap(p[2], p[3]);
+    const double q = improvement_quality_3(p[0], p[1], p[2], p[3]);
+    if(!(q > 0.2)) continue;
+    ++tested;
+    for(double d : {-1e-3, -1e-6, -1e-9, 1e-9, 1e-6, 1e-3}) {
+      const double floor = q + d;
+      const bool reject = Improvement_quality_floor_3(floor).certainly_at_most(p[0], p[1], p[2], p[3]);
+      if(q > floor) EXPECT_FALSE(reject) << "quality " << q << " floor " << floor;
+      if(q < floor - 1e-6) EXPECT_TRUE(reject) << "quality " << q << " floor " << floor;
+      rejected += reject;
+    }
+  }
+  EXPECT_GT(tested, 10000u);
+  EXPECT_GE(rejected, 2 * tested); // the floors 1e-6 and 1e-3 above
+  // Inverted: always at most any floor.
+  EXPECT_TRUE(Improvement_quality_floor_3(5).certainly_at_most(Point_3(0, 0, 0), Point_3(0, 1, 0), Point_3(1, 0, 0), Point_3(0, 0, 1)));
 }
 
 TEST(Improvement, SevenVertexGroups)

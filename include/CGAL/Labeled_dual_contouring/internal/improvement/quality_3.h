@@ -19,10 +19,12 @@ namespace CGAL {
 namespace Labeled_dual_contouring {
 namespace internal {
 
+// The extreme cosines of the dihedral angles (cmin of the largest angle, cmax of the smallest);
+// false if the tetrahedron is flat or inverted in double arithmetic.
 template <class P>
-double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
+bool improvement_dihedral_cosines_3(const P& p0, const P& p1, const P& p2, const P& p3, double& cmin, double& cmax)
 {
-  // Dihedral angles from the outward face normals (two acos per tet, no other transcendental).
+  // From the outward face normals.
   const double v[4][3] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
   static const int F[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
   double n[4][3];
@@ -34,23 +36,54 @@ double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
     n[i][1] = u[2] * w[0] - u[0] * w[2];
     n[i][2] = u[0] * w[1] - u[1] * w[0];
     const double l = std::sqrt(n[i][0] * n[i][0] + n[i][1] * n[i][1] + n[i][2] * n[i][2]);
-    if(!(l > 0)) return -1.0;
+    if(!(l > 0)) return false;
     n[i][0] /= l; n[i][1] /= l; n[i][2] /= l;
   }
   const double e0[3] = {v[1][0] - v[0][0], v[1][1] - v[0][1], v[1][2] - v[0][2]};
   // Signed volume: the outward normal of face 0 points away from vertex 0.
-  if(!((n[0][0] * e0[0] + n[0][1] * e0[1] + n[0][2] * e0[2]) > 0)) return -1.0;
-  double cmin = 1, cmax = -1;
+  if(!((n[0][0] * e0[0] + n[0][1] * e0[1] + n[0][2] * e0[2]) > 0)) return false;
+  cmin = 1;
+  cmax = -1;
   for(int i = 0; i < 4; ++i)
     for(int j = i + 1; j < 4; ++j) {
       const double c = -(n[i][0] * n[j][0] + n[i][1] * n[j][1] + n[i][2] * n[j][2]);
       cmin = std::min(cmin, c);
       cmax = std::max(cmax, c);
     }
+  return true;
+}
+
+template <class P>
+double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
+{
+  double cmin, cmax;
+  if(!improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax)) return -1.0;
   const double k = 180.0 / 3.14159265358979323846;
   const double min_d = std::acos(std::min(1.0, cmax)) * k, max_d = std::acos(std::max(-1.0, cmin)) * k;
   return std::min(min_d, 0.6 * (180.0 - max_d));
 }
+
+/// Whether `improvement_quality_3` is certainly at most `floor` without an acos: the cosine bounds
+/// of a floor lowered by 1e-7 degrees, far more than the rounding of acos and cos, so that a
+/// cell it rejects is one the full computation rejects too (the decisions do not change).
+struct Improvement_quality_floor_3
+{
+  double cmax_bound = 2, cmin_bound = -2; // no rejection below a floor of 0.1 degrees
+  explicit Improvement_quality_floor_3(double floor)
+  {
+    if(!(floor > 0.1)) return;
+    const double k = 3.14159265358979323846 / 180.0, f = floor - 1e-7;
+    cmax_bound = std::cos(f * k);
+    cmin_bound = -std::cos(f / 0.6 * k);
+  }
+  template <class P>
+  bool certainly_at_most(const P& p0, const P& p1, const P& p2, const P& p3) const
+  {
+    double cmin, cmax;
+    if(!improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax)) return true;
+    return cmax > cmax_bound || cmin < cmin_bound;
+  }
+};
 
 /// Exact (EPICK's filtered predicate): is (a, b, c, d) positively oriented?
 template <class P>

@@ -102,25 +102,47 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
   }
   reach(0.3);
 
-  // Faces: sorted key, pair equal keys.
-  struct Face_entry { std::array<std::uint32_t, 3> key; std::uint32_t cell; std::uint8_t index; };
-  std::vector<Face_entry> faces;
-  faces.reserve(4 * nt);
-  for(std::size_t t = 0; t < nt; ++t)
-    for(int i = 0; i < 4; ++i) {
-      Face_entry e;
-      int k = 0;
-      for(int j = 0; j < 4; ++j)
-        if(j != i) e.key[k++] = mesh.tetrahedra[t][j];
-      std::sort(e.key.begin(), e.key.end());
-      e.cell = std::uint32_t(t);
-      e.index = std::uint8_t(i);
-      faces.push_back(e);
+  // Faces, in the lexicographic order of their sorted vertex triples (a, b, c): bucketed by a (a
+  // counting sort), each bucket sorted by (b, c); equal keys are paired. Cheaper than one sort of
+  // all 4 nt faces, which was most of the set-up of the improvement.
+  struct Face_entry { std::uint32_t b, c, cell; std::uint8_t index; };
+  // A tetrahedron's vertices sorted once: its face opposite the vertex of rank r has the other
+  // three, already in order.
+  auto sorted_tet = [&mesh](std::size_t t, std::uint32_t* id, int* at) {
+    for(int j = 0; j < 4; ++j) { id[j] = mesh.tetrahedra[t][j]; at[j] = j; }
+    for(int a = 1; a < 4; ++a)
+      for(int b = a; b > 0 && id[b - 1] > id[b]; --b) { std::swap(id[b - 1], id[b]); std::swap(at[b - 1], at[b]); }
+  };
+  std::vector<std::size_t> bucket(nv + 1, 0);
+  for(std::size_t t = 0; t < nt; ++t) {
+    std::uint32_t id[4];
+    int at[4];
+    sorted_tet(t, id, at);
+    bucket[id[0] + 1] += 3; // faces without rank 1, 2, 3
+    bucket[id[1] + 1] += 1; // without rank 0
+  }
+  for(std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+  std::vector<Face_entry> faces(4 * nt);
+  {
+    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+    for(std::size_t t = 0; t < nt; ++t) {
+      std::uint32_t id[4];
+      int at[4];
+      sorted_tet(t, id, at);
+      for(int r = 0; r < 4; ++r) {
+        std::uint32_t key[3];
+        int k = 0;
+        for(int j = 0; j < 4; ++j)
+          if(j != r) key[k++] = id[j];
+        faces[fill[key[0]]++] = Face_entry{key[1], key[2], std::uint32_t(t), std::uint8_t(at[r])};
+      }
     }
+  }
   reach(0.4);
-  std::sort(faces.begin(), faces.end(), [](const Face_entry& a, const Face_entry& b) {
-    return a.key != b.key ? a.key < b.key : (a.cell != b.cell ? a.cell < b.cell : a.index < b.index);
-  });
+  for(std::size_t v = 0; v < nv; ++v)
+    std::sort(faces.begin() + bucket[v], faces.begin() + bucket[v + 1], [](const Face_entry& x, const Face_entry& y) {
+      return x.b != y.b ? x.b < y.b : (x.c != y.c ? x.c < y.c : (x.cell != y.cell ? x.cell < y.cell : x.index < y.index));
+    });
   reach(0.8);
 
   // What lies beyond a boundary face: the second label of its interface triangle.
@@ -142,17 +164,18 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
   };
 
   std::vector<std::pair<Cell_handle, int>> boundary; // (finite cell, face index)
-  for(std::size_t i = 0; i < faces.size();) {
-    std::size_t j = i + 1;
-    while(j < faces.size() && faces[j].key == faces[i].key) ++j;
-    if(j - i > 2)
-      throw std::invalid_argument("improve: a triangle is shared by " + std::to_string(j - i) + " tetrahedra");
-    if(j - i == 2)
-      tds.set_adjacency(cells[faces[i].cell], faces[i].index, cells[faces[i + 1].cell], faces[i + 1].index);
-    else
-      boundary.push_back({cells[faces[i].cell], faces[i].index});
-    i = j;
-  }
+  for(std::size_t v = 0; v < nv; ++v)
+    for(std::size_t i = bucket[v], e = bucket[v + 1]; i < e;) {
+      std::size_t j = i + 1;
+      while(j < e && faces[j].b == faces[i].b && faces[j].c == faces[i].c) ++j;
+      if(j - i > 2)
+        throw std::invalid_argument("improve: a triangle is shared by " + std::to_string(j - i) + " tetrahedra");
+      if(j - i == 2)
+        tds.set_adjacency(cells[faces[i].cell], faces[i].index, cells[faces[i + 1].cell], faces[i + 1].index);
+      else
+        boundary.push_back({cells[faces[i].cell], faces[i].index});
+      i = j;
+    }
   if(boundary.empty()) throw std::invalid_argument("improve: the mesh has no boundary");
   reach(0.9);
 
@@ -265,39 +288,15 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
   }
 }
 
-/// The mesh of the complex: finite cells, and one interface triangle per face between cells of
-/// different labels (the pair rule of algorithm.md section 5: A meshed, A < B between two meshed
-/// materials; normal from A to B).
-inline Tetrahedral_mesh_3 improvement_complex_to_mesh_3(const Improvement_complex_3& C)
+/// The points of the complex and one interface triangle per face between cells of different
+/// labels (the pair rule of algorithm.md section 5: A meshed, A < B between two meshed materials;
+/// normal from A to B), in a canonical order; no tetrahedra.
+inline Tetrahedral_mesh_3 improvement_complex_interfaces_3(const Improvement_complex_3& C)
 {
   typedef Improvement_complex_3::Cell_handle Cell_handle;
   Tetrahedral_mesh_3 mesh;
   mesh.points.resize(C.vertices.size());
   for(std::size_t v = 0; v < C.vertices.size(); ++v) mesh.points[v] = C.vertices[v]->point();
-  for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
-    Cell_handle c = it;
-    if(c->has_vertex(C.infinite)) continue;
-    mesh.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
-    mesh.tetrahedron_materials.push_back(c->info());
-  }
-  // Canonical order (by vertices), so that the output depends only on the final complex.
-  std::vector<std::size_t> order(mesh.tetrahedra.size());
-  for(std::size_t t = 0; t < order.size(); ++t) order[t] = t;
-  auto sorted_key = [&](std::size_t t) {
-    auto k = mesh.tetrahedra[t];
-    std::sort(k.begin(), k.end());
-    return k;
-  };
-  std::vector<std::array<std::uint32_t, 4>> keys(order.size());
-  for(std::size_t t = 0; t < order.size(); ++t) keys[t] = sorted_key(t);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return keys[a] < keys[b]; });
-  {
-    std::vector<std::array<std::uint32_t, 4>> T(order.size());
-    std::vector<std::uint32_t> M(order.size());
-    for(std::size_t t = 0; t < order.size(); ++t) { T[t] = mesh.tetrahedra[order[t]]; M[t] = mesh.tetrahedron_materials[order[t]]; }
-    mesh.tetrahedra.swap(T);
-    mesh.tetrahedron_materials.swap(M);
-  }
   struct Tri { std::array<std::uint32_t, 3> v; std::array<std::uint32_t, 2> m; };
   std::vector<Tri> tris;
   for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
@@ -320,6 +319,47 @@ inline Tetrahedral_mesh_3 improvement_complex_to_mesh_3(const Improvement_comple
   for(const Tri& t : tris) {
     mesh.interface_triangles.push_back(t.v);
     mesh.triangle_materials.push_back(t.m);
+  }
+  return mesh;
+}
+
+/// The mesh of the complex: its interfaces (`improvement_complex_interfaces_3`) and its finite
+/// cells, in a canonical order.
+inline Tetrahedral_mesh_3 improvement_complex_to_mesh_3(const Improvement_complex_3& C)
+{
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  Tetrahedral_mesh_3 mesh = improvement_complex_interfaces_3(C);
+  for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
+    Cell_handle c = it;
+    if(c->has_vertex(C.infinite)) continue;
+    mesh.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+    mesh.tetrahedron_materials.push_back(c->info());
+  }
+  // Canonical order (by sorted vertices), so that the output depends only on the final complex:
+  // bucketed by the smallest vertex, each bucket sorted by the rest.
+  const std::size_t nt = mesh.tetrahedra.size(), nv = mesh.points.size();
+  std::vector<std::array<std::uint32_t, 4>> keys(nt);
+  std::vector<std::size_t> bucket(nv + 1, 0);
+  for(std::size_t t = 0; t < nt; ++t) {
+    keys[t] = mesh.tetrahedra[t];
+    std::sort(keys[t].begin(), keys[t].end());
+    ++bucket[keys[t][0] + 1];
+  }
+  for(std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
+  std::vector<std::size_t> order(nt);
+  {
+    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+    for(std::size_t t = 0; t < nt; ++t) order[fill[keys[t][0]]++] = t;
+  }
+  for(std::size_t v = 0; v < nv; ++v)
+    std::sort(order.begin() + bucket[v], order.begin() + bucket[v + 1],
+              [&](std::size_t a, std::size_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+  {
+    std::vector<std::array<std::uint32_t, 4>> T(order.size());
+    std::vector<std::uint32_t> M(order.size());
+    for(std::size_t t = 0; t < order.size(); ++t) { T[t] = mesh.tetrahedra[order[t]]; M[t] = mesh.tetrahedron_materials[order[t]]; }
+    mesh.tetrahedra.swap(T);
+    mesh.tetrahedron_materials.swap(M);
   }
   return mesh;
 }
