@@ -9,7 +9,8 @@
 //   S: Mesh_3 edge, facet and cell size in voxels (default 2); L: remeshing target edge length
 //   in voxels (default 2); --manifold: Mesh_3's manifold() option for (a) and (b); --voronoi: an
 //   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file; --rows: the meshes to make
-//   (e.g. "ab" for the two Mesh_3 runs on a large image); --verbose: the validator's report of
+//   (e.g. "ab" for the two Mesh_3 runs on a large image; "e", not made by default: Mesh_3 with the
+//   domain of our adaptive mesh instead of the factory's uniform one); --verbose: the validator's report of
 //   every row (components and Euler characteristic per material) after the table.
 //   Exit status 1 when (c) or (d) fails the validator.
 
@@ -150,6 +151,14 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     const C3t3 c3t3 = mesh_3(domain);
     const double t1 = now();
     rows.push_back(make_row("(b) Mesh_3, our domain", image, LDC::from_c3t3(c3t3), t1 - t0,
+                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
+  }
+  if(wanted('e')) { // (e) as (b), the domain built from the adaptive mesh (not the factory's uniform one)
+    const double t0 = now();
+    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain(LDC::labeled_dual_contouring_3(image));
+    const C3t3 c3t3 = mesh_3(domain);
+    const double t1 = now();
+    rows.push_back(make_row("(e) Mesh_3, our adaptive mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
   if(wanted('c')) { // (c) this package

@@ -262,6 +262,15 @@ TEST(MeshDomain, LabelsArePointLocationInOurMesh)
   EXPECT_EQ(domain.material(K::Point_3(-0.6, 1, 1)), 0);
   EXPECT_EQ(domain.material(K::Point_3(1, 1, 7.6)), 0);
   EXPECT_EQ(domain.junction_polylines().size(), LDC::internal::junction_curves_3(mesh).polylines.size());
+  // The factory's mesh is the uniform one, even when the parameters ask for the adaptive octree;
+  // the constructor takes any mesh.
+  const Mesh uniform = LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false));
+  const Mesh adaptive = LDC::labeled_dual_contouring_3(image);
+  ASSERT_LT(adaptive.tetrahedra.size(), uniform.tetrahedra.size());
+  EXPECT_EQ(mesh.tetrahedra, uniform.tetrahedra);
+  EXPECT_EQ(LDC::make_labeled_dual_contouring_mesh_domain_3(image, LDC::parameters::adaptive(true)).mesh().tetrahedra,
+            uniform.tetrahedra);
+  EXPECT_EQ(Domain(adaptive).mesh().tetrahedra, adaptive.tetrahedra);
 }
 
 TEST(MeshDomain, MakeMesh3KeepsTheGrains)

@@ -121,13 +121,20 @@ private:
 
 /// \ingroup PkgLabeledDualContouringRef
 /// Meshes `oracle` (a model of `LabeledImageOracle_3`) with `labeled_dual_contouring_3(oracle, np)`
-/// and returns the Mesh_3 domain of that mesh (see `Labeled_dual_contouring_mesh_domain_3`).
+/// on the uniform octree (`adaptive(false)` is applied whatever `np` says) and returns the Mesh_3
+/// domain of that mesh (see `Labeled_dual_contouring_mesh_domain_3`). Mesh_3 refines against the
+/// domain's interfaces and junction curves, and the finest ones served it better: over six small
+/// images (bench/README.md, "compare_with_mesh_3"), its meshes had 4 materials of the wrong
+/// topology with the uniform mesh as the domain and 11 with the adaptive one (no grain lost with
+/// either). To build a domain from an adaptive mesh, pass that mesh to the constructor.
 template <class Oracle, class K = CGAL::Exact_predicates_inexact_constructions_kernel>
 Labeled_dual_contouring_mesh_domain_3<K>
 make_labeled_dual_contouring_mesh_domain_3(const Oracle& oracle,
                                            const parameters::Named_parameters& np = parameters::default_values())
 {
-  return Labeled_dual_contouring_mesh_domain_3<K>(labeled_dual_contouring_3(oracle, np));
+  parameters::Named_parameters uniform = np;
+  uniform.adaptive(false);
+  return Labeled_dual_contouring_mesh_domain_3<K>(labeled_dual_contouring_3(oracle, uniform));
 }
 
 } // namespace Labeled_dual_contouring
