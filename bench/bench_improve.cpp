@@ -5,6 +5,8 @@
 // and prints before/after quality, time, validator verdict, per-material volume change, interface
 // displacement and box planarity. Without arguments: the bundled example, the IN100 crop and mickey
 // (test/data), and a 128^3 92-grain Voronoi polycrystal. "voronoi:N:G" makes an N^3 G-grain one.
+// --adaptive: the mesher's default (adaptive) mesh instead of the uniform one. Environment:
+// LDC_BENCH_WORST (list the worst tetrahedra left), LDC_BENCH_ROUNDS, LDC_BENCH_THRESHOLD.
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>

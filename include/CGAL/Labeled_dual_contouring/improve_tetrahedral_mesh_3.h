@@ -109,26 +109,16 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   // Round of the last change around each vertex: a cell whose vertices saw no change since the
   // previous round failed everything then and would fail again.
   std::vector<int> changed(C.vertices.size(), 0);
-  // Finer, for the smoother: the time (a counter of changes) of the last change in each vertex's
-  // star, and of its last failed smoothing. Smoothing is a function of the star (and of the
-  // budget, unless the budget refused nothing), so it fails again until the star changes.
-  std::uint64_t clock = 0;
-  std::vector<std::uint64_t> touched(C.vertices.size(), 0), failed_at(C.vertices.size(), 0);
-  auto mark_vertex = [&](std::uint32_t v, int round) {
-    changed[v] = round + 1;
-    touched[v] = clock;
-  };
   auto mark_cell = [&](Cell_handle c, int round) {
     for(int i = 0; i < 4; ++i)
-      if(c->vertex(i) != C.infinite) mark_vertex(c->vertex(i)->info(), round);
+      if(c->vertex(i) != C.infinite) changed[c->vertex(i)->info()] = round + 1;
   };
   std::vector<Cell_handle> star;
   int round = 0;
   // The best flip of c; its cells and b's vertices are marked changed.
   auto flipped = [&](Cell_handle c, const Bad& b) {
     if(!flipper.improve(c)) return false;
-    ++clock;
-    for(std::uint32_t v : b.v) mark_vertex(v, round);
+    for(std::uint32_t v : b.v) changed[v] = round + 1;
     for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
     return true;
   };
@@ -136,25 +126,15 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   // vertices see new neighbours' positions).
   auto smoothed = [&](const Bad& b) {
     bool moved = false;
-    for(std::uint32_t v : b.v) {
-      if(failed_at[v] > touched[v]) continue;
+    for(std::uint32_t v : b.v)
       if(smoother.smooth(v)) {
         moved = true;
         ++stats.vertex_moves;
-        ++clock;
         star.clear();
         C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
         for(Cell_handle n : star) mark_cell(n, round);
-      } else if(!smoother.last_refused_by_budget())
-        failed_at[v] = ++clock;
-    }
+      }
     return moved;
-  };
-  // A cell that changes label changes the stars of its four vertices (their normals, strata, budget).
-  auto relabeled = [&](Cell_handle c) {
-    ++clock;
-    for(int i = 0; i < 4; ++i)
-      if(c->vertex(i) != C.infinite) touched[c->vertex(i)->info()] = clock;
   };
   for(; round < np.improvement_rounds_; ++round) {
     bad.clear();
@@ -190,16 +170,12 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       // Folded over an interface: across it, if a flip or a move then helps.
       Cell_relabeler_3::Change across;
       if(Cell_flipper_3::quality(c) < threshold && relabeler.relabel(c, across)) {
-        relabeled(c);
         if(flipped(c, b)) {
           ++changes;
           continue;
         }
         if(smoothed(b)) ++changes;
-        else {
-          relabeler.undo(across);
-          relabeled(c);
-        }
+        else relabeler.undo(across);
       }
       // Four vertices that may not move freely: split an edge through the material instead.
       bool pinned = true;
@@ -208,9 +184,6 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
         ++changes;
         const std::uint32_t nv = std::uint32_t(C.vertices.size() - 1);
         changed.push_back(round + 1);
-        ++clock;
-        touched.push_back(clock);
-        failed_at.push_back(0);
         star.clear();
         C.tds.incident_cells(C.vertices[nv], std::back_inserter(star));
         for(Cell_handle n : star) mark_cell(n, round);

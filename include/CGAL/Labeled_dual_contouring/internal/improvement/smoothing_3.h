@@ -121,7 +121,6 @@ public:
   /// Tries to raise the worst quality of v's star; true if v moved.
   bool smooth(std::uint32_t v, int max_iterations = 4)
   {
-    m_budget_refused = false;
     const Vertex_stratum_3& s = m_s[v];
     if(s.kind == Move_kind_3::fixed || m_c.pinched[v]) return false;
     const Vertex_handle vh = m_c.vertices[v];
@@ -195,10 +194,7 @@ public:
             const Cell_handle c = m_finite[i];
             ok = improvement_positive_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
           }
-          if(ok && budget && !budget->allows(before, budget->star_volumes(m_finite))) {
-            ok = false;
-            m_budget_refused = true;
-          }
+          if(ok && budget && !budget->allows(before, budget->star_volumes(m_finite))) ok = false;
           if(ok && q > best) {
             best = q;
             moved = true;
@@ -212,10 +208,6 @@ public:
     if(best > start && budget) budget->charge(before, budget->star_volumes(m_finite));
     return best > start;
   }
-
-  /// Whether the last `smooth()` refused a position for the volume budget alone. If it did not
-  /// and v did not move, it fails again until v's star changes (the budget does not matter then).
-  bool last_refused_by_budget() const { return m_budget_refused; }
 
   /// Moves v to p if every finite tetrahedron of its star stays positive under the exact
   /// predicate (no quality or stratum condition: for tests).
@@ -260,8 +252,8 @@ private:
       m_floor = Improvement_quality_floor_3(floor);
       m_floor_value = floor;
     }
-    if(m_floor.certainly_at_most(cw->vertex(0)->point(), cw->vertex(1)->point(),
-                                                             cw->vertex(2)->point(), cw->vertex(3)->point()))
+    if(m_floor.certainly_at_most(cw->vertex(0)->point(), cw->vertex(1)->point(), cw->vertex(2)->point(),
+                                 cw->vertex(3)->point()))
       return floor;
     const double qw = cell_quality(cw);
     if(!(qw > floor)) return qw;
@@ -388,7 +380,6 @@ private:
   std::vector<Cell_handle> m_star, m_finite;
   std::vector<Improvement_vector_3> m_active; // tangential gradients of the near-worst qualities
   std::vector<double> m_q, m_trial_q; // qualities of m_finite at the vertex's position, at a trial
-  bool m_budget_refused = false;
   Improvement_quality_floor_3 m_floor{0};
   double m_floor_value = std::numeric_limits<double>::quiet_NaN();
 };
