@@ -53,14 +53,20 @@ bool improvement_dihedral_cosines_3(const P& p0, const P& p1, const P& p2, const
   return true;
 }
 
+// The quality from the extreme cosines of `improvement_dihedral_cosines_3`.
+inline double improvement_quality_from_cosines_3(double cmin, double cmax)
+{
+  const double k = 180.0 / 3.14159265358979323846;
+  const double min_d = std::acos(std::min(1.0, cmax)) * k, max_d = std::acos(std::max(-1.0, cmin)) * k;
+  return std::min(min_d, 0.6 * (180.0 - max_d));
+}
+
 template <class P>
 double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
 {
   double cmin, cmax;
   if(!improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax)) return -1.0;
-  const double k = 180.0 / 3.14159265358979323846;
-  const double min_d = std::acos(std::min(1.0, cmax)) * k, max_d = std::acos(std::max(-1.0, cmin)) * k;
-  return std::min(min_d, 0.6 * (180.0 - max_d));
+  return improvement_quality_from_cosines_3(cmin, cmax);
 }
 
 /// Whether `improvement_quality_3` is certainly at most `floor` without an acos: the cosine bounds
@@ -76,12 +82,13 @@ struct Improvement_quality_floor_3
     cmax_bound = std::cos(f * k);
     cmin_bound = -std::cos(f / 0.6 * k);
   }
+  /// From the extreme cosines of a tetrahedron that is not flat or inverted.
+  bool certainly_at_most(double cmin, double cmax) const { return cmax > cmax_bound || cmin < cmin_bound; }
   template <class P>
   bool certainly_at_most(const P& p0, const P& p1, const P& p2, const P& p3) const
   {
     double cmin, cmax;
-    if(!improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax)) return true;
-    return cmax > cmax_bound || cmin < cmin_bound;
+    return !improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax) || certainly_at_most(cmin, cmax);
   }
 };
 

@@ -252,10 +252,13 @@ private:
       m_floor = Improvement_quality_floor_3(floor);
       m_floor_value = floor;
     }
-    if(m_floor.certainly_at_most(cw->vertex(0)->point(), cw->vertex(1)->point(), cw->vertex(2)->point(),
-                                 cw->vertex(3)->point()))
-      return floor;
-    const double qw = cell_quality(cw);
+    // Its cosines once: for the bound, then (rarely) for its quality.
+    double cmin, cmax;
+    if(!improvement_dihedral_cosines_3(cw->vertex(0)->point(), cw->vertex(1)->point(), cw->vertex(2)->point(),
+                                       cw->vertex(3)->point(), cmin, cmax))
+      return -1.0;
+    if(m_floor.certainly_at_most(cmin, cmax)) return floor;
+    const double qw = improvement_quality_from_cosines_3(cmin, cmax);
     if(!(qw > floor)) return qw;
     m_trial_q[w] = qw;
     double q = qw;
