@@ -5,7 +5,10 @@
 // tets, tets per voxel, interface triangles, time, peak memory, worst/mean quality and the
 // validator's verdict against the finest reference. Each run is a forked child (its own peak).
 // usage: bench_adaptive_3 [--tolerances a,b,...] [--voronoi-n N] [--grains G] [--no-validate]
-//                         [--no-uniform] [--write DIR] [IMAGE|voronoi:N:G...]
+//                         [--no-uniform] [--hausdorff] [--write DIR] [IMAGE|voronoi:N:G...]
+// --hausdorff: also the symmetric Hausdorff distance [voxels] between each adaptive mesh's
+// interfaces and the uniform mesh's (sampled at triangle vertices and centroids; the child builds
+// the uniform mesh after its peak and time are taken);
 // --no-uniform: adaptive only (the scale runs: a 512^3 uniform mesh does not fit in 24 GB);
 // --write DIR: also time writing each mesh as DIR/bench_adaptive_PID.vtu (then removed).
 // Without images: the bundled 64^3 example, a 128^3 Voronoi of 92 grains, the IN100 crop and
@@ -20,7 +23,9 @@
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
 
 #include "child_process.h"
+#include "interface_distance.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -55,7 +60,8 @@ struct Setting
 };
 
 template <class Image>
-void mesh_one(const Image& image, const Setting& s, bool validate, const std::string& write_dir, Report& r)
+void mesh_one(const Image& image, const Setting& s, bool validate, bool hausdorff, const std::string& write_dir,
+              Report& r)
 {
   const auto& d = image.dimensions();
   const double voxels = double(d[0]) * double(d[1]) * double(d[2]);
@@ -106,6 +112,13 @@ void mesh_one(const Image& image, const Setting& s, bool validate, const std::st
     stages += buf;
   }
   r.put("stages", stages);
+  if(hausdorff && s.adaptive) {
+    const LDC::Tetrahedral_mesh_3 uni = LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false));
+    const auto& sp = image.spacing();
+    const double vox = std::min(std::min(double(sp[0]), double(sp[1])), double(sp[2]));
+    r.put("hausdorff_to_uniform", ldc_bench::interface_distance(mesh, uni) / vox);
+    r.put("hausdorff_from_uniform", ldc_bench::interface_distance(uni, mesh) / vox);
+  }
   if(validate) {
     auto vp = LDC::parameters::adaptive(s.adaptive);
     const LDC::Validation_report_3 v = LDC::validate_tetrahedral_mesh_3(mesh, image, vp);
@@ -123,7 +136,7 @@ int main(int argc, char** argv)
 {
   std::vector<double> tolerances = {0.5, 0.25, 1.0};
   std::size_t voronoi_n = 128, grains = 92;
-  bool validate = true, uniform = true;
+  bool validate = true, uniform = true, hausdorff = false;
   std::string write_dir;
   std::vector<Input> inputs;
   for(int a = 1; a < argc; ++a) {
@@ -140,6 +153,7 @@ int main(int argc, char** argv)
     else if(arg == "--grains" && a + 1 < argc) grains = std::size_t(std::atol(argv[++a]));
     else if(arg == "--no-validate") validate = false;
     else if(arg == "--no-uniform") uniform = false;
+    else if(arg == "--hausdorff") hausdorff = true;
     else if(arg == "--write" && a + 1 < argc) write_dir = argv[++a];
     else if(arg.rfind("voronoi:", 0) == 0) { // voronoi:N:G, an N^3 Voronoi of G grains
       const std::size_t n = std::size_t(std::atol(arg.c_str() + 8));
@@ -149,7 +163,7 @@ int main(int argc, char** argv)
     }
     else if(arg == "--help") {
       std::printf("usage: bench_adaptive_3 [--tolerances a,b] [--voronoi-n N] [--grains G] [--no-validate]\n"
-                  "                        [--no-uniform] [--write DIR] [IMAGE|voronoi:N:G...]\n");
+                  "                        [--no-uniform] [--hausdorff] [--write DIR] [IMAGE|voronoi:N:G...]\n");
       return 0;
     } else inputs.push_back({arg, arg});
   }
@@ -180,10 +194,10 @@ int main(int argc, char** argv)
         if(in.path.empty()) {
           const std::size_t n = in.n ? in.n : voronoi_n, g = in.grains ? in.grains : grains;
           const auto image = LDC::voronoi_polycrystal_3({n, n, n}, g, 2026);
-          mesh_one(image, s, validate, write_dir, rep);
+          mesh_one(image, s, validate, hausdorff, write_dir, rep);
         } else {
           const auto image = LDC::IO::read_label_image(in.path);
-          std::visit([&](const auto& im) { mesh_one(im, s, validate, write_dir, rep); }, image);
+          std::visit([&](const auto& im) { mesh_one(im, s, validate, hausdorff, write_dir, rep); }, image);
         }
       });
       if(r.has("error")) {
@@ -197,6 +211,9 @@ int main(int argc, char** argv)
       if(s.adaptive) std::printf("%-28s %-13s  %s\n", "", "", r.str("why").c_str());
       std::printf("%-28s %-13s  stages [s]:%s\n", "", "", r.str("stages").c_str());
       std::printf("%-28s %-13s  statistics %.2f s", "", "", r.num("statistics"));
+      if(r.has("hausdorff_to_uniform"))
+        std::printf(", interfaces to / from uniform %.2f / %.2f voxels (Hausdorff %.2f)", r.num("hausdorff_to_uniform"),
+                    r.num("hausdorff_from_uniform"), std::max(r.num("hausdorff_to_uniform"), r.num("hausdorff_from_uniform")));
       if(r.has("write"))
         std::printf(", write .vtu %.2f s (%.0f MB, peak with writing %.1f MB)", r.num("write"), r.num("write_mb"),
                     r.num("peak_write_kb") / 1024);

@@ -15,9 +15,7 @@
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
 
-#include <CGAL/AABB_traits.h>
-#include <CGAL/AABB_tree.h>
-#include <CGAL/AABB_triangle_primitive.h>
+#include "interface_distance.h"
 
 #include <algorithm>
 #include <chrono>
@@ -77,25 +75,6 @@ std::map<std::uint32_t, double> volumes(const Mesh& m)
     v[m.tetrahedron_materials[t]] += CGAL::to_double(CGAL::volume(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]));
   }
   return v;
-}
-
-// Largest distance of an improved interface vertex to the unimproved interfaces (one-sided
-// Hausdorff distance sampled at vertices and triangle centroids).
-double interface_displacement(const Mesh& before, const Mesh& after)
-{
-  typedef std::vector<K::Triangle_3>::const_iterator It;
-  typedef CGAL::AABB_triangle_primitive<K, It> Primitive;
-  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive>> Tree;
-  std::vector<K::Triangle_3> tris;
-  for(const auto& t : before.interface_triangles) tris.emplace_back(before.points[t[0]], before.points[t[1]], before.points[t[2]]);
-  Tree tree(tris.begin(), tris.end());
-  tree.accelerate_distance_queries();
-  double d = 0;
-  for(const auto& t : after.interface_triangles) {
-    const auto &a = after.points[t[0]], &b = after.points[t[1]], &c = after.points[t[2]];
-    for(const auto& p : {a, b, c, CGAL::centroid(a, b, c)}) d = std::max(d, std::sqrt(tree.squared_distance(p)));
-  }
-  return d;
 }
 
 // Are all box-interface triangles exactly on the box planes?
@@ -163,7 +142,7 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
   std::printf("  groups (vertices/movable):");
   for(int g = 1; g <= 7; ++g) std::printf(" %d: %zu/%zu", g, st.group_vertices[g], st.group_movable[g]);
   std::printf("\n  worst material volume change %.4f%%, interface displacement %.4f voxel, box faces planar: %s\n",
-              100 * worst, interface_displacement(m, im), box_planar(im) ? "yes" : "NO");
+              100 * worst, ldc_bench::interface_distance(im, m), box_planar(im) ? "yes" : "NO");
   if(std::getenv("LDC_BENCH_WORST")) {
     // The worst tetrahedra left and the groups of their vertices.
     using namespace LDC::internal;

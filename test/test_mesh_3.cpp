@@ -822,3 +822,32 @@ TEST(Mesh_3, AdaptiveOctreeIsTheDefault)
   EXPECT_TRUE(r.ok()) << r.text();
 #endif
 }
+
+// Leaves of 8 cells or more whose minimizer the orientation repair would have to move are split
+// instead (algorithm.md section 8): every grain of 1000 voxels or more keeps its voxel volume
+// within 1%. When the repair moved them, quadDomainCube's worst grain was 9.5% off and the
+// bundled example's 1.8%.
+TEST(Mesh_3, AdaptiveGrainVolumesWithinOnePercent)
+{
+  for(const char* f : {"/test/data/cgal_quad_domain_cube/quadDomainCube.inr", "/examples/data/n27_grains.nrrd"}) {
+    const auto image = LDC::IO::read_label_image(std::string(LDC_SOURCE_DIR) + f);
+    std::visit([&](const auto& im) {
+      LDC::Mesh_statistics_3 st;
+      const Mesh m = LDC::labeled_dual_contouring_3(im, params::statistics(&st));
+      std::size_t splits = 0;
+      for(const auto& c : st.adaptive_counts)
+        if(c.first == "qef_splits") splits = c.second;
+      EXPECT_GT(splits, 0u) << f;
+      const double vv = double(im.spacing()[0]) * double(im.spacing()[1]) * double(im.spacing()[2]);
+      std::size_t checked = 0;
+      for(const auto& mat : st.materials) {
+        if(mat.voxel_volume < 1000 * vv) continue;
+        ++checked;
+        EXPECT_LT(std::fabs(mat.mesh_volume - mat.voxel_volume), 0.01 * mat.voxel_volume)
+          << f << " material " << mat.label << ": " << mat.mesh_volume << " against " << mat.voxel_volume;
+      }
+      EXPECT_GT(checked, 3u) << f;
+      check_mesh(m, im, false, 1, true);
+    }, image);
+  }
+}

@@ -69,6 +69,7 @@ struct Mesh_statistics_3
   /// balance split, cells per leaf level ("cells_level_L"), as (name, count).
   std::vector<std::pair<std::string, std::size_t>> adaptive_counts;
   std::size_t minimizers_reset = 0;     ///< moved towards their safe position by the orientation repair
+  std::size_t coarse_minimizers_reset = 0; ///< of those, minimizers of leaves above one cell
   std::size_t repair_rounds = 0;
   /// The mesher's prediction of its peak memory (bytes; the mesh and one write of it included),
   /// made before the large allocations; what `parameters::max_memory` is compared with.
@@ -386,7 +387,9 @@ inline void write_statistics_text(std::ostream& out, const Mesh_statistics_3& s)
   if(s.coarse_leaves)
     out << "adaptive octree: " << s.coarse_leaves << " leaves above one cell, largest " << (std::size_t(1) << s.max_leaf_level)
         << " cells wide\n";
-  out << "minimizers reset by the orientation repair: " << s.minimizers_reset << " (" << s.repair_rounds << " rounds)\n";
+  out << "minimizers reset by the orientation repair: " << s.minimizers_reset;
+  if(s.coarse_leaves) out << ", " << s.coarse_minimizers_reset << " of them of coarse leaves";
+  out << " (" << s.repair_rounds << " rounds)\n";
   out << "mesh: " << s.vertices << " vertices, " << s.tetrahedra << " tetrahedra, " << s.interface_triangles
       << " interface triangles (" << s.boundary_triangles << " on the box)\n";
   out << "time:";
@@ -415,6 +418,7 @@ inline void write_statistics_json(std::ostream& out, const Mesh_statistics_3& s)
       << s.ambiguous_body_cells << ",\n  \"split_cells\": " << s.split_cells << ",\n  \"split_pad_cells\": "
       << s.split_pad_cells << ",\n  \"pieces\": " << s.pieces << ",\n  \"coarse_leaves\": " << s.coarse_leaves
       << ",\n  \"max_leaf_level\": " << s.max_leaf_level << ",\n  \"minimizers_reset\": " << s.minimizers_reset
+      << ",\n  \"coarse_minimizers_reset\": " << s.coarse_minimizers_reset
       << ",\n  \"repair_rounds\": " << s.repair_rounds
       << ",\n  \"estimated_peak_bytes\": " << s.estimated_peak_bytes << ",\n  \"vertices\": " << s.vertices
       << ",\n  \"tetrahedra\": " << s.tetrahedra << ",\n  \"interface_triangles\": " << s.interface_triangles

@@ -67,27 +67,6 @@ private:
   bool parallel_;
 };
 
-// A positive tetrahedron this flat (6 V / l_max^3, 0.7 for the regular one; at safe positions the
-// mesher's tets stay far above) is treated as a sliver by the repair loop.
-constexpr double sliver_ratio_3 = 1e-2;
-
-template <class P>
-bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
-{
-  const double u[3] = {b.x() - a.x(), b.y() - a.y(), b.z() - a.z()};
-  const double v[3] = {c.x() - a.x(), c.y() - a.y(), c.z() - a.z()};
-  const double w[3] = {d.x() - a.x(), d.y() - a.y(), d.z() - a.z()};
-  const double vol6 = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
-  auto l2 = [](const double* x, const double* y) {
-    const double e0 = x[0] - y[0], e1 = x[1] - y[1], e2 = x[2] - y[2];
-    return e0 * e0 + e1 * e1 + e2 * e2;
-  };
-  const double z[3] = {0, 0, 0};
-  double m = std::max(std::max(l2(u, z), l2(v, z)), std::max(l2(w, z), l2(u, v)));
-  m = std::max(m, std::max(l2(u, w), l2(v, w)));
-  return vol6 < sliver_ratio_3 * m * std::sqrt(m);
-}
-
 } // namespace internal
 
 /// \ingroup PkgLabeledDualContouringRef
@@ -190,7 +169,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     const auto& sp = oracle.spacing();
     const double vox = std::min(std::min(double(sp[0]), double(sp[1])), double(sp[2]));
     const std::size_t max_cells = np.max_cell_size_ / tree.cell_size();
-    adapt.build(np.approximation_error_ * vox, max_cells, np.svd_threshold_, true, loop);
+    adapt.build(np.approximation_error_ * vox, max_cells, np.svd_threshold_, true,
+                np.use_qef_, bg, loop);
   }
   const bool adaptive = adapt.active();
   tree.first_piece.resize(ncell + 1);
@@ -540,7 +520,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // at least one minimizer, so the loop ends.
   // step: how far towards the safe position (0 = QEF, safe_step = safe); moved: in this round.
   std::vector<std::uint8_t> step(n_used_pieces, np.use_qef_ ? 0 : safe_step), moved(n_used_pieces, 0);
-  std::size_t n_reset = 0, rounds = 0;
+  std::size_t n_reset = 0, n_coarse_reset = 0, rounds = 0;
   const std::size_t ntet = mesh.tetrahedra.size();
   const std::size_t nchunks = std::max<std::size_t>(1, std::min<std::size_t>(256, ntet / 4096));
   std::vector<std::vector<std::uint32_t>> bad(nchunks), sliver(nchunks);
@@ -571,27 +551,40 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
       if(moved[v - piece_base]) return true;
       if(st == safe_step) return false;
       n_reset += (st == 0);
+      n_coarse_reset += (st == 0 && !coarse.empty() && coarse[v - piece_base]);
       st = (!coarse.empty() && coarse[v - piece_base]) ? std::uint8_t(st + 1) : safe_step;
       moved[v - piece_base] = 1;
       ++newly;
       return true;
     };
+    // A finest minimizer moves first: it is at most half a cell from its safe position, so
+    // moving it costs little volume, while a coarse leaf's minimizer moves by up to half the
+    // leaf. A coarse one moves only once the finest minimizers of the tet are safe (or are
+    // being moved this round, whose effect the next round sees).
+    auto fine_pending = [&](std::uint32_t v) {
+      const std::size_t i = v - piece_base;
+      return (coarse.empty() || !coarse[i]) && (step[i] < safe_step || moved[i]);
+    };
+    auto advance_tet = [&](const std::array<std::uint32_t, 4>& T) {
+      const bool f2 = fine_pending(T[2]), f3 = fine_pending(T[3]);
+      if(f2 || f3) {
+        bool m = false;
+        if(f2) m = advance(T[2]) || m;
+        if(f3) m = advance(T[3]) || m;
+        return m;
+      }
+      const bool m2 = advance(T[2]), m3 = advance(T[3]);
+      return m2 || m3;
+    };
     for(const auto& b : bad)
-      for(std::uint32_t t : b) {
-        const auto& T = mesh.tetrahedra[t];
-        const bool m2 = advance(T[2]), m3 = advance(T[3]);
-        if(!m2 && !m3)
+      for(std::uint32_t t : b)
+        if(!advance_tet(mesh.tetrahedra[t]))
           throw std::logic_error("labeled_dual_contouring_3: a tetrahedron is not positive with its minimizers at "
                                  "their safe positions (tet " + std::to_string(t) + ")");
-      }
     // Slivers (positive but nearly flat, from the QEF) get their QEF minimizers reset too; safe
     // positions do not promise to cure them, so this is never an error.
     for(const auto& b : sliver)
-      for(std::uint32_t t : b) {
-        const auto& T = mesh.tetrahedra[t];
-        advance(T[2]);
-        advance(T[3]);
-      }
+      for(std::uint32_t t : b) advance_tet(mesh.tetrahedra[t]);
     if(newly == 0) break;
     ++rounds;
     repair_progress.reach(1.0 - std::pow(0.5, double(rounds)));
@@ -659,6 +652,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     s.max_leaf_level = adapt.max_level();
     if(adaptive) s.adaptive_counts = adapt.counts();
     s.minimizers_reset = n_reset;
+    s.coarse_minimizers_reset = n_coarse_reset;
     s.repair_rounds = rounds;
     s.estimated_peak_bytes = estimated_peak;
     s.stage_seconds = times;

@@ -93,6 +93,10 @@ struct Qef_sum_3
 // 2^L cells further or at the image's last grid point (clipped); along a padded axis a pad leaf is
 // one cell thick. Pad leaves are the projections of the image leaves
 // behind them. A leaf is named by its origin cell. Level 0 everywhere is the uniform mesher.
+// Leaves this many levels above the finest (8 cells wide) or more are split rather than have
+// their minimizer moved by the orientation repair (Adaptive_octree_3::split_unsafe_at_qef).
+constexpr int split_level_3 = 3;
+
 template <class Oracle>
 class Adaptive_octree_3
 {
@@ -111,7 +115,7 @@ public:
     std::vector<std::pair<std::string, std::size_t>> c = {
       {"refused_child", count_[0]}, {"refused_protection", count_[1]}, {"refused_ambiguous", count_[2]},
       {"refused_samples", count_[3]}, {"refused_tolerance", count_[4]}, {"balance_splits", count_[5]},
-      {"clipped_splits", count_[6]}};
+      {"clipped_splits", count_[6]}, {"qef_splits", count_[7]}};
     static const char* why[5] = {"child", "protection", "ambiguous", "samples", "tolerance"};
     for(std::size_t L = 0; L < level_counts_.size(); ++L)
       for(int i = 0; i < 5; ++i)
@@ -131,7 +135,8 @@ public:
   // Builds the leaves. t_.kind must hold the uniform split decisions. `tolerance` is in world
   // units, `max_cells` the largest leaf edge in cells (0: no limit).
   template <class Loop>
-  void build(double tolerance, std::size_t max_cells, double svd_threshold, bool balance, const Loop& loop)
+  void build(double tolerance, std::size_t max_cells, double svd_threshold, bool balance, bool split_at_qef,
+             bool mesh_background, const Loop& loop)
   {
     const std::size_t ncx = t_.ext_cells(0), ncy = t_.ext_cells(1), ncz = t_.ext_cells(2);
     const std::size_t ncell = t_.number_of_cells();
@@ -253,7 +258,11 @@ public:
     if(balance) balance_levels(M);
     project_pads();
     // Clipped leaves are boxes: their rings are checked at safe positions, failing leaves split.
-    while(split_unsafe_clipped(loop) != 0) {
+    // Then leaves whose minimizer the repair would move from its QEF position are split.
+    for(;;) {
+      std::size_t n = split_unsafe_clipped(loop);
+      if(n == 0 && split_at_qef) n = split_unsafe_at_qef(mesh_background, loop);
+      if(n == 0) break;
       if(balance) balance_levels(M);
       project_pads();
     }
@@ -539,6 +548,197 @@ private:
     return n;
   }
 
+  // The orientation repair makes a tet positive (and not a sliver) by moving its minimizers
+  // towards their safe positions; the minimizer of a leaf 2^L cells wide moves by up to
+  // 2^(L-1) sqrt(3) cells, which is what cost the adaptive meshes their volume accuracy
+  // (bench/README, "Where the volume error comes from"). A leaf of level split_level_3 or more
+  // is split instead when a tet of a ring around its surface is not positive, or is a sliver,
+  // with the coarse minimizers at their QEF positions and each finest one at its QEF or its
+  // safe position (the repair moves finest minimizers first). Smaller leaves are left to the
+  // repair: splitting them too doubled the tets for little volume (bench/README). Returns the
+  // number of leaves split; leaves in parallel, the split set sorted, so the result does not
+  // depend on the schedule.
+  template <class Loop>
+  std::size_t split_unsafe_at_qef(bool mesh_background, const Loop& loop)
+  {
+    const std::size_t nc[3] = {t_.ext_cells(0), t_.ext_cells(1), t_.ext_cells(2)};
+    std::vector<std::vector<std::size_t>> per_layer(nc[2]);
+    loop(0, nc[2], [&](std::size_t K) {
+      for(std::size_t J = 0; J < nc[1]; ++J)
+        for(std::size_t I = 0; I < nc[0]; ++I) {
+          const std::size_t cid = t_.cell_index(I, J, K);
+          if(level_[cid] >= split_level_3 && is_origin(cid)) per_layer[K].push_back(cid);
+        }
+    });
+    std::vector<std::size_t> big;
+    for(const auto& l : per_layer) big.insert(big.end(), l.begin(), l.end());
+    // After the first pass a leaf's rings can only have changed if it, or a leaf touching it, is
+    // new: the leaf's own level at its origin or a level on the shell around it differs from the
+    // levels its last check saw.
+    if(checked_levels_.size() == level_.size()) {
+      std::vector<std::uint8_t> keep(big.size(), 0);
+      loop(0, big.size(), [&](std::size_t n) {
+        const std::size_t cid = big[n];
+        if(checked_levels_[cid] != level_[cid]) { keep[n] = 1; return; }
+        const std::size_t C[3] = {cid % nc[0], (cid / nc[0]) % nc[1], cid / (nc[0] * nc[1])};
+        std::size_t lo[3], hi[3];
+        extent(C, lo, hi);
+        for(int x = 0; x < 3; ++x) {
+          lo[x] = lo[x] ? lo[x] - 1 : 0;
+          hi[x] = std::min(hi[x], nc[x] - 1); // extent() is in points: the last cell is hi - 1
+        }
+        for(std::size_t k = lo[2]; k <= hi[2] && !keep[n]; ++k)
+          for(std::size_t j = lo[1]; j <= hi[1] && !keep[n]; ++j)
+            for(std::size_t i = lo[0]; i <= hi[0]; ++i) {
+              const bool shell = k == lo[2] || k == hi[2] || j == lo[1] || j == hi[1] || i == lo[0] || i == hi[0];
+              if(!shell) { i = hi[0] - 1; continue; }
+              const std::size_t c = t_.cell_index(i, j, k);
+              if(checked_levels_[c] != level_[c]) { keep[n] = 1; break; }
+            }
+      });
+      std::size_t w = 0;
+      for(std::size_t n = 0; n < big.size(); ++n)
+        if(keep[n]) big[w++] = big[n];
+      big.resize(w);
+    }
+    checked_levels_ = level_;
+    if(big.empty()) return 0;
+    std::vector<std::vector<std::size_t>> bad_in(big.size());
+    loop(0, big.size(), [&](std::size_t n) {
+      const std::size_t cid = big[n];
+      const std::size_t C[3] = {cid % nc[0], (cid / nc[0]) % nc[1], cid / (nc[0] * nc[1])};
+      std::size_t lo[3], hi[3];
+      extent(C, lo, hi);
+      // Every unit segment on the leaf's surface, along either axis of its face.
+      for(int f = 0; f < 3; ++f)
+        for(int side = 0; side < 2; ++side)
+          for(int du = 1; du <= 2; ++du) {
+            const int a = (f + du) % 3, o = (f + 3 - du) % 3;
+            std::size_t P[3];
+            P[f] = side ? hi[f] : lo[f];
+            for(P[o] = lo[o]; P[o] <= hi[o]; ++P[o])
+              for(P[a] = lo[a]; P[a] < hi[a]; ++P[a]) check_ring_at_qef(P, a, mesh_background, bad_in[n]);
+          }
+    });
+    std::vector<std::size_t> bad;
+    for(const auto& b : bad_in) bad.insert(bad.end(), b.begin(), b.end());
+    std::sort(bad.begin(), bad.end());
+    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
+    for(std::size_t c : bad) {
+      const int L = level_[c];
+      const std::size_t O[3] = {c % nc[0], (c / nc[0]) % nc[1], c / (nc[0] * nc[1])};
+      set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
+    }
+    count_[7] += bad.size();
+    return bad.size();
+  }
+
+  // The tets of the minimal edge that starts with the segment from P along a, as the extraction
+  // will build them (Mixed_level_edges_3::walk, emit_edge_3); leaves of level split_level_3 or
+  // more in a failing pair of the ring go to `bad` (image leaves: a pad leaf's image leaf).
+  void check_ring_at_qef(const std::size_t P[3], int a, bool mesh_background, std::vector<std::size_t>& bad) const
+  {
+    typedef Tetrahedral_mesh_3::Point_3 Point_3;
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    if(P[a] + 1 >= t_.ext_points(a) || P[b] == 0 || P[c] == 0 || P[b] + 1 >= t_.ext_points(b) ||
+       P[c] + 1 >= t_.ext_points(c))
+      return;
+    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
+    auto around = [&](const std::size_t X[3], std::size_t cells[4][3], std::size_t lv[4]) {
+      for(int q = 0; q < 4; ++q) {
+        for(int x = 0; x < 3; ++x) cells[q][x] = X[x];
+        cells[q][b] -= db[q];
+        cells[q][c] -= dc[q];
+        lv[q] = leaf(cells[q][0], cells[q][1], cells[q][2]);
+      }
+    };
+    std::size_t cells[4][3], lv[4];
+    around(P, cells, lv);
+    int n = 0;
+    for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
+    if(n < 3) return;
+    std::size_t len = 1;
+    {
+      std::size_t oc[4][3], ov[4];
+      if(P[a] > 0) {
+        std::size_t Q[3] = {P[0], P[1], P[2]};
+        --Q[a];
+        around(Q, oc, ov);
+        if(std::equal(lv, lv + 4, ov)) return; // not the first segment of its minimal edge
+      }
+      for(;;) {
+        std::size_t Q[3] = {P[0], P[1], P[2]};
+        Q[a] += len;
+        if(Q[a] + 1 >= t_.ext_points(a)) break;
+        around(Q, oc, ov);
+        if(!std::equal(lv, lv + 4, ov)) break;
+        ++len;
+      }
+    }
+    // The ring at QEF and safe positions (a finest member may be at either).
+    Point_3 pos[4][2];
+    int cq[4], k = 0;
+    bool fine[4], big = false;
+    for(int q = 0; q < 4; ++q)
+      if(k == 0 || lv[q] != lv[q - 1]) {
+        const std::size_t* X = cells[q];
+        const int L = level_[t_.cell_index(X[0], X[1], X[2])];
+        fine[k] = L == 0;
+        big = big || L >= split_level_3;
+        std::size_t O[3];
+        origin(X, O);
+        const Vec_3 x = fine[k] ? m_.piece(X[0], X[1], X[2], 0, true) : coarse_piece(O, true);
+        const Vec_3 y = fine[k] ? m_.piece(X[0], X[1], X[2], 0, false) : coarse_piece(O, false);
+        pos[k][0] = Point_3(x[0], x[1], x[2]);
+        pos[k][1] = Point_3(y[0], y[1], y[2]);
+        cq[k++] = q;
+      }
+    if(lv[3] == lv[0]) --k;
+    if(!big) return;
+    const std::uint32_t* lab = t_.labels();
+    const std::size_t pid = t_.point_index(P[0], P[1], P[2]), qid = pid + len * t_.point_stride(a);
+    const std::uint32_t lp = lab[pid], lq = lab[qid];
+    const bool mp = is_meshed_label_3(lp, mesh_background), mq = is_meshed_label_3(lq, mesh_background);
+    if(!mp && !mq) return;
+    std::size_t Q[3] = {P[0], P[1], P[2]};
+    Q[a] += len;
+    const Point_3 pp(t_.coord(0, P[0]), t_.coord(1, P[1]), t_.coord(2, P[2]));
+    const Point_3 qq(t_.coord(0, Q[0]), t_.coord(1, Q[1]), t_.coord(2, Q[2]));
+    Point_3 node = pp;
+    if(lp != lq) {
+      std::size_t s = 0;
+      while(s + 1 < len && lab[pid + s * t_.point_stride(a)] == lab[pid + (s + 1) * t_.point_stride(a)]) ++s;
+      std::array<std::size_t, 3> e = {P[0], P[1], P[2]};
+      e[a] += s;
+      const Vec_3 x = m_.edge_node(e, a);
+      node = Point_3(x[0], x[1], x[2]);
+    }
+    auto good = [](const Point_3& w, const Point_3& x, const Point_3& y, const Point_3& z) {
+      return CGAL::orientation(w, x, y, z) == CGAL::POSITIVE && !is_sliver_3(w, x, y, z);
+    };
+    for(int i = 0; i < k; ++i) {
+      const int j = (i + 1) % k;
+      const int Li = level_[lv[cq[i]]], Lj = level_[lv[cq[j]]];
+      if(Li < split_level_3 && Lj < split_level_3) continue;
+      bool ok = false;
+      for(int si = 0; si < (fine[i] ? 2 : 1) && !ok; ++si)
+        for(int sj = 0; sj < (fine[j] ? 2 : 1) && !ok; ++sj) {
+          const Point_3 &x = pos[i][si], &y = pos[j][sj];
+          if(lp == lq) ok = good(pp, qq, x, y);
+          else ok = (!mp || good(pp, node, x, y)) && (!mq || good(qq, node, y, x));
+        }
+      if(ok) continue;
+      for(int m : {i, j}) {
+        // A minimizer at its safe position is not moved by the repair: nothing to save.
+        if(level_[lv[cq[m]]] < split_level_3 || pos[m][0] == pos[m][1]) continue;
+        std::size_t X[3] = {cells[cq[m]][0], cells[cq[m]][1], cells[cq[m]][2]};
+        for(int x = 0; x < 3; ++x)
+          if(t_.cell_padded(x, X[x])) X[x] = (X[x] == 0) ? 1 : X[x] - 1;
+        bad.push_back(leaf(X[0], X[1], X[2]));
+      }
+    }
+  }
+
   void set_block_level(std::size_t i0, std::size_t j0, std::size_t k0, std::size_t H, int L)
   {
     const std::size_t ie = std::min(i0 + H, M_[0] + 1), je = std::min(j0 + H, M_[1] + 1), ke = std::min(k0 + H, M_[2] + 1);
@@ -633,12 +833,13 @@ private:
   const Minimizers_3<Oracle>& m_;
   double thr_ = 0.1;
   std::vector<std::uint8_t> level_, corner_;
+  std::vector<std::uint8_t> checked_levels_; // level_ when split_unsafe_at_qef last looked
   std::array<std::size_t, 3> M_{{0, 0, 0}};
   int merged_top_ = 0; // highest level any block merged to
   std::vector<std::vector<Vec_3>> mins_;               // per level, per block: QEF minimizer
   std::vector<std::array<std::size_t, 3>> nb_;         // per level: blocks per axis
   std::size_t coarse_leaves_ = 0, refused_topology_ = 0;
-  std::size_t count_[7] = {0, 0, 0, 0, 0, 0, 0};
+  std::size_t count_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
   std::vector<std::array<std::size_t, 5>> level_counts_;
   int max_level_ = 0;
 };

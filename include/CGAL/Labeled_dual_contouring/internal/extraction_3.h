@@ -8,7 +8,9 @@
 #include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -18,6 +20,27 @@ namespace Labeled_dual_contouring {
 namespace internal {
 
 constexpr std::uint32_t no_vertex_3 = 0xffffffffu;
+
+// A positive tetrahedron this flat (6 V / l_max^3, 0.7 for the regular one; at safe positions the
+// mesher's tets stay far above) is treated as a sliver by the repair loop.
+constexpr double sliver_ratio_3 = 1e-2;
+
+template <class P>
+bool is_sliver_3(const P& a, const P& b, const P& c, const P& d)
+{
+  const double u[3] = {b.x() - a.x(), b.y() - a.y(), b.z() - a.z()};
+  const double v[3] = {c.x() - a.x(), c.y() - a.y(), c.z() - a.z()};
+  const double w[3] = {d.x() - a.x(), d.y() - a.y(), d.z() - a.z()};
+  const double vol6 = u[0] * (v[1] * w[2] - v[2] * w[1]) - u[1] * (v[0] * w[2] - v[2] * w[0]) + u[2] * (v[0] * w[1] - v[1] * w[0]);
+  auto l2 = [](const double* x, const double* y) {
+    const double e0 = x[0] - y[0], e1 = x[1] - y[1], e2 = x[2] - y[2];
+    return e0 * e0 + e1 * e1 + e2 * e2;
+  };
+  const double z[3] = {0, 0, 0};
+  double m = std::max(std::max(l2(u, z), l2(v, z)), std::max(l2(w, z), l2(u, v)));
+  m = std::max(m, std::max(l2(u, w), l2(v, w)));
+  return vol6 < sliver_ratio_3 * m * std::sqrt(m);
+}
 
 // Where the tets and triangles of a walk go: counted only (mesh == nullptr), or written at the
 // positions tet / tri of the final arrays, so that each z-layer writes its own range.
