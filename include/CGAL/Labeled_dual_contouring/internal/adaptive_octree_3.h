@@ -93,6 +93,10 @@ struct Qef_sum_3
 // 2^L cells further or at the image's last grid point (clipped); along a padded axis a pad leaf is
 // one cell thick. Pad leaves are the projections of the image leaves
 // behind them. A leaf is named by its origin cell. Level 0 everywhere is the uniform mesher.
+// The four cells around a unit segment along axis a, in the ring order of Rings_3: offsets
+// along the axes (a + 1) % 3 and (a + 2) % 3.
+constexpr int ring_db_3[4] = {0, 1, 1, 0}, ring_dc_3[4] = {0, 0, 1, 1};
+
 // Leaves this many levels above the finest (8 cells wide) or more are split rather than have
 // their minimizer moved by the orientation repair (Adaptive_octree_3::split_unsafe_at_qef).
 constexpr int split_level_3 = 3;
@@ -301,6 +305,57 @@ public:
   }
   bool is_corner(std::size_t pid) const { return corner_.empty() || corner_[pid]; }
 
+  // Leaves (origin cells) of the four finest cells around the unit segment from P along a, in
+  // the ring order of Rings_3.
+  void leaves_around(const std::size_t P[3], int a, std::size_t lv[4]) const
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    for(int q = 0; q < 4; ++q) {
+      std::size_t C[3] = {P[0], P[1], P[2]};
+      C[b] -= ring_db_3[q];
+      C[c] -= ring_dc_3[q];
+      lv[q] = leaf(C[0], C[1], C[2]);
+    }
+  }
+  // The minimal edge (algorithm.md section 8) that starts with the unit segment from P along a
+  // (an interior segment: its four cells exist): false when the segment lies inside a leaf or a
+  // leaf's face (fewer than three distinct leaves around it) or is not the first segment of its
+  // minimal edge; else the four leaves and the edge's length in segments.
+  bool minimal_edge(const std::size_t P[3], int a, std::size_t lv[4], std::size_t& len) const
+  {
+    leaves_around(P, a, lv);
+    int n = 0;
+    for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
+    if(n < 3) return false;
+    std::size_t Q[3] = {P[0], P[1], P[2]}, ov[4];
+    if(P[a] > 0) {
+      --Q[a];
+      leaves_around(Q, a, ov);
+      if(std::equal(lv, lv + 4, ov)) return false;
+    }
+    len = 1;
+    for(;;) {
+      Q[a] = P[a] + len;
+      if(Q[a] + 1 >= t_.ext_points(a)) break;
+      leaves_around(Q, a, ov);
+      if(!std::equal(lv, lv + 4, ov)) break;
+      ++len;
+    }
+    return true;
+  }
+  // The node of a minimal edge whose end labels differ: the labels along it change once
+  // (section 8), and the node is the edge node of that segment.
+  Vec_3 minimal_edge_node(const std::size_t P[3], int a, std::size_t len) const
+  {
+    const std::uint32_t* lab = t_.labels();
+    const std::size_t p = t_.point_index(P[0], P[1], P[2]), st = t_.point_stride(a);
+    std::size_t s = 0;
+    while(s + 1 < len && lab[p + s * st] == lab[p + (s + 1) * st]) ++s;
+    std::array<std::size_t, 3> e = {P[0], P[1], P[2]};
+    e[a] += s;
+    return m_.edge_node(e, a);
+  }
+
   // Position of the single piece of the coarse leaf with origin C (level > 0). With qef false:
   // the safe position (centre of the cube, of the pad face, of the pad segment).
   Vec_3 coarse_piece(const std::size_t C[3], bool qef) const
@@ -479,7 +534,6 @@ private:
     typedef Tetrahedral_mesh_3::Point_3 Point_3;
     const std::size_t ne[3] = {t_.ext_points(0), t_.ext_points(1), t_.ext_points(2)};
     std::vector<std::vector<std::size_t>> bad_in(ne[2]); // per layer: image cells whose leaf is split
-    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
     // A leaf of level L is clipped along a only in the last, partial block of 2^L cells, which
     // starts at or after the last whole block of the coarsest level present, at thr[a]. The four
     // cells around an edge at point P have coordinates <= P: below thr on every axis, none is
@@ -499,8 +553,8 @@ private:
             bool any = false;
             for(int q = 0; q < 4; ++q) {
               for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
-              cells[q][b] -= db[q];
-              cells[q][c] -= dc[q];
+              cells[q][b] -= ring_db_3[q];
+              cells[q][c] -= ring_dc_3[q];
               any = any || clipped(cells[q]);
             }
             if(!any) continue;
@@ -643,37 +697,13 @@ private:
     if(P[a] + 1 >= t_.ext_points(a) || P[b] == 0 || P[c] == 0 || P[b] + 1 >= t_.ext_points(b) ||
        P[c] + 1 >= t_.ext_points(c))
       return;
-    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
-    auto around = [&](const std::size_t X[3], std::size_t cells[4][3], std::size_t lv[4]) {
-      for(int q = 0; q < 4; ++q) {
-        for(int x = 0; x < 3; ++x) cells[q][x] = X[x];
-        cells[q][b] -= db[q];
-        cells[q][c] -= dc[q];
-        lv[q] = leaf(cells[q][0], cells[q][1], cells[q][2]);
-      }
-    };
-    std::size_t cells[4][3], lv[4];
-    around(P, cells, lv);
-    int n = 0;
-    for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
-    if(n < 3) return;
-    std::size_t len = 1;
-    {
-      std::size_t oc[4][3], ov[4];
-      if(P[a] > 0) {
-        std::size_t Q[3] = {P[0], P[1], P[2]};
-        --Q[a];
-        around(Q, oc, ov);
-        if(std::equal(lv, lv + 4, ov)) return; // not the first segment of its minimal edge
-      }
-      for(;;) {
-        std::size_t Q[3] = {P[0], P[1], P[2]};
-        Q[a] += len;
-        if(Q[a] + 1 >= t_.ext_points(a)) break;
-        around(Q, oc, ov);
-        if(!std::equal(lv, lv + 4, ov)) break;
-        ++len;
-      }
+    std::size_t lv[4], len = 0;
+    if(!minimal_edge(P, a, lv, len)) return;
+    std::size_t cells[4][3];
+    for(int q = 0; q < 4; ++q) {
+      for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
+      cells[q][b] -= ring_db_3[q];
+      cells[q][c] -= ring_dc_3[q];
     }
     // The ring at QEF and safe positions (a finest member may be at either).
     Point_3 pos[4][2];
@@ -706,11 +736,7 @@ private:
     const Point_3 qq(t_.coord(0, Q[0]), t_.coord(1, Q[1]), t_.coord(2, Q[2]));
     Point_3 node = pp;
     if(lp != lq) {
-      std::size_t s = 0;
-      while(s + 1 < len && lab[pid + s * t_.point_stride(a)] == lab[pid + (s + 1) * t_.point_stride(a)]) ++s;
-      std::array<std::size_t, 3> e = {P[0], P[1], P[2]};
-      e[a] += s;
-      const Vec_3 x = m_.edge_node(e, a);
+      const Vec_3 x = minimal_edge_node(P, a, len);
       node = Point_3(x[0], x[1], x[2]);
     }
     auto good = [](const Point_3& w, const Point_3& x, const Point_3& y, const Point_3& z) {
@@ -862,11 +888,10 @@ public:
   {
     const int b = (a + 1) % 3, c = (a + 2) % 3;
     if(P[b] == 0 || P[c] == 0 || P[b] + 1 >= t_.ext_points(b) || P[c] + 1 >= t_.ext_points(c)) return false;
-    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
     for(int q = 0; q < 4; ++q) {
       std::size_t C[3] = {P[0], P[1], P[2]};
-      C[b] -= db[q];
-      C[c] -= dc[q];
+      C[b] -= ring_db_3[q];
+      C[c] -= ring_dc_3[q];
       if(a_.level(t_.cell_index(C[0], C[1], C[2])) > 0) return true;
     }
     return false;
@@ -875,24 +900,8 @@ public:
   void walk(const std::size_t P[3], int a, Edge_sink_3& out, const std::vector<std::uint32_t>& gp_vid,
             const std::vector<std::uint32_t>& piece_vid, Tetrahedral_mesh_3& mesh) const
   {
-    std::size_t lv[4];
-    leaves(P, a, lv);
-    if(distinct(lv) < 3) return; // inside a leaf or inside a leaf's face
-    if(P[a] > 0) {
-      std::size_t Q[3] = {P[0], P[1], P[2]}, pv[4];
-      --Q[a];
-      leaves(Q, a, pv);
-      if(std::equal(lv, lv + 4, pv)) return; // not the first segment of its minimal edge
-    }
-    std::size_t len = 1;
-    for(;;) {
-      std::size_t Q[3] = {P[0], P[1], P[2]}, nv[4];
-      Q[a] += len;
-      if(Q[a] + 1 >= t_.ext_points(a)) break;
-      leaves(Q, a, nv);
-      if(!std::equal(lv, lv + 4, nv)) break;
-      ++len;
-    }
+    std::size_t lv[4], len = 0;
+    if(!a_.minimal_edge(P, a, lv, len)) return;
     const std::size_t p = t_.point_index(P[0], P[1], P[2]), q = p + len * t_.point_stride(a);
     const std::uint32_t* lab = t_.labels();
     const std::uint32_t lp = lab[p], lq = lab[q];
@@ -911,12 +920,7 @@ public:
     if(lp != lq) {
       node = out.node++;
       if(out.mesh) {
-        // The labels along a minimal edge change once (section 8): the node is on that segment.
-        std::size_t s = 0;
-        while(s + 1 < len && lab[p + s * t_.point_stride(a)] == lab[p + (s + 1) * t_.point_stride(a)]) ++s;
-        std::array<std::size_t, 3> e = {P[0], P[1], P[2]};
-        e[a] += s;
-        const Vec_3 x = m_.edge_node(e, a);
+        const Vec_3 x = a_.minimal_edge_node(P, a, len);
         mesh.points[node] = Tetrahedral_mesh_3::Point_3(x[0], x[1], x[2]);
       }
     }
@@ -924,26 +928,6 @@ public:
   }
 
 private:
-  // Leaves of the four cells around the segment, in the ring order of Rings_3.
-  void leaves(const std::size_t P[3], int a, std::size_t lv[4]) const
-  {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
-    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
-    for(int q = 0; q < 4; ++q) {
-      std::size_t C[3] = {P[0], P[1], P[2]};
-      C[b] -= db[q];
-      C[c] -= dc[q];
-      lv[q] = a_.leaf(C[0], C[1], C[2]);
-    }
-  }
-  static int distinct(const std::size_t lv[4])
-  {
-    int n = 0;
-    for(int i = 0; i < 4; ++i)
-      if(lv[i] != lv[(i + 3) % 4]) ++n;
-    return n == 0 ? 1 : n;
-  }
-
   const Octree_3& t_;
   const Adaptive_octree_3<Oracle>& a_;
   const Minimizers_3<Oracle>& m_;
