@@ -558,7 +558,7 @@ private:
               any = any || clipped(cells[q]);
             }
             if(!any) continue;
-            for(int q = 0; q < 4; ++q) lv[q] = leaf(cells[q][0], cells[q][1], cells[q][2]);
+            leaves_around(P, a, lv);
             int n = 0;
             for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
             if(n < 3) continue;
@@ -705,16 +705,19 @@ private:
       cells[q][b] -= ring_db_3[q];
       cells[q][c] -= ring_dc_3[q];
     }
+    const std::uint32_t* lab = t_.labels();
+    const std::size_t pid = t_.point_index(P[0], P[1], P[2]), qid = pid + len * t_.point_stride(a);
+    const std::uint32_t lp = lab[pid], lq = lab[qid];
+    const bool mp = is_meshed_label_3(lp, mesh_background), mq = is_meshed_label_3(lq, mesh_background);
+    if(!mp && !mq) return;
     // The ring at QEF and safe positions (a finest member may be at either).
     Point_3 pos[4][2];
     int cq[4], k = 0;
-    bool fine[4], big = false;
+    bool fine[4];
     for(int q = 0; q < 4; ++q)
       if(k == 0 || lv[q] != lv[q - 1]) {
         const std::size_t* X = cells[q];
-        const int L = level_[t_.cell_index(X[0], X[1], X[2])];
-        fine[k] = L == 0;
-        big = big || L >= split_level_3;
+        fine[k] = level_[t_.cell_index(X[0], X[1], X[2])] == 0;
         std::size_t O[3];
         origin(X, O);
         const Vec_3 x = fine[k] ? m_.piece(X[0], X[1], X[2], 0, true) : coarse_piece(O, true);
@@ -724,12 +727,6 @@ private:
         cq[k++] = q;
       }
     if(lv[3] == lv[0]) --k;
-    if(!big) return;
-    const std::uint32_t* lab = t_.labels();
-    const std::size_t pid = t_.point_index(P[0], P[1], P[2]), qid = pid + len * t_.point_stride(a);
-    const std::uint32_t lp = lab[pid], lq = lab[qid];
-    const bool mp = is_meshed_label_3(lp, mesh_background), mq = is_meshed_label_3(lq, mesh_background);
-    if(!mp && !mq) return;
     std::size_t Q[3] = {P[0], P[1], P[2]};
     Q[a] += len;
     const Point_3 pp(t_.coord(0, P[0]), t_.coord(1, P[1]), t_.coord(2, P[2]));
