@@ -10,6 +10,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/qef_3.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <Eigen/Dense>
 
@@ -134,6 +135,18 @@ public:
         }
     for(std::size_t L = 0; L < h.size(); ++L) c.emplace_back("cells_level_" + std::to_string(L), h[L]);
     return c;
+  }
+
+  // Builds the leaves as the mesher's named parameters ask: `approximation_error` in voxels of
+  // the smallest spacing, `max_cell_size` in voxels, balanced, large leaves split where their
+  // QEF minimizers would need the repair.
+  template <class Loop>
+  void build(const parameters::Named_parameters& np, const Loop& loop)
+  {
+    const auto& sp = o_.spacing();
+    const double vox = std::min(std::min(double(sp[0]), double(sp[1])), double(sp[2]));
+    build(np.approximation_error_ * vox, np.max_cell_size_ / t_.cell_size(), np.svd_threshold_, true, np.use_qef_,
+          np.mesh_background_, loop);
   }
 
   // Builds the leaves. t_.kind must hold the uniform split decisions. `tolerance` is in world
@@ -895,7 +908,7 @@ public:
   }
 
   void walk(const std::size_t P[3], int a, Edge_sink_3& out, const std::vector<std::uint32_t>& gp_vid,
-            const std::vector<std::uint32_t>& piece_vid, Tetrahedral_mesh_3& mesh) const
+            const std::vector<std::uint32_t>& piece_vid) const
   {
     std::size_t lv[4], len = 0;
     if(!a_.minimal_edge(P, a, lv, len)) return;
@@ -918,7 +931,7 @@ public:
       node = out.node++;
       if(out.mesh) {
         const Vec_3 x = a_.minimal_edge_node(P, a, len);
-        mesh.points[node] = Tetrahedral_mesh_3::Point_3(x[0], x[1], x[2]);
+        out.mesh->points[node] = Tetrahedral_mesh_3::Point_3(x[0], x[1], x[2]);
       }
     }
     emit_edge_3(out, lp, gp_vid[p], lq, gp_vid[q], ring, k, node, bg_);

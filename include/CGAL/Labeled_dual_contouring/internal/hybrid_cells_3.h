@@ -9,6 +9,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 namespace CGAL {
 namespace Labeled_dual_contouring {
@@ -95,6 +96,68 @@ public:
 private:
   const Octree_3& t_;
 };
+
+// Ambiguous cells (by their corner labels, ambiguity_3.h) and the cells that split with them.
+struct Split_cell_counts_3
+{
+  std::size_t ambiguous_face = 0, ambiguous_body = 0, split_pad = 0;
+};
+
+// Sets tree.kind for every cell: an ambiguous image cell is split_image (12 tetrahedra); a
+// face-pad cell is split_pad (two pieces) when the face it shares with the image is split, so
+// that both cells of every face take the same decision. `loop` runs over the z-layers of cells.
+template <class Loop>
+Split_cell_counts_3 mark_split_cells_3(Octree_3& tree, const Hybrid_complex_3& hyb, const Loop& loop)
+{
+  const std::size_t ncx = tree.ext_cells(0), ncy = tree.ext_cells(1), ncz = tree.ext_cells(2);
+  tree.kind.assign(tree.number_of_cells(), Octree_3::single_piece);
+  std::vector<std::size_t> face_amb(ncz, 0), body_amb(ncz, 0), pad_split(ncz, 0);
+  loop(0, ncz, [&](std::size_t K) {
+    if(tree.cell_padded(2, K)) return;
+    std::uint32_t c[8];
+    for(std::size_t J = 1; J + 1 < ncy; ++J)
+      for(std::size_t I = 1; I + 1 < ncx; ++I) {
+        hyb.cell_labels(I, J, K, c);
+        const Cell_ambiguity a = classify_cell_3(c);
+        if(a == Cell_ambiguity::none) continue;
+        tree.kind[tree.cell_index(I, J, K)] = Octree_3::split_image;
+        if(a == Cell_ambiguity::face) ++face_amb[K]; else ++body_amb[K];
+      }
+  });
+  const std::uint32_t* lab = tree.labels();
+  loop(0, ncz, [&](std::size_t K) {
+    for(std::size_t J = 0; J < ncy; ++J)
+      for(std::size_t I = 0; I < ncx; ++I) {
+        const std::size_t CC[3] = {I, J, K};
+        int npad = 0, pa = -1;
+        for(int a = 0; a < 3; ++a)
+          if(tree.cell_padded(a, CC[a])) { ++npad; pa = a; }
+        if(npad != 1) continue;
+        std::size_t N[3] = {I, J, K};
+        if(CC[pa] == 0) ++N[pa]; else --N[pa];
+        bool split;
+        if(tree.cell_padded(pa, N[pa])) {
+          // One grid point thick along pa: no image cell behind the face, which is split when it
+          // has a diagonal pattern itself (both pad cells see the same face).
+          const std::size_t base = tree.point_index(I, J, K) + (CC[pa] == 0 ? tree.point_stride(pa) : 0);
+          split = face_has_diagonal_pattern_3(lab[hyb.face_point(base, pa, 0)], lab[hyb.face_point(base, pa, 1)],
+                                              lab[hyb.face_point(base, pa, 2)], lab[hyb.face_point(base, pa, 3)]);
+        } else
+          split = tree.kind[tree.cell_index(N[0], N[1], N[2])] == Octree_3::split_image;
+        if(split) {
+          tree.kind[tree.cell_index(I, J, K)] = Octree_3::split_pad;
+          ++pad_split[K];
+        }
+      }
+  });
+  Split_cell_counts_3 n;
+  for(std::size_t K = 0; K < ncz; ++K) {
+    n.ambiguous_face += face_amb[K];
+    n.ambiguous_body += body_amb[K];
+    n.split_pad += pad_split[K];
+  }
+  return n;
+}
 
 } // namespace internal
 } // namespace Labeled_dual_contouring

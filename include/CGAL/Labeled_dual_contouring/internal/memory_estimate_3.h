@@ -12,8 +12,8 @@ namespace internal {
 
 // What labeled_dual_contouring_3() will hold at its peak, from counts it knows before the large
 // allocations (the count pass of the extraction gives the exact vertex, tet and triangle counts).
-// The terms follow the arrays of labeled_dual_contouring_3.h, smoothing_3.h and the writers; they
-// are bytes per item, rounded up. Calibrated against VmHWM in bench/README.md ("Memory estimate").
+// The terms follow the arrays of the 3D stages (vertex_ids_3.h, orientation_repair_3.h,
+// smoothing_3.h) and the writers; they are bytes per item, rounded up. Calibrated against VmHWM in bench/README.md ("Memory estimate").
 struct Memory_counts_3
 {
   std::size_t ext_points = 0, cells = 0, pieces = 0, split_cells = 0, pad_diagonals = 0;

@@ -14,6 +14,7 @@
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 
@@ -200,6 +201,35 @@ inline std::size_t smooth_tetrahedral_mesh_3(Tetrahedral_mesh_3& mesh, int itera
     }
   }
   return accepted;
+}
+
+// The mesher's smoothing stage: only minimizers and centres (vertices [first, end)) move, each
+// within its hybrid cell, so every element stays local; grid points and edge nodes are fixed,
+// box and triple-line vertices are fixed by the smoother itself.
+inline std::size_t smooth_within_cells_3(Tetrahedral_mesh_3& mesh, const Octree_3& tree, std::size_t first,
+                                         std::size_t end, int iterations)
+{
+  std::vector<char> fixed(mesh.points.size(), 1);
+  std::vector<std::array<double, 6>> bounds(mesh.points.size());
+  for(std::size_t v = first; v < end; ++v) {
+    fixed[v] = 0;
+    for(int a = 0; a < 3; ++a) {
+      const double x = mesh.points[v][a];
+      std::size_t lo = 0, hi = tree.ext_points(a) - 1; // largest coord <= x, smallest >= x
+      if(!(tree.coord(a, lo) <= x) || !(x <= tree.coord(a, hi))) { fixed[v] = 1; break; }
+      std::size_t b = lo, e = hi;
+      while(e - b > 1) {
+        const std::size_t m = (b + e) / 2;
+        if(tree.coord(a, m) <= x) b = m; else e = m;
+      }
+      lo = b; hi = e;
+      if(tree.coord(a, hi) <= x) lo = hi;
+      if(x <= tree.coord(a, lo)) hi = lo;
+      bounds[v][a] = tree.coord(a, lo);
+      bounds[v][a + 3] = tree.coord(a, hi);
+    }
+  }
+  return smooth_tetrahedral_mesh_3(mesh, iterations, fixed, &bounds);
 }
 
 } // namespace internal

@@ -13,6 +13,13 @@
 #include <functional>
 #include <mutex>
 #include <string>
+#include <utility>
+#include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+#endif
 
 namespace CGAL {
 namespace Labeled_dual_contouring {
@@ -70,6 +77,53 @@ private:
   double best_ = 0;
   bool reported_ = false, finished_ = false;
   std::chrono::steady_clock::time_point start_;
+};
+
+// Runs f(i) for i in [b, e), with TBB when asked and available. Callers write only to
+// per-index storage, so the result never depends on the schedule.
+class Layer_loop_3
+{
+public:
+  explicit Layer_loop_3(bool parallel) : parallel_(parallel) {}
+  template <class F>
+  void operator()(std::size_t b, std::size_t e, const F& f) const
+  {
+    if(b >= e) return;
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel_) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(b, e, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+        for(std::size_t i = r.begin(); i != r.end(); ++i) f(i);
+      });
+      return;
+    }
+#endif
+    for(std::size_t i = b; i < e; ++i) f(i);
+  }
+
+private:
+  bool parallel_;
+};
+
+// Wall time of each stage of a run, in the order the stages ran (Mesh_statistics_3::stage_seconds).
+class Stage_clock_3
+{
+public:
+  // Ends the running stage under `name`, starts the next one, and returns the stage's seconds.
+  double lap(const char* name)
+  {
+    const auto t = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(t - last_).count();
+    times_.emplace_back(name, s);
+    last_ = t;
+    return s;
+  }
+  // Seconds of the running stage so far.
+  double running() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - last_).count(); }
+  const std::vector<std::pair<std::string, double>>& times() const { return times_; }
+
+private:
+  std::chrono::steady_clock::time_point last_ = std::chrono::steady_clock::now();
+  std::vector<std::pair<std::string, double>> times_;
 };
 
 // A layer loop that counts every finished layer into a stage's progress, so that a stage made of
