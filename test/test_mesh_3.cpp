@@ -851,3 +851,53 @@ TEST(Mesh_3, AdaptiveGrainVolumesWithinOnePercent)
     }, image);
   }
 }
+
+// 2:1 balance, except that a leaf of one material may have neighbours two levels finer
+// (algorithm.md section 8, "Balance"): its minimizer is its centre, which the repair never moves.
+// Checked on the octree itself: no interface leaf has a neighbour more than one level finer, no
+// leaf one more than two, and the bundled example has one-material leaves graded two levels.
+TEST(Mesh_3, AdaptiveBalanceTwoLevelsOnlyNextToOneMaterialLeaves)
+{
+  using namespace LDC::internal;
+  const auto image = LDC::IO::read_label_image(std::string(LDC_SOURCE_DIR) + "/examples/data/n27_grains.nrrd");
+  std::visit([&](const auto& im) {
+    typedef std::decay_t<decltype(im)> Image;
+    const Layer_loop_3 loop(false);
+    Octree_3 tree(im, 1);
+    tree.load_labels(im, loop);
+    const Hybrid_complex_3 hyb(tree);
+    mark_split_cells_3(tree, hyb, loop);
+    const Minimizers_3<Image> mins(im, tree, params::default_values().svd_threshold_);
+    Adaptive_octree_3<Image> adapt(im, tree, mins);
+    adapt.build(params::default_values(), loop);
+    ASSERT_TRUE(adapt.active());
+    const std::uint32_t* lab = tree.labels();
+    const std::size_t M[3] = {tree.ext_cells(0) - 2, tree.ext_cells(1) - 2, tree.ext_cells(2) - 2};
+    std::size_t two_level = 0, one_material_leaves = 0, interface_leaves = 0;
+    for(std::size_t K = 1; K <= M[2]; ++K)
+      for(std::size_t J = 1; J <= M[1]; ++J)
+        for(std::size_t I = 1; I <= M[0]; ++I) {
+          const std::size_t cid = tree.cell_index(I, J, K);
+          const int L = adapt.level(cid);
+          if(L < 2 || !adapt.is_origin(cid)) continue;
+          const std::size_t C[3] = {I, J, K};
+          std::size_t lo[3], hi[3];
+          adapt.extent(C, lo, hi);
+          bool one = true;
+          for(int c = 1; c < 8; ++c)
+            one &= lab[tree.point_index((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2])]
+                   == lab[tree.point_index(lo[0], lo[1], lo[2])];
+          ++(one ? one_material_leaves : interface_leaves);
+          int finest = L;
+          for(std::size_t k = std::max<std::size_t>(1, K - 1); k <= std::min(M[2], hi[2]); ++k)
+            for(std::size_t j = std::max<std::size_t>(1, J - 1); j <= std::min(M[1], hi[1]); ++j)
+              for(std::size_t i = std::max<std::size_t>(1, I - 1); i <= std::min(M[0], hi[0]); ++i)
+                finest = std::min(finest, adapt.level(tree.cell_index(i, j, k)));
+          EXPECT_LE(L - finest, one ? 2 : 1) << "leaf at " << I << " " << J << " " << K << " level " << L;
+          two_level += (L - finest == 2);
+        }
+    EXPECT_GT(two_level, 0u);
+    EXPECT_GT(one_material_leaves, 0u);
+    EXPECT_GT(interface_leaves, 0u);
+  }, image);
+}

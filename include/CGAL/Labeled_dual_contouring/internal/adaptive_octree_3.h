@@ -783,8 +783,11 @@ private:
         for(std::size_t i = i0; i < ie; ++i) level_[t_.cell_index(i, j, k)] = std::uint8_t(L);
   }
 
-  // Splits any image leaf with a neighbour (face, edge or corner) more than one level finer,
-  // until none is left. The children of a split leaf are the leaves it was merged from.
+  // Splits any image leaf with a neighbour (face, edge or corner) more than one level finer (more
+  // than two for a leaf of one material), until none is left. The children of a split leaf are
+  // the leaves it was merged from. A one-material leaf's minimizer is its centre, its safe
+  // position, which the repair never moves; so grading two levels at a time next to it costs
+  // tets' shape, not accuracy (bench/README, "Two-level grading inside grains").
   void balance_levels(const std::array<std::size_t, 3>& M)
   {
     const std::size_t lim[3] = {M[0], M[1], M[2]}; // image cells are 1..M
@@ -804,13 +807,14 @@ private:
               lo[a] = std::max<std::size_t>(1, C[a] - 1);
               hi[a] = std::min(lim[a], e[a]);
             }
+            const int gap = one_material_leaf(C, e) ? 2 : 1;
             bool split = false;
             for(std::size_t k = lo[2]; k <= hi[2] && !split; ++k)
               for(std::size_t j = lo[1]; j <= hi[1] && !split; ++j)
                 for(std::size_t i = lo[0]; i <= hi[0] && !split; ++i) {
                   const bool inside = i >= I && i < e[0] && j >= J && j < e[1] && k >= K && k < e[2];
                   if(inside) { i = e[0] - 1; continue; }
-                  if(level_[t_.cell_index(i, j, k)] + 1 < L) split = true;
+                  if(level_[t_.cell_index(i, j, k)] + gap < L) split = true;
                 }
             if(split) {
               ++count_[5];
@@ -819,6 +823,17 @@ private:
             }
           }
     }
+  }
+
+  // The leaf with lowest point lo and far corner hi carries one label at its corners, hence
+  // (merge rule (b), by induction) at every lattice point inside it.
+  bool one_material_leaf(const std::size_t lo[3], const std::size_t hi[3]) const
+  {
+    const std::uint32_t* lab = t_.labels();
+    const std::uint32_t l0 = lab[t_.point_index(lo[0], lo[1], lo[2])];
+    for(int c = 1; c < 8; ++c)
+      if(lab[t_.point_index((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2])] != l0) return false;
+    return true;
   }
 
   // A pad cell takes the level of the image cell behind it (clamping each padded axis into the
