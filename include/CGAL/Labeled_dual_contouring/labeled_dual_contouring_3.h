@@ -114,8 +114,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   counts.splits = mark_split_cells_3(tree, hyb, octree_loop);
   octree_progress.finish();
   // Adaptive octree (section 8): topology-safe leaves above one cell, one piece each.
-  const Minimizers_3<Oracle> tree_mins(oracle, tree, np.svd_threshold_);
-  Adaptive_octree_3<Oracle> adapt(oracle, tree, tree_mins);
+  const Minimizers_3<Oracle> mins(oracle, tree, np.svd_threshold_);
+  Adaptive_octree_3<Oracle> adapt(oracle, tree, mins);
   if(np.adaptive_) adapt.build(np, loop);
   counts.pieces = number_pieces_3(tree, adapt);
   clock.lap("octree");
@@ -124,7 +124,6 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   Stage_progress_3 ids_progress(np, "vertex ids", tree.ext_cells(2) + 3 * tree.ext_points(2) - 2);
   const Stepping_loop_3<Layer_loop_3> ids_loop{loop, ids_progress};
   const Vertex_ids_3 ids = number_vertices_3(tree, hyb, adapt, counts.pieces, bg, ids_loop);
-  const Minimizers_3<Oracle> mins(oracle, tree, np.svd_threshold_);
   const Mixed_level_edges_3<Oracle> mixed(tree, adapt, mins, bg);
   const Extraction_walk_3<Oracle> walk(tree, hyb, mins, mixed, ids, adapt.active(), bg);
   const Layer_offsets_3 layers = walk.count(ids_loop);
@@ -140,7 +139,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   placement.place_all(mesh, np.use_qef_, loop, np);
   clock.lap("minimizers");
   walk.extract(layers, mesh, loop, np);
-  clock.lap("extraction");
+  counts.extraction_seconds = clock.lap("extraction");
   counts.repair = repair_orientation_3(mesh, placement, np.use_qef_, loop, np);
   clock.lap("repair");
 

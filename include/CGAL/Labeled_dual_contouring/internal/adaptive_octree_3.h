@@ -301,8 +301,8 @@ public:
   }
   bool is_origin(std::size_t cid) const
   {
-    const std::size_t C[3] = {cid % t_.ext_cells(0), (cid / t_.ext_cells(0)) % t_.ext_cells(1),
-                              cid / (t_.ext_cells(0) * t_.ext_cells(1))};
+    std::size_t C[3];
+    t_.cell_coords(cid, C);
     std::size_t O[3];
     origin(C, O);
     return O[0] == C[0] && O[1] == C[1] && O[2] == C[2];
@@ -606,8 +606,8 @@ private:
     std::size_t n = 0;
     for(std::size_t cid : bad) { // distinct leaves: splitting one leaves the others as they are
       const int L = level_[cid];
-      const std::size_t O[3] = {cid % t_.ext_cells(0), (cid / t_.ext_cells(0)) % t_.ext_cells(1),
-                                cid / (t_.ext_cells(0) * t_.ext_cells(1))};
+      std::size_t O[3];
+      t_.cell_coords(cid, O);
       set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
       ++n;
     }
@@ -647,7 +647,8 @@ private:
       loop(0, big.size(), [&](std::size_t n) {
         const std::size_t cid = big[n];
         if(checked_levels_[cid] != level_[cid]) { keep[n] = 1; return; }
-        const std::size_t C[3] = {cid % nc[0], (cid / nc[0]) % nc[1], cid / (nc[0] * nc[1])};
+        std::size_t C[3];
+        t_.cell_coords(cid, C);
         std::size_t lo[3], hi[3];
         extent(C, lo, hi);
         for(int x = 0; x < 3; ++x) {
@@ -673,7 +674,8 @@ private:
     std::vector<std::vector<std::size_t>> bad_in(big.size());
     loop(0, big.size(), [&](std::size_t n) {
       const std::size_t cid = big[n];
-      const std::size_t C[3] = {cid % nc[0], (cid / nc[0]) % nc[1], cid / (nc[0] * nc[1])};
+      std::size_t C[3];
+      t_.cell_coords(cid, C);
       std::size_t lo[3], hi[3];
       extent(C, lo, hi);
       // Every unit segment on the leaf's surface, along either axis of its face.
@@ -693,7 +695,8 @@ private:
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
     for(std::size_t c : bad) {
       const int L = level_[c];
-      const std::size_t O[3] = {c % nc[0], (c / nc[0]) % nc[1], c / (nc[0] * nc[1])};
+      std::size_t O[3];
+      t_.cell_coords(c, O);
       set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
     }
     count_[7] += bad.size();

@@ -63,6 +63,15 @@ public:
     const Octree_3& tree = t_;
     const std::uint32_t* lab = tree.labels();
     const std::size_t nex = tree.ext_points(0), ney = tree.ext_points(1);
+    // The node of a changing diagonal or internal edge: the midpoint of its ends.
+    auto grid_position = [&](std::size_t pid) {
+      std::size_t P[3];
+      tree.point_coords(pid, P);
+      return mins_.point(P[0], P[1], P[2]);
+    };
+    auto midpoint = [](const Vec_3& x, const Vec_3& y) {
+      return Point_3(0.5 * (x[0] + y[0]), 0.5 * (x[1] + y[1]), 0.5 * (x[2] + y[2]));
+    };
     const std::size_t ncx = tree.ext_cells(0), ncy = tree.ext_cells(1), ncz = tree.ext_cells(2);
     const std::vector<std::uint32_t>& gp_vid = ids_.grid_point;
     Tetrahedral_mesh_3* mesh = out.mesh;
@@ -79,13 +88,7 @@ public:
       std::uint32_t c = no_vertex_3;
       if(lp != lq) {
         c = out.node++;
-        if(mesh) {
-          const std::size_t A[3] = {pp % nex, (pp / nex) % ney, pp / (nex * ney)};
-          const std::size_t B[3] = {qq % nex, (qq / nex) % ney, qq / (nex * ney)};
-          mesh->points[c] = Point_3(0.5 * (tree.coord(0, A[0]) + tree.coord(0, B[0])),
-                                    0.5 * (tree.coord(1, A[1]) + tree.coord(1, B[1])),
-                                    0.5 * (tree.coord(2, A[2]) + tree.coord(2, B[2])));
-        }
+        if(mesh) mesh->points[c] = midpoint(grid_position(pp), grid_position(qq));
       }
       emit_edge_3(out, lp, gp_vid[pp], lq, gp_vid[qq], vring, k, c, bg_);
     };
@@ -134,11 +137,7 @@ public:
         std::uint32_t c = no_vertex_3;
         if(lc != lq) {
           c = out.node++;
-          if(mesh) {
-            const std::size_t Q[3] = {q % nex, (q / nex) % ney, q / (nex * ney)};
-            mesh->points[c] = Point_3(0.5 * (cx[0] + tree.coord(0, Q[0])), 0.5 * (cx[1] + tree.coord(1, Q[1])),
-                                      0.5 * (cx[2] + tree.coord(2, Q[2])));
-          }
+          if(mesh) mesh->points[c] = midpoint(cx, grid_position(q));
         }
         emit_edge_3(out, lc, vc, lq, gp_vid[q], vring, k, c, bg_);
       }

@@ -32,6 +32,7 @@ struct Meshing_counts_3
   Piece_counts_3 pieces;
   Repair_counts_3 repair;
   std::size_t estimated_peak_bytes = 0;
+  double extraction_seconds = 0;
 };
 
 // Fills `s`; its own time is the clock's running stage, recorded as "statistics".
@@ -62,9 +63,7 @@ void fill_meshing_statistics_3(Mesh_statistics_3& s, const Oracle& oracle, const
   s.repair_rounds = n.repair.rounds;
   s.estimated_peak_bytes = n.estimated_peak_bytes;
   s.stage_seconds = clock.times();
-  double ext = 0;
-  for(const auto& t : clock.times())
-    if(t.first == "extraction") ext = t.second;
+  const double ext = n.extraction_seconds;
   s.extraction_tets_per_second = ext > 0 ? double(mesh.tetrahedra.size()) / ext : 0;
   // Voxel volume per label present (statistics only: one pass, cached lookups).
   const auto& sp = oracle.spacing();

@@ -99,6 +99,19 @@ public:
 
   std::size_t point_index(std::size_t I, std::size_t J, std::size_t K) const { return I + ne_[0] * (J + ne_[1] * K); }
   std::size_t cell_index(std::size_t I, std::size_t J, std::size_t K) const { return I + nc_[0] * (J + nc_[1] * K); }
+  // The inverses of point_index and cell_index.
+  void point_coords(std::size_t pid, std::size_t P[3]) const
+  {
+    P[0] = pid % ne_[0];
+    P[1] = (pid / ne_[0]) % ne_[1];
+    P[2] = pid / (ne_[0] * ne_[1]);
+  }
+  void cell_coords(std::size_t cid, std::size_t C[3]) const
+  {
+    C[0] = cid % nc_[0];
+    C[1] = (cid / nc_[0]) % nc_[1];
+    C[2] = cid / (nc_[0] * nc_[1]);
+  }
   std::size_t point_stride(int a) const { return a == 0 ? 1 : (a == 1 ? ne_[0] : ne_[0] * ne_[1]); }
   std::size_t cell_stride(int a) const { return a == 0 ? 1 : (a == 1 ? nc_[0] : nc_[0] * nc_[1]); }
 

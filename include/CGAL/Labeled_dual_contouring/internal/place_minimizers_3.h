@@ -60,11 +60,10 @@ public:
         prog.step();
       });
     }
-    const std::size_t ncx = t_.ext_cells(0), ncy = t_.ext_cells(1);
     for(std::size_t i = 0; i < ids_.split_cells.size(); ++i)
       if(ids_.centre[i] != no_vertex_3) {
-        const std::size_t cid = ids_.split_cells[i];
-        const std::size_t C[3] = {cid % ncx, (cid / ncx) % ncy, cid / (ncx * ncy)};
+        std::size_t C[3];
+        t_.cell_coords(ids_.split_cells[i], C);
         const Vec_3 x = m_.cell_centre(C);
         mesh.points[ids_.centre[i]] = Point_3(x[0], x[1], x[2]);
       }

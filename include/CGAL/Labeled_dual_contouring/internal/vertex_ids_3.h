@@ -157,7 +157,8 @@ Vertex_ids_3 number_vertices_3(const Octree_3& tree, const Hybrid_complex_3& hyb
     if(tree.kind[c] == Octree_3::split_image) ids.split_cells.push_back(c);
   for(std::size_t c = 0; c < ncell; ++c) {
     if(tree.kind[c] != Octree_3::split_pad) continue;
-    const std::size_t CC[3] = {c % ncx, (c / ncx) % ncy, c / (ncx * ncy)};
+    std::size_t CC[3];
+    tree.cell_coords(c, CC);
     for(int a = 0; a < 3; ++a)
       if(CC[a] == 0 && tree.grid_points(a) == 1) ids.pad_diagonals.emplace_back(c, a);
   }
