@@ -60,20 +60,37 @@ inline std::size_t random_operations(const LDC::Tetrahedral_mesh_3& mesh, std::s
   const auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
   Cell_flipper_3 flipper(C);
   Vertex_smoother_3 smoother(C, strata, R);
+  Edge_collapser_3 collapser(C, strata);
   std::size_t applied = 0, bad = 0;
   std::vector<Cell_handle> star;
   for(std::size_t op = 0; op < operations; ++op) {
-    // A random finite cell around a random vertex (vertices outlive every operation).
+    // A random finite cell around a random vertex still there (contractions remove some).
+    const auto vh = C.vertices[splitmix(seed) % C.vertices.size()];
+    if(vh == Improvement_complex_3::Vertex_handle()) continue;
     star.clear();
-    C.tds.incident_cells(C.vertices[splitmix(seed) % C.vertices.size()], std::back_inserter(star));
+    C.tds.incident_cells(vh, std::back_inserter(star));
     std::vector<Cell_handle> finite;
     for(Cell_handle s : star)
       if(!C.is_infinite(s)) finite.push_back(s);
     if(finite.empty()) continue;
     Cell_handle c = finite[splitmix(seed) % finite.size()];
-    const int kind = int(splitmix(seed) % 3);
+    const int kind = int(splitmix(seed) % 4);
     Cell_flipper_3::Candidate cand;
     bool ok = false;
+    if(kind == 3) {
+      // A contraction of an edge of c, legal or not, without regard to quality (rarely: each
+      // removes a vertex).
+      if(splitmix(seed) % 8 != 0) continue;
+      const int i = int(splitmix(seed) % 4), j = (i + 1 + int(splitmix(seed) % 3)) % 4;
+      const auto v = c->vertex(i), u = c->vertex(j);
+      double q;
+      if(!collapser.evaluate(v, u, q, false)) continue;
+      collapser.contract(v, u);
+      ++applied;
+      for(Cell_handle s : collapser.last_cells())
+        bad += !epeck_positive(s->vertex(0)->point(), s->vertex(1)->point(), s->vertex(2)->point(), s->vertex(3)->point());
+      continue;
+    }
     if(kind == 0) ok = flipper.evaluate_face(c, int(splitmix(seed) % 4), cand, false);
     else if(kind == 1) {
       const int i = int(splitmix(seed) % 4), j = (i + 1 + int(splitmix(seed) % 3)) % 4;
@@ -101,6 +118,7 @@ inline std::size_t random_operations(const LDC::Tetrahedral_mesh_3& mesh, std::s
     ++applied;
   }
   EXPECT_EQ(bad, 0u);
+  EXPECT_TRUE(C.tds.is_valid(false)) << "TDS not valid";
   const LDC::Tetrahedral_mesh_3 out = improvement_complex_to_mesh_3(C);
   EXPECT_EQ(count_not_positive_epeck(out), 0u);
   EXPECT_EQ(out.interface_triangles.size(), R.triangles.size());

@@ -63,6 +63,57 @@ std::multiset<std::array<std::uint32_t, 5>> triangle_set(const Mesh& m)
   return s;
 }
 
+// The same with each interface vertex numbered by its rank among the interface vertices: equal for
+// two meshes whose interfaces are the same but whose other vertices differ (a contraction removes
+// material-interior vertices and the output is renumbered, in the order of the vertices left).
+std::multiset<std::array<std::uint32_t, 5>> ranked_triangle_set(const Mesh& m)
+{
+  std::set<std::uint32_t> used;
+  for(const auto& t : m.interface_triangles) used.insert(t.begin(), t.end());
+  std::map<std::uint32_t, std::uint32_t> rank;
+  for(std::uint32_t v : used) rank.emplace(v, std::uint32_t(rank.size()));
+  Mesh r = m;
+  for(auto& t : r.interface_triangles)
+    for(auto& v : t) v = rank.at(v);
+  return triangle_set(r);
+}
+
+// How many vertices lie exactly on each box plane (coordinate d at lo or hi), and whether every
+// boundary face (a face of one tetrahedron) lies in one of those planes.
+std::array<std::size_t, 6> box_plane_vertices(const Mesh& m, double lo, double hi, bool& faces_planar)
+{
+  std::array<std::size_t, 6> n{};
+  std::set<std::uint32_t> used;
+  for(const auto& T : m.tetrahedra) used.insert(T.begin(), T.end());
+  for(std::uint32_t v : used)
+    for(int d = 0; d < 3; ++d) {
+      n[2 * d] += m.points[v][d] == lo;
+      n[2 * d + 1] += m.points[v][d] == hi;
+    }
+  std::map<std::array<std::uint32_t, 3>, int> faces;
+  for(const auto& T : m.tetrahedra)
+    for(int i = 0; i < 4; ++i) {
+      std::array<std::uint32_t, 3> f;
+      for(int k = 0, j = 0; k < 4; ++k)
+        if(k != i) f[j++] = T[k];
+      std::sort(f.begin(), f.end());
+      ++faces[f];
+    }
+  faces_planar = true;
+  for(const auto& f : faces) {
+    if(f.second != 1) continue;
+    bool in_a_plane = false;
+    for(int d = 0; d < 3; ++d)
+      for(double plane : {lo, hi}) {
+        bool all = true;
+        for(std::uint32_t v : f.first) all &= m.points[v][d] == plane;
+        in_a_plane |= all;
+      }
+    faces_planar &= in_a_plane;
+  }
+  return n;
+}
+
 double worst_min_dihedral(const Mesh& m, double* worst_max = nullptr)
 {
   double w = 180, x = 0;
@@ -201,23 +252,32 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
   EXPECT_GT(st.vertex_moves, 0u);
   EXPECT_EQ(count_not_positive_epeck(im), 0u);
   EXPECT_EQ(neutral_failures(im, img), 0u);
-  // Interfaces: flips, smoothing and splits never touch them; only a tetrahedron moved across one
-  // does: a tent's three triangles become its base, an interface flip exchanges two for two. No
-  // interface vertex is new.
+  // Interfaces: flips, smoothing, splits and contractions never touch them; only a tetrahedron
+  // moved across one does: a tent's three triangles become its base (and its apex leaves the
+  // interface), an interface flip exchanges two for two. No interface vertex is new.
   EXPECT_GT(st.tent_removals + st.interface_flips, 0u);
   EXPECT_EQ(im.interface_triangles.size() + 2 * st.tent_removals, m.interface_triangles.size());
-  std::set<std::uint32_t> on_interface;
-  for(const auto& t : m.interface_triangles) on_interface.insert(t.begin(), t.end());
-  for(const auto& t : im.interface_triangles)
-    for(std::uint32_t v : t) EXPECT_TRUE(on_interface.count(v)) << "new interface vertex " << v;
+  auto interface_vertices = [](const Mesh& x) {
+    std::set<std::uint32_t> s;
+    for(const auto& t : x.interface_triangles) s.insert(t.begin(), t.end());
+    return s.size();
+  };
+  EXPECT_LE(interface_vertices(im), interface_vertices(m));
+  EXPECT_GE(interface_vertices(im) + st.tent_removals, interface_vertices(m));
+  // Contractions remove vertices, splits add them; no point is left unused.
+  EXPECT_GT(st.edge_collapses, 0u);
+  EXPECT_EQ(im.points.size() + st.edge_collapses, m.points.size() + st.edge_splits);
+  std::set<std::uint32_t> used;
+  for(const auto& T : im.tetrahedra) used.insert(T.begin(), T.end());
+  EXPECT_EQ(used.size(), im.points.size());
   const auto v0 = volumes(m), v1 = volumes(im);
   ASSERT_EQ(v0.size(), v1.size());
   for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 0.005 * e.second) << "material " << e.first;
-  // Box: whatever was on a box plane stays exactly on it.
-  for(std::size_t v = 0; v < m.points.size(); ++v)
-    for(int d = 0; d < 3; ++d)
-      for(double plane : {-0.5, 11.5})
-        if(m.points[v][d] == plane) EXPECT_EQ(im.points[v][d], plane);
+  // Box: as many vertices exactly on each plane as before, and every boundary face in a plane.
+  bool planar0 = false, planar1 = false;
+  EXPECT_EQ(box_plane_vertices(im, -0.5, 11.5, planar1), box_plane_vertices(m, -0.5, 11.5, planar0));
+  EXPECT_TRUE(planar0);
+  EXPECT_TRUE(planar1);
 }
 
 TEST(Improvement, VolumeBudgetBoundsEveryMaterialsChange)
@@ -272,7 +332,7 @@ TEST(Improvement, BackgroundAndDeterminism)
   EXPECT_GT(worst_min_dihedral(a), worst_min_dihedral(m));
   EXPECT_EQ(count_not_positive_epeck(a), 0u);
   EXPECT_EQ(neutral_failures(a, o), 0u);
-  EXPECT_EQ(triangle_set(a), triangle_set(m));
+  EXPECT_EQ(ranked_triangle_set(a), ranked_triangle_set(m));
   EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(a.tetrahedra, b.tetrahedra);
   EXPECT_EQ(a.interface_triangles, b.interface_triangles);
@@ -574,7 +634,103 @@ TEST(RobustPredicates, GridSnappedMeshImprovedStaysPositiveExactly)
   EXPECT_GE(st.worst_quality_after, st.worst_quality_before);
   EXPECT_EQ(count_not_positive_epeck(im), 0u);
   EXPECT_EQ(neutral_failures(im, img), 0u);
-  EXPECT_EQ(triangle_set(im), triangle_set(m));
+  EXPECT_EQ(ranked_triangle_set(im), ranked_triangle_set(m));
+}
+
+// A material-interior vertex v at the centre of an octahedron, contracted onto its apex u = +x:
+// the new tetrahedra are the cones from u over the four faces around the other apex p, and the one
+// over (p, +y, +z) is within rounding error of flat when p is near the plane x + y + z = 1.
+TEST(RobustPredicates, ContractionRefusesWhatTheExactPredicateRejects)
+{
+  using namespace LDC::internal;
+  std::uint64_t seed = 4242;
+  std::size_t mismatches = 0, refused_mismatches = 0, accepted = 0;
+  const Point_3 v(0, 0, 0), u(1, 0, 0), y0(0, 1, 0), y1(0, -1, 0), z0(0, 0, 1), z1(0, 0, -1);
+  for(int t = 0; t < 4000; ++t) {
+    const double s = 0.1 + 0.8 * uniform(seed);
+    // On the plane through u, +y, +z, moved off it in the last bits; x < 0 keeps the star valid.
+    const double py = 2 * s + (uniform(seed) - 0.5) * 1e-15;
+    const Point_3 p(1 - py - s + (uniform(seed) - 0.5) * 1e-15, py, s);
+    if(!(p.x() < 0)) continue;
+    const std::vector<Point_3> pts = {v, u, y0, y1, z0, z1, p};
+    std::vector<std::array<std::uint32_t, 4>> tets;
+    for(std::uint32_t apex : {1u, 6u})
+      for(std::uint32_t a : {2u, 3u})
+        for(std::uint32_t b : {4u, 5u}) tets.push_back({0, apex, a, b});
+    const Mesh m = hand_mesh(pts, tets, std::vector<std::uint32_t>(8, 1));
+    Improvement_complex_3 C;
+    build_improvement_complex_3(m, C);
+    const auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+    ASSERT_EQ(S[0].kind, Move_kind_3::free);
+    Edge_collapser_3 collapser(C, S);
+    // The new tetrahedra: each of p's, with v replaced by u.
+    bool exact = true, naive = true;
+    for(const auto& T : m.tetrahedra) {
+      if(std::find(T.begin(), T.end(), 1u) != T.end()) continue;
+      std::array<Point_3, 4> q;
+      for(int k = 0; k < 4; ++k) q[k] = T[k] == 0 ? u : pts[T[k]];
+      exact &= CGAL::orientation(q[0], q[1], q[2], q[3]) == CGAL::POSITIVE;
+      naive &= naive_orientation(q[0], q[1], q[2], q[3]) > 0;
+    }
+    double quality;
+    const bool legal = collapser.evaluate(C.vertices[0], C.vertices[1], quality, false);
+    EXPECT_EQ(legal, exact);
+    if(naive != exact) {
+      ++mismatches;
+      refused_mismatches += naive && !legal;
+    }
+    if(legal) {
+      ++accepted;
+      collapser.contract(C.vertices[0], C.vertices[1]);
+      EXPECT_TRUE(C.tds.is_valid(false));
+      const Mesh out = improvement_complex_to_mesh_3(C);
+      EXPECT_EQ(out.points.size(), 6u);
+      EXPECT_EQ(out.tetrahedra.size(), 4u);
+      EXPECT_EQ(count_not_positive_epeck(out), 0u);
+      EXPECT_EQ(out.interface_triangles.size(), 8u); // the octahedron's faces
+    }
+  }
+  EXPECT_GT(accepted, 0u);
+  EXPECT_GT(mismatches, 0u) << "no configuration where double orientation is wrong";
+  EXPECT_GT(refused_mismatches, 0u) << "no contraction the double test would have accepted wrongly";
+}
+
+// Any legal contraction, wanted or not, keeps every interface, box face and material volume: the
+// cavity is retriangulated inside one material.
+TEST(Improvement, LegalContractionsKeepInterfacesVolumesAndTopology)
+{
+  using namespace LDC::internal;
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 3);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  Improvement_complex_3 C;
+  build_improvement_complex_3(m, C);
+  const auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+  Edge_collapser_3 collapser(C, S);
+  std::size_t done = 0, refused = 0;
+  std::vector<Improvement_complex_3::Vertex_handle> around;
+  for(std::size_t v = 0; v < C.vertices.size() && done < 300; v += 3) {
+    const auto vh = C.vertices[v];
+    if(vh == Improvement_complex_3::Vertex_handle() || S[v].kind != Move_kind_3::free) continue;
+    around.clear();
+    C.tds.adjacent_vertices(vh, std::back_inserter(around));
+    for(auto uh : around) {
+      double q;
+      if(!collapser.evaluate(vh, uh, q, false)) { ++refused; continue; }
+      collapser.contract(vh, uh);
+      ++done;
+      break;
+    }
+  }
+  EXPECT_GT(done, 100u);
+  EXPECT_GT(refused, 0u);
+  EXPECT_TRUE(C.tds.is_valid(false));
+  const Mesh out = improvement_complex_to_mesh_3(C);
+  EXPECT_EQ(out.points.size() + done, m.points.size());
+  EXPECT_EQ(count_not_positive_epeck(out), 0u);
+  EXPECT_EQ(ranked_triangle_set(out), ranked_triangle_set(m));
+  const auto v0 = volumes(m), v1 = volumes(out);
+  for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 1e-9 * e.second) << "material " << e.first;
+  EXPECT_EQ(neutral_failures(out, img), 0u);
 }
 
 TEST(RobustPredicates, RandomOperationsOnGridSnappedMesh)

@@ -4,6 +4,7 @@
 #define CGAL_LABELED_DUAL_CONTOURING_IMPROVE_TETRAHEDRAL_MESH_3_H
 
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/collapse_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/flips_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/insertion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
@@ -33,6 +34,7 @@ struct Improvement_statistics_3
   std::size_t vertex_moves = 0;
   std::size_t flips_2_3 = 0, flips_3_2 = 0, edge_removals = 0;
   std::size_t edge_splits = 0; ///< vertices inserted
+  std::size_t edge_collapses = 0; ///< material-interior vertices contracted onto a neighbour
   std::size_t tent_removals = 0;   ///< valence-3 interface vertices taken off their interface
   std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
@@ -45,8 +47,9 @@ struct Improvement_statistics_3
 /// Improves the worst elements of a labelled tetrahedral mesh (ours, or one read from a medit file)
 /// after Zhang & Qian 2012, section 6: vertices are classified into the paper's seven groups, then
 /// the worst tetrahedra are treated first, round after round: the best 2-3 flip, 3-2 flip or edge
-/// removal (Shewchuk's optimal ring triangulation) inside one material, else optimization-based
-/// smoothing of their vertices within their group, else the move of a tetrahedron folded over an
+/// removal (Shewchuk's optimal ring triangulation) inside one material, else the contraction of
+/// one of their edges ending at a material-interior vertex onto its other end, else
+/// optimization-based smoothing of their vertices within their group, else the move of a tetrahedron folded over an
 /// interface across it (the paper's removal of valence-3 interface vertices, or a 2-2 flip of an
 /// interface edge), else, when none of its vertices may move freely, the split of an edge through
 /// its material (a new material-interior vertex). Every accepted operation keeps all touched
@@ -55,7 +58,8 @@ struct Improvement_statistics_3
 /// their planes; a tetrahedron changes material only across an interface it is folded over, where
 /// each of the two materials meets it in one disc. So the returned mesh has the materials and the
 /// topology of the input, and its interfaces (the same vertices) within a tetrahedron's height of
-/// the input's.
+/// the input's. Points are renumbered without the contracted vertices, in the order of the rest
+/// (vertices inserted by splits come last).
 ///
 /// Named parameters: `improvement_rounds` (default 6), `improvement_threshold` (tetrahedra of a
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
@@ -94,6 +98,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   Material_volume_budget_3 volume_budget(C, np.improvement_volume_tolerance_);
   Vertex_smoother_3 smoother(C, strata, reference, &volume_budget);
   Edge_splitter_3 splitter(C, strata, reference);
+  Edge_collapser_3 collapser(C, strata);
   Cell_relabeler_3 relabeler(C, strata, &volume_budget);
   // Tetrahedra below this quality are worked on (the target is 15).
   const double threshold = np.improvement_threshold_;
@@ -124,6 +129,14 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   };
   // Smoothing of b's four vertices; the stars of those that moved are marked changed (their other
   // vertices see new neighbours' positions).
+  // Contraction of a free vertex of c onto a neighbour: the new cells' vertices are marked changed.
+  auto collapsed = [&](Cell_handle c) {
+    std::uint32_t removed, kept;
+    if(!collapser.improve(c, removed, kept)) return false;
+    for(Cell_handle n : collapser.last_cells()) mark_cell(n, round);
+    changed[kept] = round + 1;
+    return true;
+  };
   auto smoothed = [&](const Bad& b) {
     bool moved = false;
     for(std::uint32_t v : b.v)
@@ -160,9 +173,16 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       Cell_handle c;
       int i0, i1, i2, i3;
       const Vertex_handle* V = &C.vertices[0];
+      if(V[b.v[0]] == Vertex_handle() || V[b.v[1]] == Vertex_handle() || V[b.v[2]] == Vertex_handle() ||
+         V[b.v[3]] == Vertex_handle())
+        continue; // contracted
       if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
       if(Cell_flipper_3::quality(c) >= threshold) continue;
       if(flipped(c, b)) {
+        ++changes;
+        continue;
+      }
+      if(collapsed(c)) {
         ++changes;
         continue;
       }
@@ -195,6 +215,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   stats.flips_3_2 = flipper.counts.flips_3_2;
   stats.edge_removals = flipper.counts.edge_removals;
   stats.edge_splits = splitter.splits;
+  stats.edge_collapses = collapser.collapses;
   stats.tent_removals = relabeler.tents;
   stats.interface_flips = relabeler.edge_flips;
   progress.reach(rounds_end);

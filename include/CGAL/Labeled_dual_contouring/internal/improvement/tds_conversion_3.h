@@ -288,15 +288,28 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
   }
 }
 
+/// Output index of each vertex of the complex: the vertices left (a contraction removes some, see
+/// collapse_3.h), numbered in the order of their indices.
+inline std::vector<std::uint32_t> improvement_output_indices_3(const Improvement_complex_3& C)
+{
+  std::vector<std::uint32_t> at(C.vertices.size(), Improvement_complex_3::infinite_id);
+  std::uint32_t n = 0;
+  for(std::size_t v = 0; v < C.vertices.size(); ++v)
+    if(C.vertices[v] != Improvement_complex_3::Vertex_handle()) at[v] = n++;
+  return at;
+}
+
 /// The points of the complex and one interface triangle per face between cells of different
 /// labels (the pair rule of algorithm.md section 5: A meshed, A < B between two meshed materials;
-/// normal from A to B), in a canonical order; no tetrahedra.
+/// normal from A to B), in a canonical order; no tetrahedra. Vertex indices are those of
+/// `improvement_output_indices_3`.
 inline Tetrahedral_mesh_3 improvement_complex_interfaces_3(const Improvement_complex_3& C)
 {
   typedef Improvement_complex_3::Cell_handle Cell_handle;
   Tetrahedral_mesh_3 mesh;
-  mesh.points.resize(C.vertices.size());
-  for(std::size_t v = 0; v < C.vertices.size(); ++v) mesh.points[v] = C.vertices[v]->point();
+  const std::vector<std::uint32_t> at = improvement_output_indices_3(C);
+  for(std::size_t v = 0; v < C.vertices.size(); ++v)
+    if(at[v] != Improvement_complex_3::infinite_id) mesh.points.push_back(C.vertices[v]->point());
   struct Tri { std::array<std::uint32_t, 3> v; std::array<std::uint32_t, 2> m; };
   std::vector<Tri> tris;
   for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
@@ -308,7 +321,7 @@ inline Tetrahedral_mesh_3 improvement_complex_interfaces_3(const Improvement_com
       if(a == b) continue;
       if(!n->has_vertex(C.infinite) && !(a < b)) continue;
       Tri t;
-      for(int k = 0; k < 3; ++k) t.v[k] = c->vertex(improvement_face_3[i][k])->info();
+      for(int k = 0; k < 3; ++k) t.v[k] = at[c->vertex(improvement_face_3[i][k])->info()];
       // Rotate the smallest index first (orientation kept) for a canonical order.
       while(t.v[0] > t.v[1] || t.v[0] > t.v[2]) std::rotate(t.v.begin(), t.v.begin() + 1, t.v.end());
       t.m = {a, b};
@@ -329,10 +342,11 @@ inline Tetrahedral_mesh_3 improvement_complex_to_mesh_3(const Improvement_comple
 {
   typedef Improvement_complex_3::Cell_handle Cell_handle;
   Tetrahedral_mesh_3 mesh = improvement_complex_interfaces_3(C);
+  const std::vector<std::uint32_t> at = improvement_output_indices_3(C);
   for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
     Cell_handle c = it;
     if(c->has_vertex(C.infinite)) continue;
-    mesh.tetrahedra.push_back({c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()});
+    mesh.tetrahedra.push_back({at[c->vertex(0)->info()], at[c->vertex(1)->info()], at[c->vertex(2)->info()], at[c->vertex(3)->info()]});
     mesh.tetrahedron_materials.push_back(c->info());
   }
   // Canonical order (by sorted vertices), so that the output depends only on the final complex:
