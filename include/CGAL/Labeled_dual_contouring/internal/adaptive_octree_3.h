@@ -163,8 +163,9 @@ public:
     std::array<std::size_t, 3>& M = M_; // image cells per axis
     for(int a = 0; a < 3; ++a) M[a] = t_.grid_points(a) >= 2 ? t_.grid_points(a) - 1 : 0;
     if(M[0] == 0 || M[1] == 0 || M[2] == 0) { level_.clear(); return; }
-    // Cells near a split cell (image or pad) stay at the finest level, so that every ring
-    // holding a split piece is a uniform ring.
+    // The face and edge neighbours of a split cell (image or pad) stay at the finest level, so
+    // that every ring holding a split piece is a uniform ring: a ring is the cells around one
+    // edge, so it never holds a neighbour that shares only a corner, and those may merge.
     std::vector<std::uint8_t> prot(ncell, 0);
     for(std::size_t K = 0; K < ncz; ++K)
       for(std::size_t J = 0; J < ncy; ++J)
@@ -172,7 +173,8 @@ public:
           if(t_.kind[t_.cell_index(I, J, K)] == Octree_3::single_piece) continue;
           for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
             for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
-              for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i) prot[t_.cell_index(i, j, k)] = 1;
+              for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i)
+                if((i != I) + (j != J) + (k != K) < 3) prot[t_.cell_index(i, j, k)] = 1;
         }
     const Vec_3 ref = {t_.coord(0, 1), t_.coord(1, 1), t_.coord(2, 1)};
     std::vector<Qef_sum_3> prev, cur;
