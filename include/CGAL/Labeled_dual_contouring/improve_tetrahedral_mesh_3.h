@@ -127,16 +127,14 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
     for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
     return true;
   };
-  // Smoothing of b's four vertices; the stars of those that moved are marked changed (their other
-  // vertices see new neighbours' positions).
   // Contraction of a free vertex of c onto a neighbour: the new cells' vertices are marked changed.
   auto collapsed = [&](Cell_handle c) {
-    std::uint32_t removed, kept;
-    if(!collapser.improve(c, removed, kept)) return false;
+    if(!collapser.improve(c)) return false;
     for(Cell_handle n : collapser.last_cells()) mark_cell(n, round);
-    changed[kept] = round + 1;
     return true;
   };
+  // Smoothing of b's four vertices; the stars of those that moved are marked changed (their other
+  // vertices see new neighbours' positions).
   auto smoothed = [&](const Bad& b) {
     bool moved = false;
     for(std::uint32_t v : b.v)

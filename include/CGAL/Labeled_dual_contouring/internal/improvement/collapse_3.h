@@ -15,6 +15,7 @@
 // covered as often as the cavity's boundary winds around it, once), and the worst new quality is
 // strictly above the worst of the star.
 
+#include <CGAL/Labeled_dual_contouring/internal/improvement/flips_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
@@ -44,23 +45,24 @@ public:
   std::size_t collapses = 0;
 
   /// Contracts the best edge of c that has a free end onto its other end, if that raises the
-  /// worst quality of the free end's star. True if done: `removed` is the vertex gone (its handle
-  /// in `C.vertices` is null from now on), `kept` the one its cells now use.
-  bool improve(Cell_handle c, std::uint32_t& removed, std::uint32_t& kept)
+  /// worst quality of the free end's star. True if done (the removed vertex's handle in
+  /// `C.vertices` is null from then on; `last_cells()` are the new cells).
+  bool improve(Cell_handle c)
   {
     if(m_c.is_infinite(c)) return false;
     int bv = -1, bu = -1;
     double best = -std::numeric_limits<double>::infinity();
-    for(int i = 0; i < 4; ++i)
+    for(int i = 0; i < 4; ++i) {
+      // v's star and its worst quality once, for the three other ends.
+      double before;
+      if(!collect_star(c->vertex(i), before)) continue;
       for(int j = 0; j < 4; ++j) {
         double q;
-        if(i != j && evaluate(c->vertex(i), c->vertex(j), q) && q > best) { best = q; bv = i; bu = j; }
+        if(j != i && evaluate_star(c->vertex(i), c->vertex(j), before, true, q) && q > best) { best = q; bv = i; bu = j; }
       }
+    }
     if(bv < 0) return false;
-    const Vertex_handle v = c->vertex(bv), u = c->vertex(bu);
-    removed = v->info();
-    kept = u->info();
-    contract(v, u);
+    contract(c->vertex(bv), c->vertex(bu));
     ++collapses;
     return true;
   }
@@ -69,35 +71,9 @@ public:
   /// worst quality of v's star); the worst new quality in `quality`.
   bool evaluate(Vertex_handle v, Vertex_handle u, double& quality, bool require_improvement = true) const
   {
-    const std::uint32_t id = v->info();
-    if(id == Improvement_complex_3::infinite_id || m_c.pinched[id] || m_s[id].kind != Move_kind_3::free) return false;
-    m_star.clear();
-    m_c.tds.incident_cells(v, std::back_inserter(m_star));
-    if(int(m_star.size()) > m_max_star) return false;
-    // The star itself is checked, not only the group: every cell finite and of one label.
-    const std::uint32_t label = m_star.front()->info();
-    double before = std::numeric_limits<double>::infinity();
-    for(Cell_handle s : m_star) {
-      if(m_c.is_infinite(s) || s->info() != label) return false;
-      before = std::min(before, improvement_quality_3(s->vertex(0)->point(), s->vertex(1)->point(), s->vertex(2)->point(),
-                                                      s->vertex(3)->point()));
-    }
-    double after = std::numeric_limits<double>::infinity();
-    for(Cell_handle s : m_star) {
-      if(s->has_vertex(u)) continue;
-      std::array<Point_3, 4> t;
-      for(int k = 0; k < 4; ++k) t[k] = s->vertex(k) == v ? u->point() : s->vertex(k)->point();
-      after = std::min(after, improvement_quality_3(t[0], t[1], t[2], t[3]));
-      if(require_improvement && !(after > before)) return false;
-    }
-    for(Cell_handle s : m_star) {
-      if(s->has_vertex(u)) continue;
-      std::array<Point_3, 4> t;
-      for(int k = 0; k < 4; ++k) t[k] = s->vertex(k) == v ? u->point() : s->vertex(k)->point();
-      if(!improvement_positive_3(t[0], t[1], t[2], t[3])) return false;
-    }
-    quality = after;
-    return true;
+    double before;
+    if(!collect_star(v, before)) return false;
+    return evaluate_star(v, u, before, require_improvement, quality);
   }
 
   /// The cells made by the last contraction.
@@ -153,11 +129,49 @@ public:
   }
 
 private:
+  // v's star into m_star if v may be removed (a free vertex whose cells are checked to be finite
+  // and of one label, not only by its group), with the star's worst quality.
+  bool collect_star(Vertex_handle v, double& before) const
+  {
+    const std::uint32_t id = v->info();
+    if(id == Improvement_complex_3::infinite_id || m_c.pinched[id] || m_s[id].kind != Move_kind_3::free) return false;
+    m_star.clear();
+    m_c.tds.incident_cells(v, std::back_inserter(m_star));
+    if(int(m_star.size()) > m_max_star) return false;
+    const std::uint32_t label = m_star.front()->info();
+    before = std::numeric_limits<double>::infinity();
+    for(Cell_handle s : m_star) {
+      if(m_c.is_infinite(s) || s->info() != label) return false;
+      before = std::min(before, Cell_flipper_3::quality(s));
+    }
+    return true;
+  }
+
+  // The cone from u over m_star's cells without u: legal if all positive, wanted if its worst
+  // quality is above `before`, the star's.
+  bool evaluate_star(Vertex_handle v, Vertex_handle u, double before, bool require_improvement, double& quality) const
+  {
+    m_tets.clear();
+    double after = std::numeric_limits<double>::infinity();
+    for(Cell_handle s : m_star) {
+      if(s->has_vertex(u)) continue;
+      std::array<Point_3, 4> t;
+      for(int k = 0; k < 4; ++k) t[k] = s->vertex(k) == v ? u->point() : s->vertex(k)->point();
+      after = std::min(after, improvement_quality_3(t[0], t[1], t[2], t[3]));
+      if(require_improvement && !(after > before)) return false;
+      m_tets.push_back(t);
+    }
+    for(const auto& t : m_tets)
+      if(!improvement_positive_3(t[0], t[1], t[2], t[3])) return false;
+    quality = after;
+    return true;
+  }
 
   Improvement_complex_3& m_c;
   const std::vector<Vertex_stratum_3>& m_s;
   int m_max_star;
   mutable std::vector<Cell_handle> m_star;
+  mutable std::vector<std::array<Point_3, 4>> m_tets;
   std::vector<Cell_handle> m_new;
 };
 

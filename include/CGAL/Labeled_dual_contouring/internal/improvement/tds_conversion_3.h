@@ -303,11 +303,11 @@ inline std::vector<std::uint32_t> improvement_output_indices_3(const Improvement
 /// labels (the pair rule of algorithm.md section 5: A meshed, A < B between two meshed materials;
 /// normal from A to B), in a canonical order; no tetrahedra. Vertex indices are those of
 /// `improvement_output_indices_3`.
-inline Tetrahedral_mesh_3 improvement_complex_interfaces_3(const Improvement_complex_3& C)
+inline Tetrahedral_mesh_3 improvement_complex_interfaces_3(const Improvement_complex_3& C,
+                                                          const std::vector<std::uint32_t>& at)
 {
   typedef Improvement_complex_3::Cell_handle Cell_handle;
   Tetrahedral_mesh_3 mesh;
-  const std::vector<std::uint32_t> at = improvement_output_indices_3(C);
   for(std::size_t v = 0; v < C.vertices.size(); ++v)
     if(at[v] != Improvement_complex_3::infinite_id) mesh.points.push_back(C.vertices[v]->point());
   struct Tri { std::array<std::uint32_t, 3> v; std::array<std::uint32_t, 2> m; };
@@ -336,13 +336,18 @@ inline Tetrahedral_mesh_3 improvement_complex_interfaces_3(const Improvement_com
   return mesh;
 }
 
+inline Tetrahedral_mesh_3 improvement_complex_interfaces_3(const Improvement_complex_3& C)
+{
+  return improvement_complex_interfaces_3(C, improvement_output_indices_3(C));
+}
+
 /// The mesh of the complex: its interfaces (`improvement_complex_interfaces_3`) and its finite
 /// cells, in a canonical order.
 inline Tetrahedral_mesh_3 improvement_complex_to_mesh_3(const Improvement_complex_3& C)
 {
   typedef Improvement_complex_3::Cell_handle Cell_handle;
-  Tetrahedral_mesh_3 mesh = improvement_complex_interfaces_3(C);
   const std::vector<std::uint32_t> at = improvement_output_indices_3(C);
+  Tetrahedral_mesh_3 mesh = improvement_complex_interfaces_3(C, at);
   for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
     Cell_handle c = it;
     if(c->has_vertex(C.infinite)) continue;
