@@ -57,7 +57,7 @@ inline std::size_t random_operations(const LDC::Tetrahedral_mesh_3& mesh, std::s
   build_improvement_complex_3(mesh, C);
   Improvement_reference_3 R;
   R.build(improvement_complex_to_mesh_3(C));
-  const auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
+  auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
   Cell_flipper_3 flipper(C);
   Vertex_smoother_3 smoother(C, strata, R);
   Edge_collapser_3 collapser(C, strata);
@@ -121,7 +121,9 @@ inline std::size_t random_operations(const LDC::Tetrahedral_mesh_3& mesh, std::s
   EXPECT_TRUE(C.tds.is_valid(false)) << "TDS not valid";
   const LDC::Tetrahedral_mesh_3 out = improvement_complex_to_mesh_3(C);
   EXPECT_EQ(count_not_positive_epeck(out), 0u);
-  EXPECT_EQ(out.interface_triangles.size(), R.triangles.size());
+  // Contractions of interface vertices remove the interface faces around their edge; nothing
+  // else changes the interfaces.
+  EXPECT_EQ(out.interface_triangles.size() + collapser.interface_faces_removed, R.triangles.size());
   if(result) *result = out;
   return applied;
 }

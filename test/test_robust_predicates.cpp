@@ -252,18 +252,23 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
   EXPECT_GT(st.vertex_moves, 0u);
   EXPECT_EQ(count_not_positive_epeck(im), 0u);
   EXPECT_EQ(neutral_failures(im, img), 0u);
-  // Interfaces: flips, smoothing, splits and contractions never touch them; only a tetrahedron
-  // moved across one does: a tent's three triangles become its base (and its apex leaves the
-  // interface), an interface flip exchanges two for two. No interface vertex is new.
+  // Interfaces: flips, smoothing and splits never touch them. A tetrahedron moved across one
+  // does: a tent's three triangles become its base (and its apex leaves the interface), an
+  // interface flip exchanges two for two. A contraction of a sheet vertex removes its vertex and
+  // two triangles, of a curve vertex its vertex and one triangle per patch along the curve edge
+  // (three, or four where a material meets the edge twice). No interface vertex is new.
   EXPECT_GT(st.tent_removals + st.interface_flips, 0u);
-  EXPECT_EQ(im.interface_triangles.size() + 2 * st.tent_removals, m.interface_triangles.size());
+  EXPECT_GT(st.interface_collapses, 0u);
+  const std::size_t removed = m.interface_triangles.size() - im.interface_triangles.size();
+  EXPECT_GE(removed, 2 * st.tent_removals + 2 * st.interface_collapses);
+  EXPECT_LE(removed, 2 * st.tent_removals + 4 * st.interface_collapses);
   auto interface_vertices = [](const Mesh& x) {
     std::set<std::uint32_t> s;
     for(const auto& t : x.interface_triangles) s.insert(t.begin(), t.end());
     return s.size();
   };
-  EXPECT_LE(interface_vertices(im), interface_vertices(m));
-  EXPECT_GE(interface_vertices(im) + st.tent_removals, interface_vertices(m));
+  EXPECT_LE(interface_vertices(im) + st.interface_collapses, interface_vertices(m));
+  EXPECT_GE(interface_vertices(im) + st.interface_collapses + st.tent_removals, interface_vertices(m));
   // Contractions remove vertices, splits add them; no point is left unused.
   EXPECT_GT(st.edge_collapses, 0u);
   EXPECT_EQ(im.points.size() + st.edge_collapses, m.points.size() + st.edge_splits);
@@ -332,7 +337,6 @@ TEST(Improvement, BackgroundAndDeterminism)
   EXPECT_GT(worst_min_dihedral(a), worst_min_dihedral(m));
   EXPECT_EQ(count_not_positive_epeck(a), 0u);
   EXPECT_EQ(neutral_failures(a, o), 0u);
-  EXPECT_EQ(ranked_triangle_set(a), ranked_triangle_set(m));
   EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(a.tetrahedra, b.tetrahedra);
   EXPECT_EQ(a.interface_triangles, b.interface_triangles);
@@ -634,7 +638,11 @@ TEST(RobustPredicates, GridSnappedMeshImprovedStaysPositiveExactly)
   EXPECT_GE(st.worst_quality_after, st.worst_quality_before);
   EXPECT_EQ(count_not_positive_epeck(im), 0u);
   EXPECT_EQ(neutral_failures(im, img), 0u);
-  EXPECT_EQ(ranked_triangle_set(im), ranked_triangle_set(m));
+  // Interface faces go only with tents (two each) and interface contractions (two for a sheet
+  // vertex, one per patch along the edge, three or four, for a curve vertex).
+  const std::size_t removed = m.interface_triangles.size() - im.interface_triangles.size();
+  EXPECT_GE(removed, 2 * st.tent_removals + 2 * st.interface_collapses);
+  EXPECT_LE(removed, 2 * st.tent_removals + 4 * st.interface_collapses);
 }
 
 // A material-interior vertex v at the centre of an octahedron, contracted onto its apex u = +x:
@@ -660,7 +668,7 @@ TEST(RobustPredicates, ContractionRefusesWhatTheExactPredicateRejects)
     const Mesh m = hand_mesh(pts, tets, std::vector<std::uint32_t>(8, 1));
     Improvement_complex_3 C;
     build_improvement_complex_3(m, C);
-    const auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+    auto S = compute_vertex_strata_3(C, improvement_box_3(C));
     ASSERT_EQ(S[0].kind, Move_kind_3::free);
     Edge_collapser_3 collapser(C, S);
     // The new tetrahedra: each of p's, with v replaced by u.
@@ -695,6 +703,22 @@ TEST(RobustPredicates, ContractionRefusesWhatTheExactPredicateRejects)
   EXPECT_GT(refused_mismatches, 0u) << "no contraction the double test would have accepted wrongly";
 }
 
+// Contracts vh onto the first neighbour it legally may be (no quality condition); counts the
+// refused neighbours.
+bool contract_onto_a_neighbour(LDC::internal::Improvement_complex_3& C, LDC::internal::Edge_collapser_3& collapser,
+                               LDC::internal::Improvement_complex_3::Vertex_handle vh, std::size_t& refused)
+{
+  std::vector<LDC::internal::Improvement_complex_3::Vertex_handle> around;
+  C.tds.adjacent_vertices(vh, std::back_inserter(around));
+  for(auto uh : around) {
+    double q;
+    if(!collapser.evaluate(vh, uh, q, false)) { ++refused; continue; }
+    collapser.contract(vh, uh);
+    return true;
+  }
+  return false;
+}
+
 // Any legal contraction, wanted or not, keeps every interface, box face and material volume: the
 // cavity is retriangulated inside one material.
 TEST(Improvement, LegalContractionsKeepInterfacesVolumesAndTopology)
@@ -704,22 +728,13 @@ TEST(Improvement, LegalContractionsKeepInterfacesVolumesAndTopology)
   const Mesh m = LDC::labeled_dual_contouring_3(img);
   Improvement_complex_3 C;
   build_improvement_complex_3(m, C);
-  const auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+  auto S = compute_vertex_strata_3(C, improvement_box_3(C));
   Edge_collapser_3 collapser(C, S);
   std::size_t done = 0, refused = 0;
-  std::vector<Improvement_complex_3::Vertex_handle> around;
   for(std::size_t v = 0; v < C.vertices.size() && done < 300; v += 3) {
     const auto vh = C.vertices[v];
     if(vh == Improvement_complex_3::Vertex_handle() || S[v].kind != Move_kind_3::free) continue;
-    around.clear();
-    C.tds.adjacent_vertices(vh, std::back_inserter(around));
-    for(auto uh : around) {
-      double q;
-      if(!collapser.evaluate(vh, uh, q, false)) { ++refused; continue; }
-      collapser.contract(vh, uh);
-      ++done;
-      break;
-    }
+    done += contract_onto_a_neighbour(C, collapser, vh, refused);
   }
   EXPECT_GT(done, 100u);
   EXPECT_GT(refused, 0u);
@@ -731,6 +746,127 @@ TEST(Improvement, LegalContractionsKeepInterfacesVolumesAndTopology)
   const auto v0 = volumes(m), v1 = volumes(out);
   for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 1e-9 * e.second) << "material " << e.first;
   EXPECT_EQ(neutral_failures(out, img), 0u);
+}
+
+// Sheet and curve vertices contracted along their sheet or curve, legal ones only, without regard
+// to quality or volume: every material keeps the image's components and Euler characteristic,
+// every tetrahedron stays positive under EPECK, the TDS stays valid.
+TEST(Improvement, LegalInterfaceContractionsKeepEveryMaterialsTopology)
+{
+  using namespace LDC::internal;
+  std::size_t curves = 0;
+  for(std::uint64_t seed : {3u, 11u}) {
+    const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 8, seed);
+    const Mesh m = LDC::labeled_dual_contouring_3(img);
+    Improvement_complex_3 C;
+    build_improvement_complex_3(m, C);
+    auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+    Edge_collapser_3 collapser(C, S);
+    std::size_t sheet = 0, curve = 0, refused = 0;
+    for(std::size_t v = 0; v < C.vertices.size(); ++v) {
+      const auto vh = C.vertices[v];
+      if(vh == Improvement_complex_3::Vertex_handle()) continue;
+      const bool is_sheet = S[v].group == 5 && S[v].kind == Move_kind_3::surface;
+      const bool is_curve = S[v].group == 6 && S[v].kind == Move_kind_3::curve;
+      if(!is_sheet && !is_curve) continue;
+      if(contract_onto_a_neighbour(C, collapser, vh, refused)) ++(is_sheet ? sheet : curve);
+    }
+    EXPECT_GT(sheet, 50u) << seed;
+    curves += curve; // rare: the cone from a curve neighbour is seldom positive before smoothing
+    EXPECT_GT(refused, 0u) << seed;
+    EXPECT_EQ(collapser.interface_collapses, sheet + curve);
+    EXPECT_TRUE(C.tds.is_valid(false));
+    const Mesh out = improvement_complex_to_mesh_3(C);
+    EXPECT_EQ(out.points.size() + sheet + curve, m.points.size());
+    EXPECT_EQ(count_not_positive_epeck(out), 0u);
+    EXPECT_EQ(neutral_failures(out, img), 0u) << seed;
+    // Each curve vertex left still has its two curve neighbours (edges in more than two interface
+    // faces) in the stratum the contractions kept up to date.
+    std::vector<Improvement_complex_3::Cell_handle> star;
+    std::map<std::uint32_t, int> edge_faces;
+    std::size_t curve_vertices = 0;
+    for(std::size_t v = 0; v < C.vertices.size(); ++v) {
+      if(C.vertices[v] == Improvement_complex_3::Vertex_handle() || S[v].kind != Move_kind_3::curve || S[v].group != 6) continue;
+      star.clear();
+      C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
+      improvement_interface_edges_3(C.vertices[v], star, edge_faces);
+      std::vector<std::uint32_t> on_curve;
+      for(const auto& e : edge_faces)
+        if(e.second > 2) on_curve.push_back(e.first);
+      std::array<std::uint32_t, 2> kept{S[v].curve_neighbors[0], S[v].curve_neighbors[1]};
+      std::sort(kept.begin(), kept.end());
+      ASSERT_EQ(on_curve.size(), 2u) << v;
+      EXPECT_EQ(on_curve[0], kept[0]) << v;
+      EXPECT_EQ(on_curve[1], kept[1]) << v;
+      ++curve_vertices;
+    }
+    EXPECT_GT(curve_vertices, 0u);
+  }
+  EXPECT_GT(curves, 0u);
+}
+
+// A grain of one tetrahedron inside another material: contracting any of its edges would remove
+// the grain (or pinch it), and the link condition of its material refuses each one; an edge of an
+// interface sheet elsewhere passes it.
+TEST(Improvement, LinkConditionRefusesContractingAOneTetrahedronGrain)
+{
+  using namespace LDC::internal;
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  const auto img = LDC::voronoi_polycrystal_3({8, 8, 8}, 1, 5);
+  Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(false));
+  Improvement_complex_3 C0;
+  build_improvement_complex_3(m, C0);
+  const auto S0 = compute_vertex_strata_3(C0, improvement_box_3(C0));
+  // An interior tetrahedron whose vertices are all material-interior becomes a grain.
+  std::size_t grain = m.tetrahedra.size();
+  for(std::size_t t = 0; t < m.tetrahedra.size() && grain == m.tetrahedra.size(); ++t) {
+    bool free = true;
+    for(std::uint32_t v : m.tetrahedra[t]) free &= S0[v].kind == Move_kind_3::free;
+    if(free) grain = t;
+  }
+  ASSERT_LT(grain, m.tetrahedra.size());
+  const std::uint32_t other = m.tetrahedron_materials[grain] + 1;
+  m.tetrahedron_materials[grain] = other;
+  Improvement_complex_3 C;
+  build_improvement_complex_3(m, C);
+  const auto T = m.tetrahedra[grain];
+  std::vector<Cell_handle> star_v, star_u;
+  Link_condition_3 lc;
+  for(int i = 0; i < 4; ++i)
+    for(int j = 0; j < 4; ++j) {
+      if(i == j) continue;
+      const auto v = C.vertices[T[i]], u = C.vertices[T[j]];
+      star_v.clear();
+      star_u.clear();
+      C.tds.incident_cells(v, std::back_inserter(star_v));
+      C.tds.incident_cells(u, std::back_inserter(star_u));
+      const std::vector<std::uint32_t> labels{other - 1, other};
+      EXPECT_FALSE(lc.holds(v, u, star_v, star_u, labels)) << i << " onto " << j;
+    }
+  // A sheet edge of a real interface passes.
+  const auto img2 = LDC::voronoi_polycrystal_3({10, 10, 10}, 4, 7);
+  const Mesh m2 = LDC::labeled_dual_contouring_3(img2);
+  Improvement_complex_3 C2;
+  build_improvement_complex_3(m2, C2);
+  const auto S2 = compute_vertex_strata_3(C2, improvement_box_3(C2));
+  std::size_t passed = 0;
+  std::vector<Improvement_complex_3::Vertex_handle> around;
+  for(std::size_t v = 0; v < C2.vertices.size() && passed == 0; ++v) {
+    if(S2[v].kind != Move_kind_3::surface || S2[v].group != 5) continue;
+    const auto vh = C2.vertices[v];
+    star_v.clear();
+    C2.tds.incident_cells(vh, std::back_inserter(star_v));
+    std::vector<std::uint32_t> labels{S2[v].pair[0], S2[v].pair[1]};
+    around.clear();
+    C2.tds.adjacent_vertices(vh, std::back_inserter(around));
+    for(auto uh : around) {
+      if(S2[uh->info()].kind != Move_kind_3::surface) continue;
+      star_u.clear();
+      C2.tds.incident_cells(uh, std::back_inserter(star_u));
+      passed += lc.holds(vh, uh, star_v, star_u, labels);
+    }
+  }
+  EXPECT_GT(passed, 0u);
 }
 
 TEST(RobustPredicates, RandomOperationsOnGridSnappedMesh)

@@ -34,7 +34,8 @@ struct Improvement_statistics_3
   std::size_t vertex_moves = 0;
   std::size_t flips_2_3 = 0, flips_3_2 = 0, edge_removals = 0;
   std::size_t edge_splits = 0; ///< vertices inserted
-  std::size_t edge_collapses = 0; ///< material-interior vertices contracted onto a neighbour
+  std::size_t edge_collapses = 0; ///< vertices contracted onto a neighbour
+  std::size_t interface_collapses = 0; ///< of them, on an interface sheet or junction curve
   std::size_t tent_removals = 0;   ///< valence-3 interface vertices taken off their interface
   std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
@@ -48,7 +49,8 @@ struct Improvement_statistics_3
 /// after Zhang & Qian 2012, section 6: vertices are classified into the paper's seven groups, then
 /// the worst tetrahedra are treated first, round after round: the best 2-3 flip, 3-2 flip or edge
 /// removal (Shewchuk's optimal ring triangulation) inside one material, else the contraction of
-/// one of their edges ending at a material-interior vertex onto its other end, else
+/// one of their edges onto one end (the other a material-interior vertex, or a sheet or curve
+/// vertex contracted along its sheet or curve under the link condition), else
 /// optimization-based smoothing of their vertices within their group, else the move of a tetrahedron folded over an
 /// interface across it (the paper's removal of valence-3 interface vertices, or a 2-2 flip of an
 /// interface edge), else, when none of its vertices may move freely, the split of an edge through
@@ -56,10 +58,12 @@ struct Improvement_statistics_3
 /// tetrahedra positive under the exact `CGAL::orientation` and strictly raises the worst quality
 /// it touches; interface vertices stay on the unimproved interfaces and box vertices exactly on
 /// their planes; a tetrahedron changes material only across an interface it is folded over, where
-/// each of the two materials meets it in one disc. So the returned mesh has the materials and the
-/// topology of the input, and its interfaces (the same vertices) within a tetrahedron's height of
-/// the input's. Points are renumbered without the contracted vertices, in the order of the rest
-/// (vertices inserted by splits come last).
+/// each of the two materials meets it in one disc; an interface vertex is contracted only where
+/// the new interface faces' centres lie within a quarter of the contracted edge of the input's
+/// interfaces. So the returned mesh has the materials and the topology of the input, and its
+/// interfaces (a subset of the input's interface vertices) near the input's. Points are
+/// renumbered without the contracted vertices, in the order of the rest (vertices inserted by
+/// splits come last).
 ///
 /// Named parameters: `improvement_rounds` (default 6), `improvement_threshold` (tetrahedra of a
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
@@ -98,7 +102,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   Material_volume_budget_3 volume_budget(C, np.improvement_volume_tolerance_);
   Vertex_smoother_3 smoother(C, strata, reference, &volume_budget);
   Edge_splitter_3 splitter(C, strata, reference);
-  Edge_collapser_3 collapser(C, strata);
+  Edge_collapser_3 collapser(C, strata, &volume_budget, &reference);
   Cell_relabeler_3 relabeler(C, strata, &volume_budget);
   // Tetrahedra below this quality are worked on (the target is 15).
   const double threshold = np.improvement_threshold_;
@@ -214,6 +218,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   stats.edge_removals = flipper.counts.edge_removals;
   stats.edge_splits = splitter.splits;
   stats.edge_collapses = collapser.collapses;
+  stats.interface_collapses = collapser.interface_collapses;
   stats.tent_removals = relabeler.tents;
   stats.interface_flips = relabeler.edge_flips;
   progress.reach(rounds_end);

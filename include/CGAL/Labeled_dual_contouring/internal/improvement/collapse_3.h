@@ -3,22 +3,31 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_COLLAPSE_3_H
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_COLLAPSE_3_H
 
-// Edge contraction of a material-interior vertex onto a neighbour, for the slivers that neither
-// flips nor smoothing can fix: a tetrahedron with two short opposite edges, one of them ending at
-// a free vertex (the worst left after smoothing on the polycrystals; Klingner & Shewchuk 2007 find
-// contraction one of the operations that matter most). Only a vertex whose cells are all finite
-// and of one label is removed, and the neighbour u stays where it is, so the cavity (the star of
-// v, a ball inside one material) is retriangulated by the cone from u over its boundary: no
-// interface face, box face, label or material volume changes, and no other vertex's group does.
-// The contraction is made only if every new tetrahedron is positive under the exact
-// `CGAL::orientation`, which makes the cone a triangulation of the cavity (each point inside is
-// covered as often as the cavity's boundary winds around it, once), and the worst new quality is
-// strictly above the worst of the star.
+// Edge contraction of a vertex onto a neighbour, for the slivers that neither flips nor smoothing
+// can fix: a tetrahedron with two short opposite edges (the worst left after smoothing on the
+// polycrystals; Klingner & Shewchuk 2007 find contraction one of the operations that matter most).
+// The removed vertex v is one whose cells are all finite (not on the box) and
+//  - of one label (a material-interior vertex, group 4): any neighbour u;
+//  - of the two labels of its interface sheet (group 5): u along an edge of that sheet;
+//  - of the three labels of its junction curve (group 6): u its neighbour along the curve.
+// u stays where it is, so the cavity (the star of v, a ball) is retriangulated by the cone from u
+// over its boundary, every new cell keeping the label of the cell it replaces. The contraction is
+// made only if every new tetrahedron is positive under the exact `CGAL::orientation`, which makes
+// the cone a triangulation of the cavity (each point inside is covered as often as the cavity's
+// boundary winds around it, once), and the worst new quality is strictly above the worst of the
+// star. Inside one material nothing else changes: no interface face, box face, label or volume.
+// On an interface the sheet (or curve) through v is replaced by the fan from u, so three more
+// conditions hold: the link condition of every material, patch and curve through v
+// (link_condition_3.h), which keeps each one's topology; v within a quarter of |uv| of the new
+// fan (and curve segment), so the interface moves by little; and the volume budget.
 
 #include <CGAL/Labeled_dual_contouring/internal/improvement/flips_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/link_condition_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/volume_budget_3.h>
 
 #include <algorithm>
 #include <array>
@@ -38,13 +47,20 @@ public:
   typedef Improvement_complex_3::Vertex_handle Vertex_handle;
   typedef Improvement_kernel::Point_3 Point_3;
 
-  Edge_collapser_3(Improvement_complex_3& C, const std::vector<Vertex_stratum_3>& S, int max_star = 64)
-    : m_c(C), m_s(S), m_max_star(max_star)
+  /// `S` is kept right (a curve vertex's neighbours along the curve); `budget` (may be null: no
+  /// limit) is charged with the volume an interface contraction moves between materials; `R`
+  /// (may be null) the unimproved interfaces, which the new interface faces must stay near.
+  Edge_collapser_3(Improvement_complex_3& C, std::vector<Vertex_stratum_3>& S,
+                   Material_volume_budget_3* budget = nullptr, const Improvement_reference_3* R = nullptr,
+                   int max_star = 64)
+    : m_c(C), m_s(S), m_budget(budget), m_r(R), m_max_star(max_star)
   {}
 
-  std::size_t collapses = 0;
+  std::size_t collapses = 0;            ///< all contractions
+  std::size_t interface_collapses = 0;  ///< of them, of sheet and curve vertices
+  std::size_t interface_faces_removed = 0; ///< the interface faces around the contracted edges
 
-  /// Contracts the best edge of c that has a free end onto its other end, if that raises the
+  /// Contracts the best edge of c that has a removable end onto its other end, if that raises the
   /// worst quality of the free end's star. True if done (the removed vertex's handle in
   /// `C.vertices` is null from then on; `last_cells()` are the new cells).
   bool improve(Cell_handle c)
@@ -63,7 +79,6 @@ public:
     }
     if(bv < 0) return false;
     contract(c->vertex(bv), c->vertex(bu));
-    ++collapses;
     return true;
   }
 
@@ -88,6 +103,17 @@ public:
     m_star.clear();
     tds.incident_cells(v, std::back_inserter(m_star));
     const std::size_t n = m_star.size();
+    const std::uint32_t vid = v->info(), uid = u->info();
+    Vertex_stratum_3& sv = m_s[vid];
+    const bool on_interface = sv.kind != Move_kind_3::free;
+    Material_volume_budget_3::Volumes before;
+    if(on_interface && m_budget) before = m_budget->star_volumes(m_star);
+    for(Cell_handle s : m_star) {
+      if(!s->has_vertex(u)) continue;
+      const int iu = s->index(u), iv = s->index(v);
+      for(int k = 0; k < 4; ++k)
+        if(k != iu && k != iv && s->info() < s->neighbor(k)->info()) ++interface_faces_removed;
+    }
     m_new.assign(n, Cell_handle());
     for(std::size_t k = 0; k < n; ++k) {
       Cell_handle s = m_star[k];
@@ -123,35 +149,166 @@ public:
       if(ns != Cell_handle())
         for(int i = 0; i < 4; ++i) ns->vertex(i)->set_cell(ns);
     for(Cell_handle s : m_star) tds.delete_cell(s);
-    m_c.vertices[v->info()] = Vertex_handle();
+    m_c.vertices[vid] = Vertex_handle();
     tds.delete_vertex(v);
     m_new.erase(std::remove(m_new.begin(), m_new.end(), Cell_handle()), m_new.end());
+    if(on_interface) {
+      ++interface_collapses;
+      if(m_budget) {
+        Material_volume_budget_3::Volumes after = before;
+        for(auto& e : after) e.second = 0;
+        add_volumes(m_new, after);
+        m_budget->charge(before, after);
+      }
+      if(sv.kind == Move_kind_3::curve) {
+        // The curve w - v - u becomes w - u.
+        const std::uint32_t w = sv.curve_neighbors[0] == uid ? sv.curve_neighbors[1] : sv.curve_neighbors[0];
+        auto relink = [&](std::uint32_t x, std::uint32_t from, std::uint32_t to) {
+          if(m_s[x].kind != Move_kind_3::curve) return;
+          for(std::uint32_t& y : m_s[x].curve_neighbors)
+            if(y == from) y = to;
+        };
+        relink(uid, vid, w);
+        relink(w, vid, uid);
+      }
+    }
+    sv.kind = Move_kind_3::fixed;
+    ++collapses;
   }
 
 private:
-  // v's star into m_star if v may be removed (a free vertex whose cells are checked to be finite
-  // and of one label, not only by its group), with the star's worst quality.
+  // v's star into m_star, its labels into m_labels, if v may be removed (its cells are checked to
+  // be finite and of its stratum's labels, not only by its group), with the star's worst quality.
   bool collect_star(Vertex_handle v, double& before) const
   {
     const std::uint32_t id = v->info();
-    if(id == Improvement_complex_3::infinite_id || m_c.pinched[id] || m_s[id].kind != Move_kind_3::free) return false;
+    if(id == Improvement_complex_3::infinite_id || m_c.pinched[id]) return false;
+    const Vertex_stratum_3& s = m_s[id];
+    std::size_t labels;
+    if(s.kind == Move_kind_3::free) labels = 1;
+    else if(s.kind == Move_kind_3::surface && s.group == 5) labels = 2;
+    else if(s.kind == Move_kind_3::curve && s.group == 6 && s.curve_neighbors[0] != s.curve_neighbors[1]) labels = 3;
+    else return false;
     m_star.clear();
     m_c.tds.incident_cells(v, std::back_inserter(m_star));
     if(int(m_star.size()) > m_max_star) return false;
-    const std::uint32_t label = m_star.front()->info();
+    m_labels.clear();
     before = std::numeric_limits<double>::infinity();
-    for(Cell_handle s : m_star) {
-      if(m_c.is_infinite(s) || s->info() != label) return false;
-      before = std::min(before, Cell_flipper_3::quality(s));
+    for(Cell_handle c : m_star) {
+      if(m_c.is_infinite(c)) return false;
+      m_labels.push_back(c->info());
+      before = std::min(before, Cell_flipper_3::quality(c));
     }
-    return true;
+    std::sort(m_labels.begin(), m_labels.end());
+    m_labels.erase(std::unique(m_labels.begin(), m_labels.end()), m_labels.end());
+    return m_labels.size() == labels;
+  }
+
+  // Whether p is within sqrt(bound) of a reference triangle of the pair (a, b) at one of the
+  // reference vertices `ids` (vertices inserted since have none).
+  bool near_reference(const Point_3& p, const std::uint32_t* ids, std::uint32_t a, std::uint32_t b, double bound) const
+  {
+    const Improvement_vector_3 y{p.x(), p.y(), p.z()};
+    for(int k = 0; k < 4; ++k) {
+      const std::uint32_t x = ids[k];
+      if(x + 1 >= m_r->begin.size()) continue;
+      for(std::size_t i = m_r->begin[x]; i < m_r->begin[x + 1]; ++i) {
+        const std::uint32_t f = m_r->incident[i];
+        if(m_r->pairs[f][0] != a || m_r->pairs[f][1] != b) continue;
+        const auto& U = m_r->triangles[f];
+        const auto e = iv_sub(closest_on_triangle_3(y, m_r->points[U[0]], m_r->points[U[1]], m_r->points[U[2]]), y);
+        if(iv_dot(e, e) <= bound) return true;
+      }
+    }
+    return false;
+  }
+
+  static void add_volumes(const std::vector<Cell_handle>& cells, Material_volume_budget_3::Volumes& v)
+  {
+    for(Cell_handle c : cells)
+      for(auto& e : v)
+        if(e.first == c->info())
+          e.second += CGAL::volume(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+  }
+
+  // For an interface vertex v: u is on v's sheet or curve (the cells around uv have all of v's
+  // labels).
+  bool along_stratum(Vertex_handle v, Vertex_handle u) const
+  {
+    const Vertex_stratum_3& s = m_s[v->info()];
+    if(u->info() == Improvement_complex_3::infinite_id || m_c.pinched[u->info()]) return false;
+    if(s.kind == Move_kind_3::curve && s.curve_neighbors[0] != u->info() && s.curve_neighbors[1] != u->info()) return false;
+    m_edge_labels.clear();
+    for(Cell_handle c : m_star)
+      if(c->has_vertex(u)) m_edge_labels.push_back(c->info());
+    std::sort(m_edge_labels.begin(), m_edge_labels.end());
+    m_edge_labels.erase(std::unique(m_edge_labels.begin(), m_edge_labels.end()), m_edge_labels.end());
+    return m_edge_labels == m_labels;
+  }
+
+  // For an interface vertex v contracted along its stratum onto u: the new interface stays near
+  // the old, the link condition holds and the budget allows the volumes of m_tets.
+  bool interface_contraction_allowed(Vertex_handle v, Vertex_handle u) const
+  {
+    const Vertex_stratum_3& s = m_s[v->info()];
+    // The new interface faces: those of v's cells without u, with u for v, against the label
+    // beyond (a cell of the edge uv gives way to its outer neighbour). v must be near them, and
+    // their centres near the unimproved interface of the same pair around their vertices (so
+    // that contractions one after the other do not drift).
+    const Point_3& pv = v->point();
+    const double bound = 0.25 * 0.25 * CGAL::squared_distance(pv, u->point());
+    double d = std::numeric_limits<double>::infinity();
+    for(Cell_handle c : m_star) {
+      if(c->has_vertex(u)) continue;
+      const int iv = c->index(v);
+      for(int i = 0; i < 4; ++i) {
+        if(i == iv) continue;
+        Cell_handle m = c->neighbor(i);
+        const std::uint32_t beyond = m->has_vertex(u) ? m->neighbor(m->index(v))->info() : m->info();
+        if(beyond == c->info()) continue;
+        Point_3 t[3];
+        std::uint32_t ids[4] = {v->info(), 0, 0, 0};
+        int n = 0;
+        for(int k = 0; k < 4; ++k)
+          if(k != i) {
+            const Vertex_handle x = k == iv ? u : c->vertex(k);
+            t[n] = x->point();
+            ids[++n] = x->info();
+          }
+        d = std::min(d, CGAL::squared_distance(pv, Improvement_kernel::Triangle_3(t[0], t[1], t[2])));
+        if(m_r && !near_reference(CGAL::centroid(t[0], t[1], t[2]), ids, std::min(c->info(), beyond),
+                                  std::max(c->info(), beyond), bound))
+          return false;
+      }
+    }
+    if(!(d <= bound)) return false;
+    if(s.kind == Move_kind_3::curve) {
+      const std::uint32_t w = s.curve_neighbors[0] == u->info() ? s.curve_neighbors[1] : s.curve_neighbors[0];
+      const Vertex_handle wh = m_c.vertices[w];
+      if(wh == Vertex_handle() || !(CGAL::squared_distance(pv, Improvement_kernel::Segment_3(u->point(), wh->point())) <= bound))
+        return false;
+    }
+    m_star_u.clear();
+    m_c.tds.incident_cells(u, std::back_inserter(m_star_u));
+    if(!m_link.holds(v, u, m_star, m_star_u, m_labels)) return false;
+    if(!m_budget) return true;
+    const Material_volume_budget_3::Volumes before = m_budget->star_volumes(m_star);
+    Material_volume_budget_3::Volumes after = before;
+    for(auto& e : after) e.second = 0;
+    for(std::size_t k = 0; k < m_tets.size(); ++k)
+      for(auto& e : after)
+        if(e.first == m_tet_labels[k]) e.second += CGAL::volume(m_tets[k][0], m_tets[k][1], m_tets[k][2], m_tets[k][3]);
+    return m_budget->allows(before, after);
   }
 
   // The cone from u over m_star's cells without u: legal if all positive, wanted if its worst
   // quality is above `before`, the star's.
   bool evaluate_star(Vertex_handle v, Vertex_handle u, double before, bool require_improvement, double& quality) const
   {
+    const bool on_interface = m_labels.size() > 1;
+    if(on_interface && !along_stratum(v, u)) return false;
     m_tets.clear();
+    m_tet_labels.clear();
     double after = std::numeric_limits<double>::infinity();
     for(Cell_handle s : m_star) {
       if(s->has_vertex(u)) continue;
@@ -160,18 +317,24 @@ private:
       after = std::min(after, improvement_quality_3(t[0], t[1], t[2], t[3]));
       if(require_improvement && !(after > before)) return false;
       m_tets.push_back(t);
+      m_tet_labels.push_back(s->info());
     }
     for(const auto& t : m_tets)
       if(!improvement_positive_3(t[0], t[1], t[2], t[3])) return false;
+    if(on_interface && !interface_contraction_allowed(v, u)) return false;
     quality = after;
     return true;
   }
 
   Improvement_complex_3& m_c;
-  const std::vector<Vertex_stratum_3>& m_s;
+  std::vector<Vertex_stratum_3>& m_s;
+  Material_volume_budget_3* m_budget;
+  const Improvement_reference_3* m_r;
   int m_max_star;
-  mutable std::vector<Cell_handle> m_star;
+  mutable std::vector<Cell_handle> m_star, m_star_u;
+  mutable std::vector<std::uint32_t> m_labels, m_edge_labels, m_tet_labels;
   mutable std::vector<std::array<Point_3, 4>> m_tets;
+  mutable Link_condition_3 m_link;
   std::vector<Cell_handle> m_new;
 };
 
