@@ -19,7 +19,9 @@
 // On an interface the sheet (or curve) through v is replaced by the fan from u, so three more
 // conditions hold: the link condition of every material, patch and curve through v
 // (link_condition_3.h), which keeps each one's topology; v within a quarter of |uv| of the new
-// fan (and curve segment), so the interface moves by little; and the volume budget.
+// fan (and curve segment), and the centre of each new interface face within a quarter of |uv| of
+// the unimproved interface (so that contractions one after the other do not drift); and the
+// volume budget.
 
 #include <CGAL/Labeled_dual_contouring/internal/improvement/flips_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/link_condition_3.h>
@@ -61,7 +63,7 @@ public:
   std::size_t interface_faces_removed = 0; ///< the interface faces around the contracted edges
 
   /// Contracts the best edge of c that has a removable end onto its other end, if that raises the
-  /// worst quality of the free end's star. True if done (the removed vertex's handle in
+  /// worst quality of the removed end's star. True if done (the removed vertex's handle in
   /// `C.vertices` is null from then on; `last_cells()` are the new cells).
   bool improve(Cell_handle c)
   {
