@@ -68,6 +68,24 @@ inline bool improvement_odd_3(const int* p)
   return (inv & 1) != 0;
 }
 
+/// Items bucketed by an integer key below `nk` (a counting sort), each bucket then sorted by
+/// `less`: the order of sorting them all by (key, less) at a fraction of the cost on large
+/// meshes. `for_each(emit)` calls `emit(key, item)` for every item, the same way both times it is
+/// called (once to count, once to place); `bucket[k]` is where key k's items start.
+template <class Item, class For_each, class Less>
+std::vector<Item> improvement_bucket_sort_3(std::size_t nk, const For_each& for_each, const Less& less,
+                                            std::vector<std::size_t>& bucket)
+{
+  bucket.assign(nk + 1, 0);
+  for_each([&](std::size_t key, const Item&) { ++bucket[key + 1]; });
+  for(std::size_t k = 0; k < nk; ++k) bucket[k + 1] += bucket[k];
+  std::vector<Item> out(bucket[nk]);
+  std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
+  for_each([&](std::size_t key, const Item& item) { out[fill[key]++] = item; });
+  for(std::size_t k = 0; k < nk; ++k) std::sort(out.begin() + bucket[k], out.begin() + bucket[k + 1], less);
+  return out;
+}
+
 /// Builds the complex of `mesh`. Throws std::invalid_argument on a non-conforming mesh (a face in
 /// more than two tetrahedra).
 // `reached(f)`: a fraction `f` of the work is done (for a progress display; the face sort is most
@@ -113,36 +131,27 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
     for(int a = 1; a < 4; ++a)
       for(int b = a; b > 0 && id[b - 1] > id[b]; --b) { std::swap(id[b - 1], id[b]); std::swap(at[b - 1], at[b]); }
   };
-  std::vector<std::size_t> bucket(nv + 1, 0);
-  for(std::size_t t = 0; t < nt; ++t) {
-    std::uint32_t id[4];
-    int at[4];
-    sorted_tet(t, id, at);
-    bucket[id[0] + 1] += 3; // faces without rank 1, 2, 3
-    bucket[id[1] + 1] += 1; // without rank 0
-  }
-  for(std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
-  std::vector<Face_entry> faces(4 * nt);
-  {
-    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
-    for(std::size_t t = 0; t < nt; ++t) {
-      std::uint32_t id[4];
-      int at[4];
-      sorted_tet(t, id, at);
-      for(int r = 0; r < 4; ++r) {
-        std::uint32_t key[3];
-        int k = 0;
-        for(int j = 0; j < 4; ++j)
-          if(j != r) key[k++] = id[j];
-        faces[fill[key[0]]++] = Face_entry{key[1], key[2], std::uint32_t(t), std::uint8_t(at[r])};
-      }
-    }
-  }
-  reach(0.4);
-  for(std::size_t v = 0; v < nv; ++v)
-    std::sort(faces.begin() + bucket[v], faces.begin() + bucket[v + 1], [](const Face_entry& x, const Face_entry& y) {
-      return x.b != y.b ? x.b < y.b : (x.c != y.c ? x.c < y.c : (x.cell != y.cell ? x.cell < y.cell : x.index < y.index));
-    });
+  std::vector<std::size_t> bucket;
+  const std::vector<Face_entry> faces = improvement_bucket_sort_3<Face_entry>(
+      nv,
+      [&](const auto& emit) {
+        for(std::size_t t = 0; t < nt; ++t) {
+          std::uint32_t id[4];
+          int at[4];
+          sorted_tet(t, id, at);
+          for(int r = 0; r < 4; ++r) {
+            std::uint32_t key[3];
+            int k = 0;
+            for(int j = 0; j < 4; ++j)
+              if(j != r) key[k++] = id[j];
+            emit(key[0], Face_entry{key[1], key[2], std::uint32_t(t), std::uint8_t(at[r])});
+          }
+        }
+      },
+      [](const Face_entry& x, const Face_entry& y) {
+        return x.b != y.b ? x.b < y.b : (x.c != y.c ? x.c < y.c : (x.cell != y.cell ? x.cell < y.cell : x.index < y.index));
+      },
+      bucket);
   reach(0.8);
 
   // What lies beyond a boundary face: the second label of its interface triangle.
@@ -358,21 +367,17 @@ inline Tetrahedral_mesh_3 improvement_complex_to_mesh_3(const Improvement_comple
   // bucketed by the smallest vertex, each bucket sorted by the rest.
   const std::size_t nt = mesh.tetrahedra.size(), nv = mesh.points.size();
   std::vector<std::array<std::uint32_t, 4>> keys(nt);
-  std::vector<std::size_t> bucket(nv + 1, 0);
   for(std::size_t t = 0; t < nt; ++t) {
     keys[t] = mesh.tetrahedra[t];
     std::sort(keys[t].begin(), keys[t].end());
-    ++bucket[keys[t][0] + 1];
   }
-  for(std::size_t v = 0; v < nv; ++v) bucket[v + 1] += bucket[v];
-  std::vector<std::size_t> order(nt);
-  {
-    std::vector<std::size_t> fill(bucket.begin(), bucket.end() - 1);
-    for(std::size_t t = 0; t < nt; ++t) order[fill[keys[t][0]]++] = t;
-  }
-  for(std::size_t v = 0; v < nv; ++v)
-    std::sort(order.begin() + bucket[v], order.begin() + bucket[v + 1],
-              [&](std::size_t a, std::size_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; });
+  std::vector<std::size_t> bucket;
+  const std::vector<std::size_t> order = improvement_bucket_sort_3<std::size_t>(
+      nv,
+      [&](const auto& emit) {
+        for(std::size_t t = 0; t < nt; ++t) emit(keys[t][0], t);
+      },
+      [&](std::size_t a, std::size_t b) { return keys[a] != keys[b] ? keys[a] < keys[b] : a < b; }, bucket);
   {
     std::vector<std::array<std::uint32_t, 4>> T(order.size());
     std::vector<std::uint32_t> M(order.size());
