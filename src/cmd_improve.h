@@ -25,17 +25,22 @@ namespace ldcmesh {
 
 inline void improve_usage(std::ostream& out)
 {
-  out << "usage: ldcmesh improve IN.mesh -o OUT.{mesh,vtu} [-o more] [--rounds N] [--threshold DEG] [--quiet]\n"
+  out << "usage: ldcmesh improve IN.mesh -o OUT.{mesh,vtu} [-o more] [--rounds N] [--threshold DEG]\n"
+         "                      [--interface-distance D] [--quiet]\n"
          "Improves the worst tetrahedra of a labelled medit mesh (ours or another mesher's): vertex\n"
          "groups of Zhang & Qian section 6, smoothing within each group, 2-3 / 3-2 flips and edge\n"
-         "removal inside one material, tetrahedra folded over an interface moved across it. Every\n"
-         "material's topology, the interface vertices and the box planes are kept; every tetrahedron\n"
-         "stays positive under the exact orientation test.\n"
+         "removal inside one material, edge contraction (also along interfaces), tetrahedra folded\n"
+         "over an interface moved across it. Every material's topology and the box planes are kept,\n"
+         "interface vertices stay on the input's interfaces (some are contracted away); every\n"
+         "tetrahedron stays positive under the exact orientation test.\n"
          "options:\n"
          "  -o OUT              .mesh or .vtu; repeatable\n"
          "  --rounds N          worst-first rounds (default 6)\n"
          "  --threshold DEG     work on tetrahedra whose min(min dihedral, 0.6 (180 - max dihedral))\n"
          "                      is below DEG degrees (default 20)\n"
+         "  --interface-distance D  keep the centres of the interface faces a move changes within\n"
+         "                      D (mesh units) of the input's interfaces (default: no bound; the\n"
+         "                      mesher's --improve uses 0.4 voxel)\n"
          "  --quiet             no report\n";
 }
 
@@ -62,6 +67,7 @@ inline int cmd_improve(int argc, char** argv)
     }
     else if(arg == "--rounds") np.improvement_rounds(int(parse_positive_size(arg, value())));
     else if(arg == "--threshold") np.improvement_threshold(parse_positive_double(arg, value()));
+    else if(arg == "--interface-distance") np.improvement_interface_distance(parse_positive_double(arg, value()));
     else if(arg == "--quiet" || arg == "-q") quiet = true;
     else if(!arg.empty() && arg[0] == '-') throw Usage_error("unknown option '" + arg + "' (try 'ldcmesh improve --help')");
     else if(input.empty()) input = arg;

@@ -805,6 +805,36 @@ TEST(Improvement, LegalInterfaceContractionsKeepEveryMaterialsTopology)
   EXPECT_GT(curves, 0u);
 }
 
+// The smoother keeps a moved interface vertex on the unimproved interface, not its faces' centres;
+// `interface_distance` bounds those: no move takes them farther than the bound and than before.
+// Without the bound some moves do (so the bound is what holds them).
+TEST(Improvement, InterfaceDistanceBoundsTheFacesOfMovedInterfaceVertices)
+{
+  using namespace LDC::internal;
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 1);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  const double bound = 0.05;
+  for(double distance : {bound, 0.0}) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(m, C);
+    Improvement_reference_3 R;
+    R.build(improvement_complex_interfaces_3(C));
+    const auto S = compute_vertex_strata_3(C, improvement_box_3(C));
+    Vertex_smoother_3 smoother(C, S, R, nullptr, distance), judge(C, S, R);
+    std::size_t moved = 0, farther = 0;
+    for(std::uint32_t v = 0; v < C.vertices.size(); ++v) {
+      if(S[v].kind != Move_kind_3::surface && S[v].kind != Move_kind_3::curve) continue;
+      const double before = judge.interface_deviation(v);
+      if(!smoother.smooth(v)) continue;
+      ++moved;
+      farther += judge.interface_deviation(v) > std::max(bound, before) + 1e-12;
+    }
+    EXPECT_GT(moved, 50u) << distance;
+    if(distance > 0) EXPECT_EQ(farther, 0u);
+    else EXPECT_GT(farther, 0u);
+  }
+}
+
 // A grain of one tetrahedron inside another material: contracting any of its edges would remove
 // the grain (or pinch it), and the link condition of its material refuses each one; an edge of an
 // interface sheet elsewhere passes it.

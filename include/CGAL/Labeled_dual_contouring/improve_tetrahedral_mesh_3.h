@@ -67,7 +67,9 @@ struct Improvement_statistics_3
 ///
 /// Named parameters: `improvement_rounds` (default 6), `improvement_threshold` (tetrahedra of a
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
-/// volume changes by more than this fraction of it; default 0.004), `improvement_statistics`.
+/// volume changes by more than this fraction of it; default 0.004), `improvement_interface_distance`
+/// (the centre of an interface face a move changes stays this close to the input's interfaces,
+/// or no farther than it was; default 0: no bound), `improvement_statistics`.
 /// The result does not depend on `parallel` (the schedule is sequential, hence deterministic).
 /// `progress` hears of the stage "improvement" once it has run for a second.
 inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
@@ -100,9 +102,9 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
 
   Cell_flipper_3 flipper(C);
   Material_volume_budget_3 volume_budget(C, np.improvement_volume_tolerance_);
-  Vertex_smoother_3 smoother(C, strata, reference, &volume_budget);
+  Vertex_smoother_3 smoother(C, strata, reference, &volume_budget, np.improvement_interface_distance_);
   Edge_splitter_3 splitter(C, strata, reference);
-  Edge_collapser_3 collapser(C, strata, &volume_budget, &reference);
+  Edge_collapser_3 collapser(C, strata, &volume_budget, &reference, np.improvement_interface_distance_);
   Cell_relabeler_3 relabeler(C, strata, &volume_budget);
   // Tetrahedra below this quality are worked on (the target is 15).
   const double threshold = np.improvement_threshold_;

@@ -149,7 +149,13 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     clock.lap("smoothing");
   }
   if(np.improve_quality_) {
-    mesh = improve_tetrahedral_mesh_3(mesh, np);
+    // Interfaces stay within 0.4 voxel of the mesher's (a bound the improver cannot know).
+    parameters::Named_parameters inp = np;
+    if(!(inp.improvement_interface_distance_ > 0)) {
+      const auto& h = oracle.spacing();
+      inp.improvement_interface_distance(0.4 * std::min(h[0], std::min(h[1], h[2])));
+    }
+    mesh = improve_tetrahedral_mesh_3(mesh, inp);
     clock.lap("improvement");
   }
   if(np.statistics_3_) fill_meshing_statistics_3(*np.statistics_3_, oracle, mesh, tree, adapt, counts, clock, loop, np);

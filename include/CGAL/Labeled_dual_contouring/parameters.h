@@ -73,11 +73,17 @@ struct Named_parameters
   /// Largest net change of each material's volume (area in 2D) that interface moves may make, as
   /// a fraction of it.
   double improvement_volume_tolerance_ = 0.004;
+  /// Largest distance, in the mesh's units, from the centre of an interface face that an
+  /// improvement move changes to the unimproved interface (a move may keep a face already
+  /// farther). 0 (default): no bound, except when labeled_dual_contouring_3() runs the
+  /// improvement, which takes 0.4 of the smallest spacing.
+  double improvement_interface_distance_ = 0;
   Improvement_statistics_3* improvement_statistics_ = nullptr;
   Named_parameters& improve_quality(bool v) { improve_quality_ = v; return *this; }
   Named_parameters& improvement_rounds(int v) { improvement_rounds_ = v; return *this; }
   Named_parameters& improvement_threshold(double v) { improvement_threshold_ = v; return *this; }
   Named_parameters& improvement_volume_tolerance(double v) { improvement_volume_tolerance_ = v; return *this; }
+  Named_parameters& improvement_interface_distance(double v) { improvement_interface_distance_ = v; return *this; }
   Named_parameters& improvement_statistics(Improvement_statistics_3* s) { improvement_statistics_ = s; return *this; }
   // ---
   /// validate_tetrahedral_mesh_3() only: also run the checks that hold for this package's lattice
@@ -121,6 +127,7 @@ inline Named_parameters improve_quality(bool v) { return Named_parameters().impr
 inline Named_parameters improvement_rounds(int v) { return Named_parameters().improvement_rounds(v); }
 inline Named_parameters improvement_threshold(double v) { return Named_parameters().improvement_threshold(v); }
 inline Named_parameters improvement_volume_tolerance(double v) { return Named_parameters().improvement_volume_tolerance(v); }
+inline Named_parameters improvement_interface_distance(double v) { return Named_parameters().improvement_interface_distance(v); }
 inline Named_parameters improvement_statistics(Improvement_statistics_3* s) { return Named_parameters().improvement_statistics(s); }
 inline Named_parameters lattice_checks(bool v) { return Named_parameters().lattice_checks(v); }
 

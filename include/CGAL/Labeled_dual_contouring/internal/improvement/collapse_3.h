@@ -51,11 +51,13 @@ public:
 
   /// `S` is kept right (a curve vertex's neighbours along the curve); `budget` (may be null: no
   /// limit) is charged with the volume an interface contraction moves between materials; `R`
-  /// (may be null) the unimproved interfaces, which the new interface faces must stay near.
+  /// (may be null) the unimproved interfaces, which the new interface faces must stay near:
+  /// within a quarter of the contracted edge and, if `interface_distance` > 0, within it.
   Edge_collapser_3(Improvement_complex_3& C, std::vector<Vertex_stratum_3>& S,
                    Material_volume_budget_3* budget = nullptr, const Improvement_reference_3* R = nullptr,
-                   int max_star = 64)
-    : m_c(C), m_s(S), m_budget(budget), m_r(R), m_max_star(max_star)
+                   double interface_distance = 0, int max_star = 64)
+    : m_c(C), m_s(S), m_budget(budget), m_r(R), m_max_star(max_star),
+      m_distance2(interface_distance > 0 ? interface_distance * interface_distance : std::numeric_limits<double>::infinity())
   {}
 
   std::size_t collapses = 0;            ///< all contractions
@@ -258,7 +260,7 @@ private:
     // their centres near the unimproved interface of the same pair around their vertices (so
     // that contractions one after the other do not drift).
     const Point_3& pv = v->point();
-    const double bound = 0.25 * 0.25 * CGAL::squared_distance(pv, u->point());
+    const double bound = std::min(0.25 * 0.25 * CGAL::squared_distance(pv, u->point()), m_distance2);
     double d = std::numeric_limits<double>::infinity();
     for(Cell_handle c : m_star) {
       if(c->has_vertex(u)) continue;
@@ -333,6 +335,7 @@ private:
   Material_volume_budget_3* m_budget;
   const Improvement_reference_3* m_r;
   int m_max_star;
+  double m_distance2;
   mutable std::vector<Cell_handle> m_star, m_star_u;
   mutable std::vector<std::uint32_t> m_labels, m_edge_labels, m_tet_labels;
   mutable std::vector<std::array<Point_3, 4>> m_tets;

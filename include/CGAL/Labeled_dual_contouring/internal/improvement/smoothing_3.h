@@ -112,10 +112,13 @@ public:
   typedef Improvement_complex_3::Vertex_handle Vertex_handle;
   typedef Improvement_kernel::Point_3 Point_3;
 
-  /// `budget` (may be null: no limit) is charged with every accepted move's volume changes.
+  /// `budget` (may be null: no limit) is charged with every accepted move's volume changes. An
+  /// interface vertex's move is refused if it takes the centre of one of its interface faces
+  /// farther than `interface_distance` (if > 0) from the unimproved interface, and farther than
+  /// before the move.
   Vertex_smoother_3(Improvement_complex_3& C, const std::vector<Vertex_stratum_3>& S, const Improvement_reference_3& R,
-                    Material_volume_budget_3* budget = nullptr)
-    : m_c(C), m_s(S), m_r(R), m_budget(budget)
+                    Material_volume_budget_3* budget = nullptr, double interface_distance = 0)
+    : m_c(C), m_s(S), m_r(R), m_budget(budget), m_distance(interface_distance)
   {}
 
   /// Tries to raise the worst quality of v's star; true if v moved.
@@ -143,6 +146,9 @@ public:
         m_budget ? m_budget->star_volumes(m_finite) : Material_volume_budget_3::Volumes();
     // Most vertices lie inside one material: no volume to charge, none to recompute per trial.
     Material_volume_budget_3* const budget = m_budget && m_budget->charged(before, m_star) ? m_budget : nullptr;
+    // Chords: the smoother keeps v on the unimproved interface, but not its faces' centres.
+    const bool chorded = m_distance > 0 && (s.kind == Move_kind_3::surface || s.kind == Move_kind_3::curve);
+    const double chord_bound = chorded ? std::max(m_distance, interface_deviation(v)) : 0;
     for(int it = 0; it < max_iterations; ++it) {
       const Improvement_vector_3 x = vec(vh->point());
       // Directions: gradient of the worst, summed unit gradients of the near-worst, centroid.
@@ -195,6 +201,7 @@ public:
             ok = improvement_positive_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
           }
           if(ok && budget && !budget->allows(before, budget->star_volumes(m_finite))) ok = false;
+          if(ok && chorded && interface_deviation(v) > chord_bound) ok = false;
           if(ok && q > best) {
             best = q;
             moved = true;
@@ -226,6 +233,49 @@ public:
         return false;
       }
     return true;
+  }
+
+  /// The largest distance from the centre of an interface face at v (between two finite cells) to
+  /// the unimproved interface of its pair around the face's vertices.
+  double interface_deviation(std::uint32_t v)
+  {
+    const Vertex_handle vh = m_c.vertices[v];
+    m_dev_star.clear();
+    m_c.tds.incident_cells(vh, std::back_inserter(m_dev_star));
+    double worst = 0;
+    for(Cell_handle c : m_dev_star) {
+      if(m_c.is_infinite(c)) continue;
+      const int iv = c->index(vh);
+      for(int i = 0; i < 4; ++i) {
+        if(i == iv) continue;
+        const Cell_handle n = c->neighbor(i);
+        const std::uint32_t a = c->info(), b = n->info();
+        // Each face between two materials once; the box and the background stay as they are.
+        if(!(a < b) || m_c.is_infinite(n)) continue;
+        std::uint32_t ids[3];
+        Improvement_vector_3 g = {0, 0, 0};
+        int k = 0;
+        for(int j = 0; j < 4; ++j)
+          if(j != i) {
+            ids[k++] = c->vertex(j)->info();
+            g = iv_add(g, vec(c->vertex(j)->point()));
+          }
+        g = iv_mul(g, 1.0 / 3);
+        double d2 = std::numeric_limits<double>::infinity();
+        for(std::uint32_t x : ids) {
+          if(x + 1 >= m_r.begin.size()) continue; // inserted since: no reference around it
+          for(std::size_t r = m_r.begin[x]; r < m_r.begin[x + 1]; ++r) {
+            const std::uint32_t f = m_r.incident[r];
+            if(m_r.pairs[f][0] != a || m_r.pairs[f][1] != b) continue;
+            const auto& U = m_r.triangles[f];
+            const auto e = iv_sub(closest_on_triangle_3(g, m_r.points[U[0]], m_r.points[U[1]], m_r.points[U[2]]), g);
+            d2 = std::min(d2, iv_dot(e, e));
+          }
+        }
+        if(d2 < std::numeric_limits<double>::infinity()) worst = std::max(worst, std::sqrt(d2));
+      }
+    }
+    return worst;
   }
 
   double cell_quality(Cell_handle c) const
@@ -380,6 +430,8 @@ private:
   const std::vector<Vertex_stratum_3>& m_s;
   const Improvement_reference_3& m_r;
   Material_volume_budget_3* m_budget;
+  double m_distance;
+  std::vector<Cell_handle> m_dev_star;
   std::vector<Cell_handle> m_star, m_finite;
   std::vector<Improvement_vector_3> m_active; // tangential gradients of the near-worst qualities
   std::vector<double> m_q, m_trial_q; // qualities of m_finite at the vertex's position, at a trial
