@@ -110,8 +110,10 @@ public:
     const std::uint32_t vid = v->info(), uid = u->info();
     Vertex_stratum_3& sv = m_s[vid];
     const bool on_interface = sv.kind != Move_kind_3::free;
-    Material_volume_budget_3::Volumes before;
-    if(on_interface && m_budget) before = m_budget->star_volumes(m_star);
+    if(on_interface && m_budget) {
+      const Material_volume_budget_3::Volumes before = m_budget->star_volumes(m_star);
+      m_budget->charge(before, cone_volumes(v, u, before));
+    }
     for(Cell_handle s : m_star) {
       if(!s->has_vertex(u)) continue;
       const int iu = s->index(u), iv = s->index(v);
@@ -158,12 +160,6 @@ public:
     m_new.erase(std::remove(m_new.begin(), m_new.end(), Cell_handle()), m_new.end());
     if(on_interface) {
       ++interface_collapses;
-      if(m_budget) {
-        Material_volume_budget_3::Volumes after = before;
-        for(auto& e : after) e.second = 0;
-        add_volumes(m_new, after);
-        m_budget->charge(before, after);
-      }
       if(sv.kind == Move_kind_3::curve) {
         // The curve w - v - u becomes w - u.
         const std::uint32_t w = sv.curve_neighbors[0] == uid ? sv.curve_neighbors[1] : sv.curve_neighbors[0];
@@ -208,31 +204,21 @@ private:
     return m_labels.size() == labels;
   }
 
-  // Whether p is within sqrt(bound) of a reference triangle of the pair (a, b) at one of the
-  // reference vertices `ids` (vertices inserted since have none).
-  bool near_reference(const Point_3& p, const std::uint32_t* ids, std::uint32_t a, std::uint32_t b, double bound) const
+  // The volume per material of `before`'s materials in the cone from u over m_star (v's star)'s
+  // cells without u.
+  Material_volume_budget_3::Volumes cone_volumes(Vertex_handle v, Vertex_handle u,
+                                                 const Material_volume_budget_3::Volumes& before) const
   {
-    const Improvement_vector_3 y{p.x(), p.y(), p.z()};
-    for(int k = 0; k < 4; ++k) {
-      const std::uint32_t x = ids[k];
-      if(x + 1 >= m_r->begin.size()) continue;
-      for(std::size_t i = m_r->begin[x]; i < m_r->begin[x + 1]; ++i) {
-        const std::uint32_t f = m_r->incident[i];
-        if(m_r->pairs[f][0] != a || m_r->pairs[f][1] != b) continue;
-        const auto& U = m_r->triangles[f];
-        const auto e = iv_sub(closest_on_triangle_3(y, m_r->points[U[0]], m_r->points[U[1]], m_r->points[U[2]]), y);
-        if(iv_dot(e, e) <= bound) return true;
-      }
+    Material_volume_budget_3::Volumes after = before;
+    for(auto& e : after) e.second = 0;
+    for(Cell_handle s : m_star) {
+      if(s->has_vertex(u)) continue;
+      Point_3 t[4];
+      for(int k = 0; k < 4; ++k) t[k] = s->vertex(k) == v ? u->point() : s->vertex(k)->point();
+      for(auto& e : after)
+        if(e.first == s->info()) e.second += CGAL::volume(t[0], t[1], t[2], t[3]);
     }
-    return false;
-  }
-
-  static void add_volumes(const std::vector<Cell_handle>& cells, Material_volume_budget_3::Volumes& v)
-  {
-    for(Cell_handle c : cells)
-      for(auto& e : v)
-        if(e.first == c->info())
-          e.second += CGAL::volume(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+    return after;
   }
 
   // For an interface vertex v: u is on v's sheet or curve (the cells around uv have all of v's
@@ -251,7 +237,7 @@ private:
   }
 
   // For an interface vertex v contracted along its stratum onto u: the new interface stays near
-  // the old, the link condition holds and the budget allows the volumes of m_tets.
+  // the old, the link condition holds and the budget allows the cone's volumes.
   bool interface_contraction_allowed(Vertex_handle v, Vertex_handle u) const
   {
     const Vertex_stratum_3& s = m_s[v->info()];
@@ -280,8 +266,9 @@ private:
             ids[++n] = x->info();
           }
         d = std::min(d, CGAL::squared_distance(pv, Improvement_kernel::Triangle_3(t[0], t[1], t[2])));
-        if(m_r && !near_reference(CGAL::centroid(t[0], t[1], t[2]), ids, std::min(c->info(), beyond),
-                                  std::max(c->info(), beyond), bound))
+        const Point_3 g = CGAL::centroid(t[0], t[1], t[2]);
+        if(m_r && !(reference_squared_distance_3(*m_r, {g.x(), g.y(), g.z()}, ids, 4, std::min(c->info(), beyond),
+                                                 std::max(c->info(), beyond)) <= bound))
           return false;
       }
     }
@@ -297,12 +284,7 @@ private:
     if(!m_link.holds(v, u, m_star, m_star_u, m_labels)) return false;
     if(!m_budget) return true;
     const Material_volume_budget_3::Volumes before = m_budget->star_volumes(m_star);
-    Material_volume_budget_3::Volumes after = before;
-    for(auto& e : after) e.second = 0;
-    for(std::size_t k = 0; k < m_tets.size(); ++k)
-      for(auto& e : after)
-        if(e.first == m_tet_labels[k]) e.second += CGAL::volume(m_tets[k][0], m_tets[k][1], m_tets[k][2], m_tets[k][3]);
-    return m_budget->allows(before, after);
+    return m_budget->allows(before, cone_volumes(v, u, before));
   }
 
   // The cone from u over m_star's cells without u: legal if all positive, wanted if its worst
@@ -312,7 +294,6 @@ private:
     const bool on_interface = m_labels.size() > 1;
     if(on_interface && !along_stratum(v, u)) return false;
     m_tets.clear();
-    m_tet_labels.clear();
     double after = std::numeric_limits<double>::infinity();
     for(Cell_handle s : m_star) {
       if(s->has_vertex(u)) continue;
@@ -321,7 +302,6 @@ private:
       after = std::min(after, improvement_quality_3(t[0], t[1], t[2], t[3]));
       if(require_improvement && !(after > before)) return false;
       m_tets.push_back(t);
-      m_tet_labels.push_back(s->info());
     }
     for(const auto& t : m_tets)
       if(!improvement_positive_3(t[0], t[1], t[2], t[3])) return false;
@@ -337,7 +317,7 @@ private:
   int m_max_star;
   double m_distance2;
   mutable std::vector<Cell_handle> m_star, m_star_u;
-  mutable std::vector<std::uint32_t> m_labels, m_edge_labels, m_tet_labels;
+  mutable std::vector<std::uint32_t> m_labels, m_edge_labels;
   mutable std::vector<std::array<Point_3, 4>> m_tets;
   mutable Link_condition_3 m_link;
   std::vector<Cell_handle> m_new;

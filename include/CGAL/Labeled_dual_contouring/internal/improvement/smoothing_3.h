@@ -105,6 +105,26 @@ inline Improvement_vector_3 closest_on_segment_3(const Improvement_vector_3& p, 
   return iv_add(a, iv_mul(ab, t));
 }
 
+/// The smallest squared distance from p to a triangle of the pair (a, b) of `R` incident to one
+/// of the reference vertices `ids[0..n)` (vertices inserted since have none); infinite if none.
+inline double reference_squared_distance_3(const Improvement_reference_3& R, const Improvement_vector_3& p,
+                                           const std::uint32_t* ids, int n, std::uint32_t a, std::uint32_t b)
+{
+  double d2 = std::numeric_limits<double>::infinity();
+  for(int k = 0; k < n; ++k) {
+    const std::uint32_t x = ids[k];
+    if(x + 1 >= R.begin.size()) continue;
+    for(std::size_t r = R.begin[x]; r < R.begin[x + 1]; ++r) {
+      const std::uint32_t f = R.incident[r];
+      if(R.pairs[f][0] != a || R.pairs[f][1] != b) continue;
+      const auto& U = R.triangles[f];
+      const auto e = iv_sub(closest_on_triangle_3(p, R.points[U[0]], R.points[U[1]], R.points[U[2]]), p);
+      d2 = std::min(d2, iv_dot(e, e));
+    }
+  }
+  return d2;
+}
+
 class Vertex_smoother_3
 {
 public:
@@ -148,7 +168,7 @@ public:
     Material_volume_budget_3* const budget = m_budget && m_budget->charged(before, m_star) ? m_budget : nullptr;
     // Chords: the smoother keeps v on the unimproved interface, but not its faces' centres.
     const bool chorded = m_distance > 0 && (s.kind == Move_kind_3::surface || s.kind == Move_kind_3::curve);
-    const double chord_bound = chorded ? std::max(m_distance, interface_deviation(v)) : 0;
+    const double chord_bound = chorded ? std::max(m_distance, interface_deviation(vh, m_finite)) : 0;
     for(int it = 0; it < max_iterations; ++it) {
       const Improvement_vector_3 x = vec(vh->point());
       // Directions: gradient of the worst, summed unit gradients of the near-worst, centroid.
@@ -201,7 +221,7 @@ public:
             ok = improvement_positive_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
           }
           if(ok && budget && !budget->allows(before, budget->star_volumes(m_finite))) ok = false;
-          if(ok && chorded && interface_deviation(v) > chord_bound) ok = false;
+          if(ok && chorded && interface_deviation(vh, m_finite) > chord_bound) ok = false;
           if(ok && q > best) {
             best = q;
             moved = true;
@@ -240,11 +260,24 @@ public:
   double interface_deviation(std::uint32_t v)
   {
     const Vertex_handle vh = m_c.vertices[v];
-    m_dev_star.clear();
-    m_c.tds.incident_cells(vh, std::back_inserter(m_dev_star));
+    std::vector<Cell_handle> star, finite;
+    m_c.tds.incident_cells(vh, std::back_inserter(star));
+    for(Cell_handle c : star)
+      if(!m_c.is_infinite(c)) finite.push_back(c);
+    return interface_deviation(vh, finite);
+  }
+
+  double cell_quality(Cell_handle c) const
+  {
+    return improvement_quality_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+  }
+
+private:
+  // The same over `finite`, vh's finite cells (the smoother's m_finite during a move).
+  double interface_deviation(Vertex_handle vh, const std::vector<Cell_handle>& finite) const
+  {
     double worst = 0;
-    for(Cell_handle c : m_dev_star) {
-      if(m_c.is_infinite(c)) continue;
+    for(Cell_handle c : finite) {
       const int iv = c->index(vh);
       for(int i = 0; i < 4; ++i) {
         if(i == iv) continue;
@@ -260,30 +293,13 @@ public:
             ids[k++] = c->vertex(j)->info();
             g = iv_add(g, vec(c->vertex(j)->point()));
           }
-        g = iv_mul(g, 1.0 / 3);
-        double d2 = std::numeric_limits<double>::infinity();
-        for(std::uint32_t x : ids) {
-          if(x + 1 >= m_r.begin.size()) continue; // inserted since: no reference around it
-          for(std::size_t r = m_r.begin[x]; r < m_r.begin[x + 1]; ++r) {
-            const std::uint32_t f = m_r.incident[r];
-            if(m_r.pairs[f][0] != a || m_r.pairs[f][1] != b) continue;
-            const auto& U = m_r.triangles[f];
-            const auto e = iv_sub(closest_on_triangle_3(g, m_r.points[U[0]], m_r.points[U[1]], m_r.points[U[2]]), g);
-            d2 = std::min(d2, iv_dot(e, e));
-          }
-        }
+        const double d2 = reference_squared_distance_3(m_r, iv_mul(g, 1.0 / 3), ids, 3, a, b);
         if(d2 < std::numeric_limits<double>::infinity()) worst = std::max(worst, std::sqrt(d2));
       }
     }
     return worst;
   }
 
-  double cell_quality(Cell_handle c) const
-  {
-    return improvement_quality_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
-  }
-
-private:
   static Improvement_vector_3 vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
   // The star's worst quality if it is above `floor` (the qualities then in m_trial_q), else some
@@ -431,7 +447,6 @@ private:
   const Improvement_reference_3& m_r;
   Material_volume_budget_3* m_budget;
   double m_distance;
-  std::vector<Cell_handle> m_dev_star;
   std::vector<Cell_handle> m_star, m_finite;
   std::vector<Improvement_vector_3> m_active; // tangential gradients of the near-worst qualities
   std::vector<double> m_q, m_trial_q; // qualities of m_finite at the vertex's position, at a trial
