@@ -39,7 +39,8 @@ inline void improve_usage(std::ostream& out)
          "  --threshold DEG     work on tetrahedra whose min(min dihedral, 0.6 (180 - max dihedral))\n"
          "                      is below DEG degrees (default 20)\n"
          "  --interface-distance D  keep the centres of the interface faces a move changes within\n"
-         "                      D (mesh units) of the input's interfaces (default: no bound; the\n"
+         "                      D (mesh units) of the input's interfaces, and let junction curves\n"
+         "                      and points move up to D (default: no bound, junctions kept; the\n"
          "                      mesher's --improve uses 0.4 voxel)\n"
          "  --quiet             no report\n";
 }

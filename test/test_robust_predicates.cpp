@@ -231,7 +231,8 @@ TEST(Improvement, SevenVertexGroups)
     if(planes == 2) EXPECT_EQ(S[v].group, 2);
     if(planes == 1) EXPECT_EQ(S[v].group, 3);
     if(planes == 0) EXPECT_GE(S[v].group, 4);
-    if(S[v].group == 1 || S[v].group == 7) EXPECT_EQ(S[v].kind, Move_kind_3::fixed);
+    if(S[v].group == 1) EXPECT_EQ(S[v].kind, Move_kind_3::fixed);
+    if(S[v].group == 7) EXPECT_TRUE(S[v].kind == Move_kind_3::point || S[v].kind == Move_kind_3::fixed);
     if(S[v].group == 4) EXPECT_NE(S[v].kind, Move_kind_3::surface);
   }
 }
@@ -832,6 +833,82 @@ TEST(Improvement, InterfaceDistanceBoundsTheFacesOfMovedInterfaceVertices)
     EXPECT_GT(moved, 50u) << distance;
     if(distance > 0) EXPECT_EQ(farther, 0u);
     else EXPECT_GT(farther, 0u);
+  }
+}
+
+// Junction points and curve vertices: without an interface distance the smoother leaves junction
+// points where they are and curve vertices on the unimproved polylines; with a distance D they move,
+// each within D of its junction point or polyline, box vertices keeping their planes exactly, every
+// tetrahedron positive and each material's topology that of the image.
+TEST(Improvement, JunctionsMoveOnlyWithinTheInterfaceDistance)
+{
+  using namespace LDC::internal;
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 8, 3);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  const double D = 0.3;
+  for(double distance : {0.0, D}) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(m, C);
+    Improvement_reference_3 R;
+    R.build(improvement_complex_interfaces_3(C));
+    const Box_planes_3 B = improvement_box_3(C);
+    const auto S = compute_vertex_strata_3(C, B);
+    // The unimproved polylines: every curve edge, in the reference's coordinates.
+    std::vector<std::array<std::uint32_t, 2>> curve_edges;
+    std::size_t points = 0, on_box = 0;
+    for(std::uint32_t v = 0; v < S.size(); ++v) {
+      if(S[v].kind == Move_kind_3::curve)
+        for(std::uint32_t w : S[v].curve_neighbors) curve_edges.push_back({v, w});
+      if(S[v].kind == Move_kind_3::point) {
+        ++points;
+        on_box += S[v].plane_axis[0] >= 0;
+        EXPECT_TRUE(S[v].group == 7 || S[v].group == 3 || S[v].group == 2) << v;
+      }
+    }
+    ASSERT_GT(points, 10u);
+    ASSERT_GT(on_box, 0u);
+    ASSERT_GT(curve_edges.size(), 20u);
+    Vertex_smoother_3 smoother(C, S, R, nullptr, distance);
+    std::size_t moved_points = 0, moved_curves = 0;
+    for(int sweep = 0; sweep < 3; ++sweep)
+      for(std::uint32_t v = 0; v < S.size(); ++v)
+        if(S[v].kind == Move_kind_3::point || S[v].kind == Move_kind_3::curve)
+          if(smoother.smooth(v)) ++(S[v].kind == Move_kind_3::point ? moved_points : moved_curves);
+    double point_far = 0, curve_far = 0;
+    std::size_t off_curve = 0;
+    for(std::uint32_t v = 0; v < S.size(); ++v) {
+      const auto& p = C.vertices[v]->point();
+      const Improvement_vector_3 x = {p.x(), p.y(), p.z()};
+      for(int k = 0; k < 2; ++k)
+        if(S[v].plane_axis[k] >= 0) EXPECT_EQ(p[S[v].plane_axis[k]], S[v].plane_value[k]) << v;
+      if(S[v].kind == Move_kind_3::point) {
+        const auto e = iv_sub(x, R.points[v]);
+        point_far = std::max(point_far, std::sqrt(iv_dot(e, e)));
+      }
+      if(S[v].kind == Move_kind_3::curve) {
+        double d2 = std::numeric_limits<double>::infinity();
+        for(const auto& e : curve_edges) {
+          const auto c = iv_sub(closest_on_segment_3(x, R.points[e[0]], R.points[e[1]]), x);
+          d2 = std::min(d2, iv_dot(c, c));
+        }
+        curve_far = std::max(curve_far, std::sqrt(d2));
+        off_curve += std::sqrt(d2) > 1e-6;
+      }
+    }
+    if(distance == 0) {
+      EXPECT_EQ(moved_points, 0u);
+      EXPECT_EQ(point_far, 0.0);
+      EXPECT_LT(curve_far, 1e-9);
+      EXPECT_GT(moved_curves, 0u); // along the polylines
+    } else {
+      EXPECT_GT(moved_points, 5u);
+      EXPECT_GT(off_curve, 10u);
+      EXPECT_LE(point_far, D * (1 + 1e-12));
+      EXPECT_LE(curve_far, D * (1 + 1e-12));
+    }
+    const Mesh out = improvement_complex_to_mesh_3(C);
+    EXPECT_EQ(count_not_positive_epeck(out), 0u);
+    EXPECT_EQ(neutral_failures(out, img), 0u) << distance;
   }
 }
 

@@ -56,11 +56,13 @@ struct Improvement_statistics_3
 /// interface edge), else, when none of its vertices may move freely, the split of an edge through
 /// its material (a new material-interior vertex). Every accepted operation keeps all touched
 /// tetrahedra positive under the exact `CGAL::orientation` and strictly raises the worst quality
-/// it touches; interface vertices stay on the unimproved interfaces and box vertices exactly on
-/// their planes; a tetrahedron changes material only across an interface it is folded over, where
-/// each of the two materials meets it in one disc; an interface vertex is contracted only where
-/// the new interface faces' centres lie within a quarter of the contracted edge of the input's
-/// interfaces. So the returned mesh has the materials and the topology of the input, and its
+/// it touches; sheet vertices stay on the unimproved interfaces, curve vertices on the unimproved
+/// junction curves and junction points where they are (with an interface distance D: curve
+/// vertices and junction points within D of them), box vertices exactly on their planes; a
+/// tetrahedron changes material only across an interface it is folded over, where each of the two
+/// materials meets it in one disc; an interface vertex is contracted only where the new interface
+/// faces' centres lie within a quarter of the contracted edge of the input's interfaces (with D:
+/// at least D/2, at most D). So the returned mesh has the materials and the topology of the input, and its
 /// interfaces (a subset of the input's interface vertices) near the input's. Points are
 /// renumbered without the contracted vertices, in the order of the rest (vertices inserted by
 /// splits come last).
@@ -69,7 +71,9 @@ struct Improvement_statistics_3
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
 /// volume changes by more than this fraction of it; default 0.004), `improvement_interface_distance`
 /// (the centre of an interface face a move changes stays this close to the input's interfaces,
-/// or no farther than it was; default 0: no bound), `improvement_statistics`.
+/// or no farther than it was, and curve vertices and junction points may move this far from the
+/// input's junction curves and points; default 0: no bound on the faces, curves and junction
+/// points as in the input), `improvement_statistics`.
 /// The result does not depend on `parallel` (the schedule is sequential, hence deterministic).
 /// `progress` hears of the stage "improvement" once it has run for a second.
 inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
@@ -97,7 +101,8 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   progress.reach(set_up);
   for(std::size_t v = 0; v < strata.size(); ++v) {
     ++stats.group_vertices[strata[v].group];
-    stats.group_movable[strata[v].group] += strata[v].kind != Move_kind_3::fixed;
+    stats.group_movable[strata[v].group] +=
+        strata[v].kind != Move_kind_3::fixed && (strata[v].kind != Move_kind_3::point || np.improvement_interface_distance_ > 0);
   }
 
   Cell_flipper_3 flipper(C);

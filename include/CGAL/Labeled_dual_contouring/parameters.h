@@ -75,8 +75,10 @@ struct Named_parameters
   double improvement_volume_tolerance_ = 0.004;
   /// Largest distance, in the mesh's units, from the centre of an interface face that an
   /// improvement move changes to the unimproved interface (a move may keep a face already
-  /// farther). 0 (default): no bound, except when labeled_dual_contouring_3() runs the
-  /// improvement, which takes 0.4 of the smallest spacing.
+  /// farther), and how far curve vertices and junction points may leave the unimproved junction
+  /// curves and points. 0 (default): no bound on faces, curves and junction points kept as they
+  /// are, except when labeled_dual_contouring_3() runs the improvement, which takes 0.4 of the
+  /// smallest spacing.
   double improvement_interface_distance_ = 0;
   Improvement_statistics_3* improvement_statistics_ = nullptr;
   Named_parameters& improve_quality(bool v) { improve_quality_ = v; return *this; }

@@ -33,6 +33,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
@@ -52,7 +53,8 @@ public:
   /// `S` is kept right (a curve vertex's neighbours along the curve); `budget` (may be null: no
   /// limit) is charged with the volume an interface contraction moves between materials; `R`
   /// (may be null) the unimproved interfaces, which the new interface faces must stay near:
-  /// within a quarter of the contracted edge and, if `interface_distance` > 0, within it.
+  /// within a quarter of the contracted edge or, if `interface_distance` > 0, within the larger
+  /// of that and half of it, and never farther than it.
   Edge_collapser_3(Improvement_complex_3& C, std::vector<Vertex_stratum_3>& S,
                    Material_volume_budget_3* budget = nullptr, const Improvement_reference_3* R = nullptr,
                    double interface_distance = 0, int max_star = 64)
@@ -246,7 +248,10 @@ private:
     // their centres near the unimproved interface of the same pair around their vertices (so
     // that contractions one after the other do not drift).
     const Point_3& pv = v->point();
-    const double bound = std::min(0.25 * 0.25 * CGAL::squared_distance(pv, u->point()), m_distance2);
+    // A quarter of |uv|; with an interface distance D, at least D/2 (short curve edges are what
+    // the contraction is for) and at most D.
+    const double quarter = 0.25 * 0.25 * CGAL::squared_distance(pv, u->point());
+    const double bound = std::isfinite(m_distance2) ? std::min(std::max(quarter, 0.25 * m_distance2), m_distance2) : quarter;
     double d = std::numeric_limits<double>::infinity();
     for(Cell_handle c : m_star) {
       if(c->has_vertex(u)) continue;

@@ -9,9 +9,15 @@
 // of the worst, the summed unit gradients of the near-worst, or towards the star's centroid, with a
 // halving line search. A position is taken
 // only if every finite tetrahedron of the star is positive under the exact `CGAL::orientation` and
-// the star's worst quality strictly rises. Interface vertices move in their tangent plane or along
-// their curve and are then projected back onto the interface of the unimproved mesh, so interfaces
-// stay where the mesher put them; box vertices get their plane coordinates assigned exactly.
+// the star's worst quality strictly rises. Sheet vertices move in their tangent plane and are then
+// projected back onto the interface of the unimproved mesh, so interfaces stay where the mesher put
+// them; box vertices get their plane coordinates assigned exactly. Without an interface distance,
+// curve vertices move along their curve, projected back onto the unimproved polyline, and
+// junction points stay. With an interface distance D, a curve vertex may leave the unimproved
+// polyline and a junction point its position by at most D: the polylines are lattice staircases
+// (a turn at almost every voxel) and the worst tetrahedra of polycrystals sat at them, held by
+// vertices that could only slide along a staircase (bench/README, "Junctions within the interface
+// distance").
 
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/gradient.h>
@@ -135,7 +141,7 @@ public:
   /// `budget` (may be null: no limit) is charged with every accepted move's volume changes. An
   /// interface vertex's move is refused if it takes the centre of one of its interface faces
   /// farther than `interface_distance` (if > 0) from the unimproved interface, and farther than
-  /// before the move.
+  /// before the move; that distance also frees curve vertices and junction points (see above).
   Vertex_smoother_3(Improvement_complex_3& C, const std::vector<Vertex_stratum_3>& S, const Improvement_reference_3& R,
                     Material_volume_budget_3* budget = nullptr, double interface_distance = 0)
     : m_c(C), m_s(S), m_r(R), m_budget(budget), m_distance(interface_distance)
@@ -146,6 +152,8 @@ public:
   {
     const Vertex_stratum_3& s = m_s[v];
     if(s.kind == Move_kind_3::fixed || m_c.pinched[v]) return false;
+    // Junction points move only within the interface distance of their unimproved positions.
+    if(s.kind == Move_kind_3::point && !(m_distance > 0 && v < m_r.points.size())) return false;
     const Vertex_handle vh = m_c.vertices[v];
     m_star.clear();
     m_c.tds.incident_cells(vh, std::back_inserter(m_star));
@@ -167,7 +175,8 @@ public:
     // Most vertices lie inside one material: no volume to charge, none to recompute per trial.
     Material_volume_budget_3* const budget = m_budget && m_budget->charged(before, m_star) ? m_budget : nullptr;
     // Chords: the smoother keeps v on the unimproved interface, but not its faces' centres.
-    const bool chorded = m_distance > 0 && (s.kind == Move_kind_3::surface || s.kind == Move_kind_3::curve);
+    const bool chorded = m_distance > 0 && (s.kind == Move_kind_3::surface || s.kind == Move_kind_3::curve ||
+                                            s.kind == Move_kind_3::point);
     const double chord_bound = chorded ? std::max(m_distance, interface_deviation(vh, m_finite)) : 0;
     for(int it = 0; it < max_iterations; ++it) {
       const Improvement_vector_3 x = vec(vh->point());
@@ -382,7 +391,9 @@ private:
       r[s.axis] = d[s.axis];
       return r;
     }
+    case Move_kind_3::point: return in_box_planes(s, d);
     case Move_kind_3::curve: {
+      if(m_distance > 0) return in_box_planes(s, d); // constrain() keeps it near the polyline
       const Improvement_vector_3 t = iv_sub(vec(m_c.vertices[s.curve_neighbors[1]]->point()), vec(m_c.vertices[s.curve_neighbors[0]]->point()));
       const double l2 = iv_dot(t, t);
       if(!(l2 > 0)) return {0, 0, 0};
@@ -397,10 +408,27 @@ private:
     }
   }
 
+  // d without its components across the box planes of s.
+  static Improvement_vector_3 in_box_planes(const Vertex_stratum_3& s, Improvement_vector_3 d)
+  {
+    for(int k = 0; k < 2; ++k)
+      if(s.plane_axis[k] >= 0) d[s.plane_axis[k]] = 0;
+    return d;
+  }
+
+  // y, if farther than the interface distance from c, brought back to that distance towards c.
+  Improvement_vector_3 within_distance(const Improvement_vector_3& y, const Improvement_vector_3& c) const
+  {
+    const auto e = iv_sub(y, c);
+    const double l = std::sqrt(iv_dot(e, e));
+    return l > m_distance ? iv_add(c, iv_mul(e, m_distance / l)) : y;
+  }
+
   // y moved back onto the stratum: exact box coordinates, reference interfaces.
   Improvement_vector_3 constrain(std::uint32_t v, Improvement_vector_3 y) const
   {
     const Vertex_stratum_3& s = m_s[v];
+    if(s.kind == Move_kind_3::point) y = within_distance(y, m_r.points[v]);
     if(s.kind == Move_kind_3::surface) {
       double best = std::numeric_limits<double>::infinity();
       Improvement_vector_3 r = y;
@@ -435,7 +463,7 @@ private:
           for(int l = 0; l < 2; ++l)
             if(t.curve_neighbors[l] != v) try_segment(w, t.curve_neighbors[l]);
       }
-      y = r;
+      y = m_distance > 0 ? within_distance(y, r) : r;
     }
     for(int k = 0; k < 2; ++k)
       if(s.plane_axis[k] >= 0) y[s.plane_axis[k]] = s.plane_value[k];

@@ -10,7 +10,9 @@
 //   3 box face: in the plane (3b on a curve between two grains on the face: along it; 3a: fixed)
 //   4 material interior: free      5 interface sheet between two labels: tangentially
 //   6 junction curve: along it     7 junction point: fixed
-// Anything the rules do not recognise as a manifold piece of its stratum is fixed.
+// Anything the rules do not recognise as a manifold piece of its stratum is fixed. Junction
+// points (7, and 2b and 3a on the box) are of kind `point`: fixed unless the improvement is given
+// an interface distance, within which they may then move (see smoothing_3.h).
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
@@ -27,7 +29,7 @@ namespace CGAL {
 namespace Labeled_dual_contouring {
 namespace internal {
 
-enum class Move_kind_3 : std::uint8_t { fixed, free, plane, line, surface, curve };
+enum class Move_kind_3 : std::uint8_t { fixed, free, plane, line, surface, curve, point };
 
 struct Vertex_stratum_3
 {
@@ -124,6 +126,7 @@ inline std::vector<Vertex_stratum_3> compute_vertex_strata_3(const Improvement_c
     if(planes >= 3) { s.group = 1; continue; }
     if(planes == 2) {
       s.group = 2;
+      s.kind = Move_kind_3::point;
       if(labels.size() == 1) {
         s.kind = Move_kind_3::line;
         s.axis = std::int8_t(3 - s.plane_axis[0] - s.plane_axis[1]);
@@ -137,7 +140,8 @@ inline std::vector<Vertex_stratum_3> compute_vertex_strata_3(const Improvement_c
         s.kind = Move_kind_3::curve;
         s.curve_neighbors[0] = curve[0];
         s.curve_neighbors[1] = curve[1];
-      }
+      } else if(labels.size() >= 2)
+        s.kind = Move_kind_3::point;
       continue;
     }
     if(labels.size() == 1) {
@@ -162,6 +166,7 @@ inline std::vector<Vertex_stratum_3> compute_vertex_strata_3(const Improvement_c
       continue;
     }
     s.group = 7;
+    s.kind = Move_kind_3::point;
   }
   return S;
 }
