@@ -477,6 +477,34 @@ TEST(Improvement, SliverOverAnInterfaceFlipsTheInterfaceEdge)
   EXPECT_EQ(unoriented_interfaces(im), (std::set<std::array<std::uint32_t, 5>>{{v, x, y, 1, 2}, {w, x, y, 1, 2}}));
 }
 
+// The same sliver, with an interface distance: the new interface faces vxy and wxy have their
+// centres 1/15 from the unimproved interface (vwx, vwy: x and y lie h = 0.1 above vw), so a
+// distance of 0.05 refuses the move and 0.1 allows it.
+TEST(Improvement, InterfaceDistanceBoundsAMoveAcrossAnInterface)
+{
+  using namespace LDC::internal;
+  const double h = 0.1;
+  const std::vector<Point_3> P = {{0, 0, 0}, {2, 0, 0}, {1, -1, h}, {1, 1, h}, {1, 0, -1.5}, {1, 0, 1.5 + h}};
+  enum { v, w, x, y, bot, top };
+  const Mesh m = hand_mesh(P, {{v, w, x, y}, {v, w, y, bot}, {v, w, bot, x}, {x, y, w, top}, {x, y, top, v}}, {1, 2, 2, 1, 1});
+  for(const double distance : {0.05, 0.1}) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(m, C);
+    Improvement_reference_3 reference;
+    reference.build(improvement_complex_interfaces_3(C));
+    ASSERT_EQ(std::count(reference.pairs.begin(), reference.pairs.end(), std::array<std::uint32_t, 2>{1, 2}), 2);
+    auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
+    Cell_relabeler_3 relabeler(C, strata, nullptr, &reference, distance);
+    const auto* V = &C.vertices[0];
+    Improvement_complex_3::Cell_handle sliver;
+    int i0, i1, i2, i3;
+    ASSERT_TRUE(C.tds.is_cell(V[v], V[w], V[x], V[y], sliver, i0, i1, i2, i3));
+    Cell_relabeler_3::Change change;
+    EXPECT_EQ(relabeler.relabel(sliver, change), distance > 1.0 / 15) << distance;
+    EXPECT_EQ(sliver->info(), distance > 1.0 / 15 ? 2u : 1u);
+  }
+}
+
 // The same sliver where moving it would join pieces of one material: a separate piece of material
 // 2 touches xy from above (moved, the sliver would join it to material 2 below through xy), or a
 // separate piece of material 1 touches vw from below. Both are refused, and nothing changes.

@@ -110,7 +110,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   Vertex_smoother_3 smoother(C, strata, reference, &volume_budget, np.improvement_interface_distance_);
   Edge_splitter_3 splitter(C, strata, reference);
   Edge_collapser_3 collapser(C, strata, &volume_budget, &reference, np.improvement_interface_distance_);
-  Cell_relabeler_3 relabeler(C, strata, &volume_budget);
+  Cell_relabeler_3 relabeler(C, strata, &volume_budget, &reference, np.improvement_interface_distance_);
   // Tetrahedra below this quality are worked on (the target is 15).
   const double threshold = np.improvement_threshold_;
   struct Bad { double q; std::array<std::uint32_t, 4> v; };

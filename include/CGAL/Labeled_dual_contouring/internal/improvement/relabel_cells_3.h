@@ -23,14 +23,20 @@
 // the other changes neither region's topology nor its manifoldness. Every vertex and edge keeps the
 // set of materials around it, except vw (then inside B) and the tent's apex, so the other
 // vertices' strata stay right. The volume T carries from A to B is charged to the volume budget; the
-// interface moves by at most T's height over the new interface faces.
+// interface moves by at most T's height over the new interface faces, and, with an interface
+// distance D, not at all where a new interface face's centre would lie farther than D from the
+// unimproved interface (tents and interface flips were what kept the Voronoi polycrystals'
+// interfaces 0.54-0.58 voxel from the unimproved ones under D = 0.4; bench/README).
 
+#include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/volume_budget_3.h>
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -53,8 +59,11 @@ public:
     Vertex_stratum_3 stratum;
   };
 
-  Cell_relabeler_3(Improvement_complex_3& C, std::vector<Vertex_stratum_3>& S, Material_volume_budget_3* budget)
-    : m_c(C), m_s(S), m_budget(budget)
+  /// `R` (may be null) and `interface_distance` (if > 0): the new interface faces' centres must
+  /// lie within that distance of the unimproved interface of their pair.
+  Cell_relabeler_3(Improvement_complex_3& C, std::vector<Vertex_stratum_3>& S, Material_volume_budget_3* budget,
+                   const Improvement_reference_3* R = nullptr, double interface_distance = 0)
+    : m_c(C), m_s(S), m_budget(budget), m_r(R), m_distance(interface_distance)
   {}
 
   std::size_t tents = 0, edge_flips = 0;
@@ -94,6 +103,7 @@ public:
       change.tent = false;
     } else
       return false;
+    if(!near_reference(c, on_a, na, a, b)) return false;
     const double vol = CGAL::volume(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
     if(m_budget) {
       const Material_budget::Measures before{{a, 0.0}, {b, 0.0}}, after{{a, -vol}, {b, vol}};
@@ -134,6 +144,28 @@ public:
   }
 
 private:
+  // Whether c's faces `faces[0..n)`, between a and b once c has joined b, have their centres within
+  // the interface distance of the unimproved interface of (a, b) around their vertices.
+  bool near_reference(Cell_handle c, const int* faces, int n, std::uint32_t a, std::uint32_t b) const
+  {
+    if(!m_r || !(m_distance > 0)) return true;
+    for(int k = 0; k < n; ++k) {
+      std::uint32_t ids[3];
+      Improvement_vector_3 g = {0, 0, 0};
+      int m = 0;
+      for(int j = 0; j < 4; ++j)
+        if(j != faces[k]) {
+          const auto& p = c->vertex(j)->point();
+          ids[m++] = c->vertex(j)->info();
+          g = iv_add(g, Improvement_vector_3{p.x(), p.y(), p.z()});
+        }
+      const double d2 = reference_squared_distance_3(*m_r, iv_mul(g, 1.0 / 3), ids, 3, std::min(a, b), std::max(a, b));
+      // No reference triangle of the pair around the face (vertices inserted since): not judged.
+      if(d2 < std::numeric_limits<double>::infinity() && d2 > m_distance * m_distance) return false;
+    }
+    return true;
+  }
+
   // Whether every cell around the edge (i, j) of c but c is finite and of `label`.
   bool around_edge_of_label(Cell_handle c, int i, int j, std::uint32_t label) const
   {
@@ -155,6 +187,8 @@ private:
   Improvement_complex_3& m_c;
   std::vector<Vertex_stratum_3>& m_s;
   Material_volume_budget_3* m_budget;
+  const Improvement_reference_3* m_r;
+  double m_distance;
   std::vector<Cell_handle> m_cells;
 };
 
