@@ -9,8 +9,9 @@
 //   S: Mesh_3 edge, facet and cell size in voxels (default 2); L: remeshing target edge length
 //   in voxels (default 2); --manifold: Mesh_3's manifold() option for (a) and (b); --voronoi: an
 //   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file; --rows: the meshes to make
-//   (e.g. "ab" for the two Mesh_3 runs on a large image; "e", not made by default: Mesh_3 with the
-//   domain of our adaptive mesh instead of the factory's uniform one); --verbose: the validator's report of
+//   (e.g. "ab" for the two Mesh_3 runs on a large image; not made by default: "e", Mesh_3 with the
+//   domain of our adaptive mesh instead of the factory's improved uniform one, "f", with the domain
+//   of the uniform mesh without the improvement); --verbose: the validator's report of
 //   every row (components and Euler characteristic per material) after the table.
 //   Exit status 1 when (c) or (d) fails the validator.
 
@@ -145,7 +146,7 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     rows.push_back(make_row("(a) Mesh_3 on the image", image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
-  if(wanted('b')) { // (b) Mesh_3 with our domain; the time includes our meshing and the domain's set-up
+  if(wanted('b')) { // (b) Mesh_3 with our domain; the time includes our meshing, its improvement and the domain's set-up
     const double t0 = now();
     const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain = LDC::make_labeled_dual_contouring_mesh_domain_3(image);
     const C3t3 c3t3 = mesh_3(domain);
@@ -159,6 +160,14 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     const C3t3 c3t3 = mesh_3(domain);
     const double t1 = now();
     rows.push_back(make_row("(e) Mesh_3, our adaptive mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
+                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
+  }
+  if(wanted('f')) { // (f) as (b), the domain built from the uniform mesh without the improvement
+    const double t0 = now();
+    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain(LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false)));
+    const C3t3 c3t3 = mesh_3(domain);
+    const double t1 = now();
+    rows.push_back(make_row("(f) Mesh_3, our unimproved uniform mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
   if(wanted('c')) { // (c) this package

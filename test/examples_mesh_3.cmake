@@ -1,7 +1,7 @@
 # SPDX-License-Identifier: GPL-3.0-or-later
 # The CGAL-interoperation examples on small inputs of the repository (examples/data/quad_cube_crop.nrrd:
-# on n27_crop20.nrrd, Mesh_3 with our domain leaves 2 to 11 non-manifold vertices on the box faces,
-# which the plugin example reports as INVALID; see doc/Labeled_dual_contouring/cgal_interoperation.md). Included from
+# on n27_crop20.nrrd, Mesh_3 with our domain leaves a non-manifold vertex, which the plugin example
+# reports as INVALID; see doc/Labeled_dual_contouring/cgal_interoperation.md). Included from
 # test/CMakeLists.txt, this file registers one CTest test per run; run by such a test (cmake -P),
 # it runs the example and fails unless it exits 0 and prints what the run must show (the
 # validator's verdict, "verdict: VALID", for the examples that print one).

@@ -262,14 +262,19 @@ TEST(MeshDomain, LabelsArePointLocationInOurMesh)
   EXPECT_EQ(domain.material(K::Point_3(-0.6, 1, 1)), 0);
   EXPECT_EQ(domain.material(K::Point_3(1, 1, 7.6)), 0);
   EXPECT_EQ(domain.junction_polylines().size(), LDC::internal::junction_curves_3(mesh).polylines.size());
-  // The factory's mesh is the uniform one, even when the parameters ask for the adaptive octree;
-  // the constructor takes any mesh.
+  // The factory's mesh is the improved uniform one, even when the parameters ask for the adaptive
+  // octree or no improvement; the constructor takes any mesh.
   const Mesh uniform = LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false));
+  const Mesh improved = LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false).improve_quality(true));
   const Mesh adaptive = LDC::labeled_dual_contouring_3(image);
   ASSERT_LT(adaptive.tetrahedra.size(), uniform.tetrahedra.size());
-  EXPECT_EQ(mesh.tetrahedra, uniform.tetrahedra);
-  EXPECT_EQ(LDC::make_labeled_dual_contouring_mesh_domain_3(image, LDC::parameters::adaptive(true)).mesh().tetrahedra,
-            uniform.tetrahedra);
+  ASSERT_NE(improved.tetrahedra, uniform.tetrahedra);
+  EXPECT_EQ(mesh.tetrahedra, improved.tetrahedra);
+  EXPECT_EQ(mesh.points, improved.points);
+  EXPECT_EQ(LDC::make_labeled_dual_contouring_mesh_domain_3(image, LDC::parameters::adaptive(true).improve_quality(false))
+                .mesh().tetrahedra,
+            improved.tetrahedra);
+  EXPECT_EQ(Domain(uniform).mesh().tetrahedra, uniform.tetrahedra);
   EXPECT_EQ(Domain(adaptive).mesh().tetrahedra, adaptive.tetrahedra);
 }
 
@@ -291,7 +296,8 @@ TEST(MeshDomain, MakeMesh3KeepsTheGrains)
   EXPECT_EQ(r.materials.size(), 8u);
   EXPECT_EQ(r.count(LDC::Check_3::orientation) + r.count(LDC::Check_3::face) + r.count(LDC::Check_3::duplicate), 0u);
   // Mesh_3 at this size does not promise manifold materials: measured, not asserted (see
-  // doc/Labeled_dual_contouring/cgal_interoperation.md for the figures).
+  // doc/Labeled_dual_contouring/cgal_interoperation.md for the figures; with the improved domain
+  // this image gave 10,711 tets, no non-manifold vertex or edge, no topology failure, 2026-12-24).
   std::cout << "Mesh_3 with our domain: " << c3t3.number_of_cells_in_complex() << " tets, non-manifold vertices "
             << r.non_manifold_vertices << ", edges " << r.non_manifold_edges << ", topology failures "
             << r.count(LDC::Check_3::topology) << "\n";

@@ -121,20 +121,25 @@ private:
 
 /// \ingroup PkgLabeledDualContouringRef
 /// Meshes `oracle` (a model of `LabeledImageOracle_3`) with `labeled_dual_contouring_3(oracle, np)`
-/// on the uniform octree (`adaptive(false)` is applied whatever `np` says) and returns the Mesh_3
-/// domain of that mesh (see `Labeled_dual_contouring_mesh_domain_3`). Mesh_3 refines against the
-/// domain's interfaces and junction curves, and the finest ones served it better: over six small
-/// images (bench/README.md, "compare_with_mesh_3"), its meshes had 4 materials of the wrong
-/// topology with the uniform mesh as the domain and 11 with the adaptive one (no grain lost with
-/// either). To build a domain from an adaptive mesh, pass that mesh to the constructor.
+/// on the uniform octree and improves the mesh (`adaptive(false)` and `improve_quality(true)` are
+/// applied whatever `np` says; the other improvement parameters are taken from `np`), and returns
+/// the Mesh_3 domain of that mesh (see `Labeled_dual_contouring_mesh_domain_3`). Mesh_3 refines
+/// against the domain's interfaces and junction curves, and it did best on these: the finest
+/// interfaces (the uniform mesh: over six small images, 4 materials of the wrong topology against
+/// 11 with the adaptive mesh as the domain) with junction curves that are no longer lattice
+/// staircases (the improvement moves them by at most 0.4 voxel and contracts their short
+/// segments: over six small polycrystals, 2 materials of the wrong topology and 11 non-manifold
+/// edges against 8 and 52 with the unimproved uniform mesh, 22 and 37 with Mesh_3 on the image;
+/// bench/README.md, "The domain's mesh: improved").
+/// To build a domain from another mesh, pass it to the constructor.
 template <class Oracle, class K = CGAL::Exact_predicates_inexact_constructions_kernel>
 Labeled_dual_contouring_mesh_domain_3<K>
 make_labeled_dual_contouring_mesh_domain_3(const Oracle& oracle,
                                            const parameters::Named_parameters& np = parameters::default_values())
 {
-  parameters::Named_parameters uniform = np;
-  uniform.adaptive(false);
-  return Labeled_dual_contouring_mesh_domain_3<K>(labeled_dual_contouring_3(oracle, uniform));
+  parameters::Named_parameters improved = np;
+  improved.adaptive(false).improve_quality(true);
+  return Labeled_dual_contouring_mesh_domain_3<K>(labeled_dual_contouring_3(oracle, improved));
 }
 
 } // namespace Labeled_dual_contouring
