@@ -124,9 +124,9 @@ inline int cmd_improve(int argc, char** argv)
     std::printf("joe_liu: worst %.4f -> %.4f; edge ratio: worst %.3f -> %.3f\n", before.joe_liu.min, after.joe_liu.min,
                 before.edge_ratio.max, after.edge_ratio.max);
     std::printf("%zu rounds, %zu vertex moves, %zu 2-3 flips, %zu 3-2 flips, %zu edge removals, %zu edge splits, "
-                "%zu edge contractions (%zu on interfaces), %zu tents removed, %zu interface flips, %.2f s\n",
+                "%zu edge contractions (%zu on interfaces, %zu on the box), %zu tents removed, %zu interface flips, %.2f s\n",
                 st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.edge_collapses,
-                st.interface_collapses, st.tent_removals, st.interface_flips, st.seconds);
+                st.interface_collapses, st.box_collapses, st.tent_removals, st.interface_flips, st.seconds);
   }
   return 0;
 }

@@ -88,7 +88,8 @@ inline std::size_t random_operations(const LDC::Tetrahedral_mesh_3& mesh, std::s
       collapser.contract(v, u);
       ++applied;
       for(Cell_handle s : collapser.last_cells())
-        bad += !epeck_positive(s->vertex(0)->point(), s->vertex(1)->point(), s->vertex(2)->point(), s->vertex(3)->point());
+        if(!C.is_infinite(s))
+          bad += !epeck_positive(s->vertex(0)->point(), s->vertex(1)->point(), s->vertex(2)->point(), s->vertex(3)->point());
       continue;
     }
     if(kind == 0) ok = flipper.evaluate_face(c, int(splitmix(seed) % 4), cand, false);

@@ -8,6 +8,7 @@
 #include "robust_predicates_3.h"
 
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
 #include <CGAL/Labeled_dual_contouring/improve_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
@@ -20,6 +21,7 @@
 #include <cmath>
 #include <cstdint>
 #include <map>
+#include <numeric>
 #include <random>
 #include <set>
 #include <vector>
@@ -257,19 +259,20 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
   // does: a tent's three triangles become its base (and its apex leaves the interface), an
   // interface flip exchanges two for two. A contraction of a sheet vertex removes its vertex and
   // two triangles, of a curve vertex its vertex and one triangle per patch along the curve edge
-  // (three, or four where a material meets the edge twice). No interface vertex is new.
+  // (three, or four where a material meets the edge twice), of a box-face vertex its vertex and
+  // two box triangles. No interface vertex is new.
   EXPECT_GT(st.tent_removals + st.interface_flips, 0u);
   EXPECT_GT(st.interface_collapses, 0u);
   const std::size_t removed = m.interface_triangles.size() - im.interface_triangles.size();
-  EXPECT_GE(removed, 2 * st.tent_removals + 2 * st.interface_collapses);
-  EXPECT_LE(removed, 2 * st.tent_removals + 4 * st.interface_collapses);
+  EXPECT_GE(removed, 2 * st.tent_removals + 2 * st.interface_collapses + 2 * st.box_collapses);
+  EXPECT_LE(removed, 2 * st.tent_removals + 4 * st.interface_collapses + 2 * st.box_collapses);
   auto interface_vertices = [](const Mesh& x) {
     std::set<std::uint32_t> s;
     for(const auto& t : x.interface_triangles) s.insert(t.begin(), t.end());
     return s.size();
   };
-  EXPECT_LE(interface_vertices(im) + st.interface_collapses, interface_vertices(m));
-  EXPECT_GE(interface_vertices(im) + st.interface_collapses + st.tent_removals, interface_vertices(m));
+  EXPECT_LE(interface_vertices(im) + st.interface_collapses + st.box_collapses, interface_vertices(m));
+  EXPECT_GE(interface_vertices(im) + st.interface_collapses + st.box_collapses + st.tent_removals, interface_vertices(m));
   // Contractions remove vertices, splits add them; no point is left unused.
   EXPECT_GT(st.edge_collapses, 0u);
   EXPECT_EQ(im.points.size() + st.edge_collapses, m.points.size() + st.edge_splits);
@@ -279,11 +282,39 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
   const auto v0 = volumes(m), v1 = volumes(im);
   ASSERT_EQ(v0.size(), v1.size());
   for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 0.005 * e.second) << "material " << e.first;
-  // Box: as many vertices exactly on each plane as before, and every boundary face in a plane.
+  // Box: as many vertices exactly on the planes as before but the contracted box-face vertices
+  // (each on one plane), and every boundary face in a plane.
   bool planar0 = false, planar1 = false;
-  EXPECT_EQ(box_plane_vertices(im, -0.5, 11.5, planar1), box_plane_vertices(m, -0.5, 11.5, planar0));
+  const auto on0 = box_plane_vertices(m, -0.5, 11.5, planar0), on1 = box_plane_vertices(im, -0.5, 11.5, planar1);
+  for(int k = 0; k < 6; ++k) EXPECT_LE(on1[k], on0[k]) << k;
+  EXPECT_EQ(std::accumulate(on1.begin(), on1.end(), std::size_t(0)) + st.box_collapses,
+            std::accumulate(on0.begin(), on0.end(), std::size_t(0)));
   EXPECT_TRUE(planar0);
   EXPECT_TRUE(planar1);
+}
+
+// Needles (edge ratio above 6) are worked on whatever their angles: with a threshold of 0 no
+// tetrahedron is below it, so only needles are scheduled, and the improvement still contracts and
+// flips, the worst edge ratio falls, the worst quality does not, and the mesh stays valid.
+TEST(Improvement, NeedlesAreWorkedOnWhateverTheirAngles)
+{
+  const auto img = LDC::voronoi_polycrystal_3({16, 16, 16}, 10, 2);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  auto worst_edge_ratio = [](const Mesh& x) {
+    LDC::Mesh_statistics_3 q;
+    LDC::compute_mesh_quality_3(x, q);
+    return q.edge_ratio.max;
+  };
+  LDC::Improvement_statistics_3 st;
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(m, params::improvement_threshold(0).improvement_statistics(&st));
+  ASSERT_GT(worst_edge_ratio(m), 6.0);
+  EXPECT_GE(st.rounds, 1u);
+  EXPECT_GT(st.edge_collapses + st.flips_2_3 + st.flips_3_2 + st.edge_removals, 0u);
+  EXPECT_GT(st.box_collapses, 0u);
+  EXPECT_LT(worst_edge_ratio(im), worst_edge_ratio(m));
+  EXPECT_GE(st.worst_quality_after, st.worst_quality_before);
+  EXPECT_EQ(count_not_positive_epeck(im), 0u);
+  EXPECT_EQ(neutral_failures(im, img), 0u);
 }
 
 TEST(Improvement, VolumeBudgetBoundsEveryMaterialsChange)
@@ -667,11 +698,12 @@ TEST(RobustPredicates, GridSnappedMeshImprovedStaysPositiveExactly)
   EXPECT_GE(st.worst_quality_after, st.worst_quality_before);
   EXPECT_EQ(count_not_positive_epeck(im), 0u);
   EXPECT_EQ(neutral_failures(im, img), 0u);
-  // Interface faces go only with tents (two each) and interface contractions (two for a sheet
-  // vertex, one per patch along the edge, three or four, for a curve vertex).
+  // Interface and box faces go only with tents (two each), interface contractions (two for a
+  // sheet vertex, one per patch along the edge, three or four, for a curve vertex) and box-face
+  // contractions (two).
   const std::size_t removed = m.interface_triangles.size() - im.interface_triangles.size();
-  EXPECT_GE(removed, 2 * st.tent_removals + 2 * st.interface_collapses);
-  EXPECT_LE(removed, 2 * st.tent_removals + 4 * st.interface_collapses);
+  EXPECT_GE(removed, 2 * st.tent_removals + 2 * st.interface_collapses + 2 * st.box_collapses);
+  EXPECT_LE(removed, 2 * st.tent_removals + 4 * st.interface_collapses + 2 * st.box_collapses);
 }
 
 // A material-interior vertex v at the centre of an octahedron, contracted onto its apex u = +x:
@@ -774,6 +806,56 @@ TEST(Improvement, LegalContractionsKeepInterfacesVolumesAndTopology)
   EXPECT_EQ(ranked_triangle_set(out), ranked_triangle_set(m));
   const auto v0 = volumes(m), v1 = volumes(out);
   for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 1e-9 * e.second) << "material " << e.first;
+  EXPECT_EQ(neutral_failures(out, img), 0u);
+}
+
+// Box-face vertices (group 3, one material) contracted onto neighbours in their box plane, legal
+// ones only: interfaces and material volumes stay, every box vertex stays exactly in its planes,
+// and the mesh passes the mesher-neutral validator; a neighbour off the plane is refused.
+TEST(Improvement, LegalBoxFaceContractionsKeepTheBoxInterfacesAndVolumes)
+{
+  using namespace LDC::internal;
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 3);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  Improvement_complex_3 C;
+  build_improvement_complex_3(m, C);
+  const Box_planes_3 B = improvement_box_3(C);
+  auto S = compute_vertex_strata_3(C, B);
+  Edge_collapser_3 collapser(C, S);
+  std::size_t done = 0, refused = 0, off_plane = 0;
+  for(std::size_t v = 0; v < C.vertices.size(); ++v) {
+    const auto vh = C.vertices[v];
+    if(vh == Improvement_complex_3::Vertex_handle() || S[v].kind != Move_kind_3::plane || S[v].group != 3) continue;
+    std::vector<Improvement_complex_3::Vertex_handle> around;
+    C.tds.adjacent_vertices(vh, std::back_inserter(around));
+    for(auto uh : around) {
+      if(uh == C.infinite) continue;
+      double q;
+      const bool legal = collapser.evaluate(vh, uh, q, false);
+      if(uh->point()[S[v].axis] != S[v].plane_value[0]) {
+        ++off_plane;
+        EXPECT_FALSE(legal);
+      }
+    }
+    done += contract_onto_a_neighbour(C, collapser, vh, refused);
+  }
+  EXPECT_GT(done, 50u);
+  EXPECT_GT(off_plane, 0u);
+  EXPECT_EQ(collapser.interface_collapses, 0u);
+  EXPECT_TRUE(C.tds.is_valid(false));
+  const Mesh out = improvement_complex_to_mesh_3(C);
+  EXPECT_EQ(out.points.size() + done, m.points.size());
+  EXPECT_EQ(count_not_positive_epeck(out), 0u);
+  const auto v0 = volumes(m), v1 = volumes(out);
+  for(const auto& e : v0) EXPECT_NEAR(v1.at(e.first), e.second, 1e-9 * e.second) << "material " << e.first;
+  // Every vertex on a box face of the input's box, by its exact coordinate, before and after.
+  auto on_box = [&](const Mesh& x) {
+    std::size_t n = 0;
+    for(const auto& p : x.points)
+      for(int d = 0; d < 3; ++d) n += p[d] == B.lo[d] || p[d] == B.hi[d];
+    return n;
+  };
+  EXPECT_EQ(on_box(out) + done, on_box(m));
   EXPECT_EQ(neutral_failures(out, img), 0u);
 }
 

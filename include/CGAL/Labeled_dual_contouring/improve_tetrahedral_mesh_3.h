@@ -16,6 +16,7 @@
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
+#include <limits>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -36,6 +37,7 @@ struct Improvement_statistics_3
   std::size_t edge_splits = 0; ///< vertices inserted
   std::size_t edge_collapses = 0; ///< vertices contracted onto a neighbour
   std::size_t interface_collapses = 0; ///< of them, on an interface sheet or junction curve
+  std::size_t box_collapses = 0;       ///< of them, on a box face (in its plane)
   std::size_t tent_removals = 0;   ///< valence-3 interface vertices taken off their interface
   std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
@@ -47,10 +49,11 @@ struct Improvement_statistics_3
 /// \ingroup PkgLabeledDualContouringRef
 /// Improves the worst elements of a labelled tetrahedral mesh (ours, or one read from a medit file)
 /// after Zhang & Qian 2012, section 6: vertices are classified into the paper's seven groups, then
-/// the worst tetrahedra are treated first, round after round: the best 2-3 flip, 3-2 flip or edge
-/// removal (Shewchuk's optimal ring triangulation) inside one material, else the contraction of
-/// one of their edges onto one end (the other a material-interior vertex, or a sheet or curve
-/// vertex contracted along its sheet or curve under the link condition), else
+/// the worst tetrahedra (and needles, of edge ratio above 6) are treated first, round after round:
+/// the best 2-3 flip, 3-2 flip or edge removal (Shewchuk's optimal ring triangulation) inside one
+/// material, else the contraction of one of their edges onto one end (the other a
+/// material-interior vertex, a box-face vertex contracted in its plane, or a sheet or curve vertex
+/// contracted along its sheet or curve under the link condition), else
 /// optimization-based smoothing of their vertices within their group, else the move of a tetrahedron folded over an
 /// interface across it (the paper's removal of valence-3 interface vertices, or a 2-2 flip of an
 /// interface edge), else, when none of its vertices may move freely, the split of an edge through
@@ -111,8 +114,22 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   Edge_splitter_3 splitter(C, strata, reference);
   Edge_collapser_3 collapser(C, strata, &volume_budget, &reference, np.improvement_interface_distance_);
   Cell_relabeler_3 relabeler(C, strata, &volume_budget, &reference, np.improvement_interface_distance_);
-  // Tetrahedra below this quality are worked on (the target is 15).
+  // Tetrahedra below this quality are worked on (the target is 15), and needles: tetrahedra whose
+  // longest edge is more than 6 times their shortest (issue 9's edge ratio), whatever their angles,
+  // which the quality alone never brings to the schedule (box-corner and box-face tetrahedra of
+  // 20 degrees or more had the worst edge ratios; bench/README, "Where the worst edge ratios are").
+  // An operation on a needle is still taken only if it raises the worst quality it touches.
   const double threshold = np.improvement_threshold_;
+  auto needle = [](Cell_handle c) {
+    double lmin = std::numeric_limits<double>::infinity(), lmax = 0;
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j) {
+        const double l = CGAL::squared_distance(c->vertex(i)->point(), c->vertex(j)->point());
+        lmin = std::min(lmin, l);
+        lmax = std::max(lmax, l);
+      }
+    return lmax > 36 * lmin;
+  };
   struct Bad { double q; std::array<std::uint32_t, 4> v; };
   std::vector<Bad> bad;
   auto worst_quality = [&] {
@@ -166,7 +183,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
          changed[it->vertex(2)->info()] < round && changed[it->vertex(3)->info()] < round)
         continue;
       const double q = Cell_flipper_3::quality(Cell_handle(it));
-      if(q >= threshold) continue;
+      if(q >= threshold && !needle(Cell_handle(it))) continue;
       Bad b{q, {it->vertex(0)->info(), it->vertex(1)->info(), it->vertex(2)->info(), it->vertex(3)->info()}};
       std::sort(b.v.begin(), b.v.end());
       bad.push_back(b);
@@ -186,7 +203,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
          V[b.v[3]] == Vertex_handle())
         continue; // contracted
       if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
-      if(Cell_flipper_3::quality(c) >= threshold) continue;
+      if(Cell_flipper_3::quality(c) >= threshold && !needle(c)) continue;
       if(flipped(c, b)) {
         ++changes;
         continue;
@@ -226,6 +243,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   stats.edge_splits = splitter.splits;
   stats.edge_collapses = collapser.collapses;
   stats.interface_collapses = collapser.interface_collapses;
+  stats.box_collapses = collapser.box_collapses;
   stats.tent_removals = relabeler.tents;
   stats.interface_flips = relabeler.edge_flips;
   progress.reach(rounds_end);

@@ -8,6 +8,10 @@
 // polycrystals; Klingner & Shewchuk 2007 find contraction one of the operations that matter most).
 // The removed vertex v is one whose cells are all finite (not on the box) and
 //  - of one label (a material-interior vertex, group 4): any neighbour u;
+//  - or, on one box face (group 3, one material): the same with u in v's box plane; the infinite
+//    cells over v's box triangles become those over u's fan, which lies in the plane and covers
+//    the same part of the face once every new finite tetrahedron (each holds one of the fan's
+//    triangles) is positive, so the material's region and the box are the same point sets;
 //  - of the two labels of its interface sheet (group 5): u along an edge of that sheet;
 //  - of the three labels of its junction curve (group 6): u its neighbour along the curve.
 // u stays where it is, so the cavity (the star of v, a ball) is retriangulated by the cone from u
@@ -64,6 +68,7 @@ public:
 
   std::size_t collapses = 0;            ///< all contractions
   std::size_t interface_collapses = 0;  ///< of them, of sheet and curve vertices
+  std::size_t box_collapses = 0;        ///< of them, of box-face vertices
   std::size_t interface_faces_removed = 0; ///< the interface faces around the contracted edges
 
   /// Contracts the best edge of c that has a removable end onto its other end, if that raises the
@@ -111,7 +116,7 @@ public:
     const std::size_t n = m_star.size();
     const std::uint32_t vid = v->info(), uid = u->info();
     Vertex_stratum_3& sv = m_s[vid];
-    const bool on_interface = sv.kind != Move_kind_3::free;
+    const bool on_interface = sv.kind != Move_kind_3::free && sv.kind != Move_kind_3::plane;
     if(on_interface && m_budget) {
       const Material_volume_budget_3::Volumes before = m_budget->star_volumes(m_star);
       m_budget->charge(before, cone_volumes(v, u, before));
@@ -174,6 +179,7 @@ public:
         relink(w, vid, uid);
       }
     }
+    if(sv.kind == Move_kind_3::plane) ++box_collapses;
     sv.kind = Move_kind_3::fixed;
     ++collapses;
   }
@@ -187,7 +193,7 @@ private:
     if(id == Improvement_complex_3::infinite_id || m_c.pinched[id]) return false;
     const Vertex_stratum_3& s = m_s[id];
     std::size_t labels;
-    if(s.kind == Move_kind_3::free) labels = 1;
+    if(s.kind == Move_kind_3::free || (s.kind == Move_kind_3::plane && s.group == 3)) labels = 1;
     else if(s.kind == Move_kind_3::surface && s.group == 5) labels = 2;
     else if(s.kind == Move_kind_3::curve && s.group == 6 && s.curve_neighbors[0] != s.curve_neighbors[1]) labels = 3;
     else return false;
@@ -197,7 +203,11 @@ private:
     m_labels.clear();
     before = std::numeric_limits<double>::infinity();
     for(Cell_handle c : m_star) {
-      if(m_c.is_infinite(c)) return false;
+      if(m_c.is_infinite(c)) {
+        // A box-face vertex: its star closes over the box face through infinite cells.
+        if(s.kind == Move_kind_3::plane && c->info() == outside_label) continue;
+        return false;
+      }
       m_labels.push_back(c->info());
       before = std::min(before, Cell_flipper_3::quality(c));
     }
@@ -298,10 +308,15 @@ private:
   {
     const bool on_interface = m_labels.size() > 1;
     if(on_interface && !along_stratum(v, u)) return false;
+    const Vertex_stratum_3& sv = m_s[v->info()];
+    // A box-face vertex goes onto a neighbour in its box plane, so that the box faces stay in it.
+    if(sv.kind == Move_kind_3::plane &&
+       (u->info() == Improvement_complex_3::infinite_id || u->point()[sv.axis] != sv.plane_value[0]))
+      return false;
     m_tets.clear();
     double after = std::numeric_limits<double>::infinity();
     for(Cell_handle s : m_star) {
-      if(s->has_vertex(u)) continue;
+      if(s->has_vertex(u) || m_c.is_infinite(s)) continue;
       std::array<Point_3, 4> t;
       for(int k = 0; k < 4; ++k) t[k] = s->vertex(k) == v ? u->point() : s->vertex(k)->point();
       after = std::min(after, improvement_quality_3(t[0], t[1], t[2], t[3]));
