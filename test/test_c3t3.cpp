@@ -297,7 +297,7 @@ TEST(MeshDomain, MakeMesh3KeepsTheGrains)
   EXPECT_EQ(r.count(LDC::Check_3::orientation) + r.count(LDC::Check_3::face) + r.count(LDC::Check_3::duplicate), 0u);
   // Mesh_3 at this size does not promise manifold materials: measured, not asserted (see
   // doc/Labeled_dual_contouring/cgal_interoperation.md for the figures; with the improved domain
-  // this image gave 10,711 tets, no non-manifold vertex or edge, no topology failure, 2026-12-24).
+  // this image gave 10,589 tets, no non-manifold vertex or edge, no topology failure, 2026-12-24).
   std::cout << "Mesh_3 with our domain: " << c3t3.number_of_cells_in_complex() << " tets, non-manifold vertices "
             << r.non_manifold_vertices << ", edges " << r.non_manifold_edges << ", topology failures "
             << r.count(LDC::Check_3::topology) << "\n";
