@@ -120,7 +120,7 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
       m, LDC::parameters::improvement_statistics(&st)
              .improvement_rounds(rounds ? std::atoi(rounds) : 6)
              .improvement_threshold(threshold ? std::atof(threshold) : 20.0)
-             .improvement_interface_distance(0.4 * std::min({oracle.spacing()[0], oracle.spacing()[1], oracle.spacing()[2]})));
+             .improvement_interface_distance(LDC::internal::mesher_interface_distance_3(oracle.spacing())));
   auto t2 = std::chrono::steady_clock::now();
   const double mesh_s = std::chrono::duration<double>(t1 - t0).count(), imp_s = std::chrono::duration<double>(t2 - t1).count();
   // The mesher-neutral validator (default set); the lattice checks only for the unimproved mesh.

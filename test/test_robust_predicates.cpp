@@ -471,13 +471,26 @@ TEST(Improvement, TentOverAnInterfaceJoinsTheMaterialAboveIt)
 // A sliver vwxy folded over the interface: its faces on material 2 (below) meet along vw, its faces on
 // material 1 (above) along xy. Moved to material 2, it flips the interface edge vw to xy; vw is then
 // inside material 2, and the 3-2 flip that removes it is legal.
+namespace {
+// The sliver vwxy of the next tests, x and y h = 0.1 above vw, with material 2 below and 1 above.
+enum { sliver_v, sliver_w, sliver_x, sliver_y, sliver_bot, sliver_top };
+Mesh folded_sliver_mesh()
+{
+  const double h = 0.1;
+  const std::vector<Point_3> P = {{0, 0, 0}, {2, 0, 0}, {1, -1, h}, {1, 1, h}, {1, 0, -1.5}, {1, 0, 1.5 + h}};
+  return hand_mesh(P,
+                   {{sliver_v, sliver_w, sliver_x, sliver_y}, {sliver_v, sliver_w, sliver_y, sliver_bot},
+                    {sliver_v, sliver_w, sliver_bot, sliver_x}, {sliver_x, sliver_y, sliver_w, sliver_top},
+                    {sliver_x, sliver_y, sliver_top, sliver_v}},
+                   {1, 2, 2, 1, 1});
+}
+} // namespace
+
 TEST(Improvement, SliverOverAnInterfaceFlipsTheInterfaceEdge)
 {
   using namespace LDC::internal;
-  const double h = 0.1;
-  const std::vector<Point_3> P = {{0, 0, 0}, {2, 0, 0}, {1, -1, h}, {1, 1, h}, {1, 0, -1.5}, {1, 0, 1.5 + h}};
-  enum { v, w, x, y, bot, top };
-  const Mesh m = hand_mesh(P, {{v, w, x, y}, {v, w, y, bot}, {v, w, bot, x}, {x, y, w, top}, {x, y, top, v}}, {1, 2, 2, 1, 1});
+  enum { v = sliver_v, w = sliver_w, x = sliver_x, y = sliver_y };
+  const Mesh m = folded_sliver_mesh();
   ASSERT_EQ(unoriented_interfaces(LDC::improve_tetrahedral_mesh_3(m, params::improvement_rounds(0))),
             (std::set<std::array<std::uint32_t, 5>>{{v, w, x, 1, 2}, {v, w, y, 1, 2}}));
   Improvement_complex_3 C;
@@ -514,10 +527,8 @@ TEST(Improvement, SliverOverAnInterfaceFlipsTheInterfaceEdge)
 TEST(Improvement, InterfaceDistanceBoundsAMoveAcrossAnInterface)
 {
   using namespace LDC::internal;
-  const double h = 0.1;
-  const std::vector<Point_3> P = {{0, 0, 0}, {2, 0, 0}, {1, -1, h}, {1, 1, h}, {1, 0, -1.5}, {1, 0, 1.5 + h}};
-  enum { v, w, x, y, bot, top };
-  const Mesh m = hand_mesh(P, {{v, w, x, y}, {v, w, y, bot}, {v, w, bot, x}, {x, y, w, top}, {x, y, top, v}}, {1, 2, 2, 1, 1});
+  enum { v = sliver_v, w = sliver_w, x = sliver_x, y = sliver_y };
+  const Mesh m = folded_sliver_mesh();
   for(const double distance : {0.05, 0.1}) {
     Improvement_complex_3 C;
     build_improvement_complex_3(m, C);

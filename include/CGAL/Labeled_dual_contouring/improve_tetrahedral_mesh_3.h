@@ -16,7 +16,6 @@
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
-#include <limits>
 #include <array>
 #include <chrono>
 #include <cmath>
@@ -45,6 +44,16 @@ struct Improvement_statistics_3
   double worst_quality_before = 0, worst_quality_after = 0; ///< min(min dihedral, 0.6 (180 - max dihedral))
   double seconds = 0;
 };
+
+namespace internal {
+/// The interface distance the mesher gives the improvement of its own mesh (the improver alone
+/// cannot know a voxel): 0.4 of the smallest spacing `h`.
+template <class Spacing>
+double mesher_interface_distance_3(const Spacing& h)
+{
+  return 0.4 * std::min(h[0], std::min(h[1], h[2]));
+}
+} // namespace internal
 
 /// \ingroup PkgLabeledDualContouringRef
 /// Improves the worst elements of a labelled tetrahedral mesh (ours, or one read from a medit file)
@@ -121,14 +130,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   // An operation on a needle is still taken only if it raises the worst quality it touches.
   const double threshold = np.improvement_threshold_;
   auto needle = [](Cell_handle c) {
-    double lmin = std::numeric_limits<double>::infinity(), lmax = 0;
-    for(int i = 0; i < 4; ++i)
-      for(int j = i + 1; j < 4; ++j) {
-        const double l = CGAL::squared_distance(c->vertex(i)->point(), c->vertex(j)->point());
-        lmin = std::min(lmin, l);
-        lmax = std::max(lmax, l);
-      }
-    return lmax > 36 * lmin;
+    return improvement_needle_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
   };
   struct Bad { double q; std::array<std::uint32_t, 4> v; };
   std::vector<Bad> bad;

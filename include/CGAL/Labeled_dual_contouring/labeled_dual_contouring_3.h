@@ -151,10 +151,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   if(np.improve_quality_) {
     // Interfaces stay within 0.4 voxel of the mesher's (a bound the improver cannot know).
     parameters::Named_parameters inp = np;
-    if(!(inp.improvement_interface_distance_ > 0)) {
-      const auto& h = oracle.spacing();
-      inp.improvement_interface_distance(0.4 * std::min(h[0], std::min(h[1], h[2])));
-    }
+    if(!(inp.improvement_interface_distance_ > 0))
+      inp.improvement_interface_distance(internal::mesher_interface_distance_3(oracle.spacing()));
     mesh = improve_tetrahedral_mesh_3(mesh, inp);
     clock.lap("improvement");
   }

@@ -8,7 +8,8 @@
 // polycrystals; Klingner & Shewchuk 2007 find contraction one of the operations that matter most).
 // The removed vertex v is one whose cells are all finite (not on the box) and
 //  - of one label (a material-interior vertex, group 4): any neighbour u;
-//  - or, on one box face (group 3, one material): the same with u in v's box plane; the infinite
+//  - or, with its finite cells of one label and its other cells over the box (group 3, on one box
+//    face): the same with u in v's box plane; the infinite
 //    cells over v's box triangles become those over u's fan, which lies in the plane and covers
 //    the same part of the face once every new finite tetrahedron (each holds one of the fan's
 //    triangles) is positive, so the material's region and the box are the same point sets;

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace CGAL {
 namespace Labeled_dual_contouring {
@@ -91,6 +92,24 @@ struct Improvement_quality_floor_3
     return !improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax) || certainly_at_most(cmin, cmax);
   }
 };
+
+/// Issue 9's bound on the edge ratio (longest over shortest edge of a tetrahedron).
+constexpr double improvement_needle_edge_ratio = 6;
+
+/// Whether the tetrahedron's edge ratio is above `improvement_needle_edge_ratio` (no root taken).
+template <class P>
+bool improvement_needle_3(const P& p0, const P& p1, const P& p2, const P& p3)
+{
+  const P* p[4] = {&p0, &p1, &p2, &p3};
+  double lmin = std::numeric_limits<double>::infinity(), lmax = 0;
+  for(int i = 0; i < 4; ++i)
+    for(int j = i + 1; j < 4; ++j) {
+      const double l = CGAL::to_double(CGAL::squared_distance(*p[i], *p[j]));
+      lmin = std::min(lmin, l);
+      lmax = std::max(lmax, l);
+    }
+  return lmax > improvement_needle_edge_ratio * improvement_needle_edge_ratio * lmin;
+}
 
 /// Exact (EPICK's filtered predicate): is (a, b, c, d) positively oriented?
 template <class P>

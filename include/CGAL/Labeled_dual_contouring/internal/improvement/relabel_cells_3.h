@@ -150,16 +150,7 @@ private:
   {
     if(!m_r || !(m_distance > 0)) return true;
     for(int k = 0; k < n; ++k) {
-      std::uint32_t ids[3];
-      Improvement_vector_3 g = {0, 0, 0};
-      int m = 0;
-      for(int j = 0; j < 4; ++j)
-        if(j != faces[k]) {
-          const auto& p = c->vertex(j)->point();
-          ids[m++] = c->vertex(j)->info();
-          g = iv_add(g, Improvement_vector_3{p.x(), p.y(), p.z()});
-        }
-      const double d2 = reference_squared_distance_3(*m_r, iv_mul(g, 1.0 / 3), ids, 3, std::min(a, b), std::max(a, b));
+      const double d2 = face_reference_squared_distance_3(*m_r, c, faces[k], a, b);
       // No reference triangle of the pair around the face (vertices inserted since): not judged.
       if(d2 < std::numeric_limits<double>::infinity() && d2 > m_distance * m_distance) return false;
     }

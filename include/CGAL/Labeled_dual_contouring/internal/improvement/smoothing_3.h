@@ -131,6 +131,24 @@ inline double reference_squared_distance_3(const Improvement_reference_3& R, con
   return d2;
 }
 
+/// The squared distance from the centre of face `i` of `c` to the unimproved interface of the pair
+/// (a, b) around the face's vertices (see above; infinite if none has a reference triangle).
+template <class Cell_handle>
+double face_reference_squared_distance_3(const Improvement_reference_3& R, Cell_handle c, int i, std::uint32_t a,
+                                         std::uint32_t b)
+{
+  std::uint32_t ids[3];
+  Improvement_vector_3 g = {0, 0, 0};
+  int k = 0;
+  for(int j = 0; j < 4; ++j)
+    if(j != i) {
+      const auto& p = c->vertex(j)->point();
+      ids[k++] = c->vertex(j)->info();
+      g = iv_add(g, Improvement_vector_3{p.x(), p.y(), p.z()});
+    }
+  return reference_squared_distance_3(R, iv_mul(g, 1.0 / 3), ids, 3, std::min(a, b), std::max(a, b));
+}
+
 class Vertex_smoother_3
 {
 public:
@@ -294,15 +312,7 @@ private:
         const std::uint32_t a = c->info(), b = n->info();
         // Each face between two materials once; the box and the background stay as they are.
         if(!(a < b) || m_c.is_infinite(n)) continue;
-        std::uint32_t ids[3];
-        Improvement_vector_3 g = {0, 0, 0};
-        int k = 0;
-        for(int j = 0; j < 4; ++j)
-          if(j != i) {
-            ids[k++] = c->vertex(j)->info();
-            g = iv_add(g, vec(c->vertex(j)->point()));
-          }
-        const double d2 = reference_squared_distance_3(m_r, iv_mul(g, 1.0 / 3), ids, 3, a, b);
+        const double d2 = face_reference_squared_distance_3(m_r, c, i, a, b);
         if(d2 < std::numeric_limits<double>::infinity()) worst = std::max(worst, std::sqrt(d2));
       }
     }
@@ -385,7 +395,7 @@ private:
     const Vertex_stratum_3& s = m_s[v];
     switch(s.kind) {
     case Move_kind_3::free: return d;
-    case Move_kind_3::plane: d[s.axis] = 0; return d;
+    case Move_kind_3::plane: return in_box_planes(s, d);
     case Move_kind_3::line: {
       Improvement_vector_3 r = {0, 0, 0};
       r[s.axis] = d[s.axis];
