@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <numeric>
 #include <random>
@@ -183,13 +184,14 @@ TEST(Improvement, ComplexRoundTripKeepsTetsAndInterfaces)
 }
 
 // The smoother rejects most trial positions from cosines alone; that must never reject a
-// tetrahedron whose quality is above the floor, and must reject those clearly below it.
+// tetrahedron whose quality is above the floor, and must reject those clearly below it whose
+// quality is their angles.
 TEST(Improvement, QualityFloorRejectsExactlyWhatTheQualityRejects)
 {
   using namespace LDC::internal;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
-  std::size_t rejected = 0, tested = 0;
+  std::size_t rejected = 0, tested = 0, by_angle = 0;
   for(int n = 0; n < 20000; ++n) {
     // Random tetrahedra, every fourth one flattened towards its base (slivers and caps).
     Point_3 p[4];
@@ -198,19 +200,95 @@ TEST(Improvement, QualityFloorRejectsExactlyWhatTheQualityRejects)
     if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) std::swap(p[2], p[3]);
     const double q = improvement_quality_3(p[0], p[1], p[2], p[3]);
     if(!(q > 0.2)) continue;
+    double cmin, cmax;
+    ASSERT_TRUE(improvement_dihedral_cosines_3(p[0], p[1], p[2], p[3], cmin, cmax));
+    const double angle = improvement_quality_from_cosines_3(cmin, cmax);
     ++tested;
+    by_angle += q == angle;
     for(double d : {-1e-3, -1e-6, -1e-9, 1e-9, 1e-6, 1e-3}) {
       const double floor = q + d;
       const bool reject = Improvement_quality_floor_3(floor).certainly_at_most(p[0], p[1], p[2], p[3]);
       if(q > floor) EXPECT_FALSE(reject) << "quality " << q << " floor " << floor;
-      if(q < floor - 1e-6) EXPECT_TRUE(reject) << "quality " << q << " floor " << floor;
+      // The cosines see the angles only: a tetrahedron scored by its shape may pass them.
+      if(q < floor - 1e-6 && q == angle) EXPECT_TRUE(reject) << "quality " << q << " floor " << floor;
       rejected += reject;
     }
   }
   EXPECT_GT(tested, 10000u);
-  EXPECT_GE(rejected, 2 * tested); // the floors 1e-6 and 1e-3 above
+  EXPECT_GT(by_angle, 5000u);
+  EXPECT_GE(rejected, 2 * by_angle); // the floors 1e-6 and 1e-3 above
   // Inverted: always at most any floor.
   EXPECT_TRUE(Improvement_quality_floor_3(5).certainly_at_most(Point_3(0, 0, 0), Point_3(0, 1, 0), Point_3(1, 0, 0), Point_3(0, 0, 1)));
+}
+
+// The smoother scores a trial position from the star's extreme dihedral cosines and its smallest
+// Joe-Liu parameter (two acos per trial, not two per tetrahedron); that must give the bits of the
+// worst of the tetrahedra's own qualities, on stars whose worst is an angle and on stars of good
+// angles whose worst is a shape.
+TEST(Improvement, StarQualityIsTheWorstOfItsTetrahedra)
+{
+  using namespace LDC::internal;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const Point_3 regular[4] = {Point_3(1, 1, 1), Point_3(1, -1, -1), Point_3(-1, 1, -1), Point_3(-1, -1, 1)};
+  std::size_t by_shape = 0, by_angle = 0;
+  for(int n = 0; n < 4000; ++n) {
+    // Perturbed regular tetrahedra (good angles, Joe-Liu 0.3 to 1), with some stretched into
+    // needles, and every third star holding a random one.
+    const double jitter = 0.05 + 0.3 * (n % 5) / 4.0;
+    double worst = std::numeric_limits<double>::infinity(), cmin_all = 1, cmax_all = -1, jl = worst;
+    const int k = 2 + n % 12;
+    for(int t = 0; t < k; ++t) {
+      Point_3 p[4];
+      for(int i = 0; i < 4; ++i)
+        p[i] = Point_3(regular[i].x() + jitter * u(rng), regular[i].y() + jitter * u(rng), regular[i].z() + jitter * u(rng));
+      if(t == 0 && n % 2) p[0] = Point_3(p[0].x() * 1.8, p[0].y() * 1.8, p[0].z() * 1.8);
+      if(t == 1 && n % 3 == 0) p[3] = Point_3(u(rng), u(rng), u(rng));
+      if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) std::swap(p[2], p[3]);
+      double cmin, cmax;
+      ASSERT_TRUE(improvement_dihedral_cosines_3(p[0], p[1], p[2], p[3], cmin, cmax));
+      cmin_all = std::min(cmin_all, cmin);
+      cmax_all = std::max(cmax_all, cmax);
+      jl = std::min(jl, improvement_joe_liu_3(p[0], p[1], p[2], p[3]));
+      worst = std::min(worst, improvement_quality_3(p[0], p[1], p[2], p[3]));
+    }
+    const double d = improvement_quality_from_cosines_3(cmin_all, cmax_all);
+    EXPECT_EQ(improvement_quality_from_parts_3(d, jl), worst) << "star " << n;
+    (d < worst + 1e-12 ? by_angle : by_shape) += 1;
+  }
+  EXPECT_GT(by_shape, 500u);
+  EXPECT_GT(by_angle, 500u);
+}
+
+// Above the 15 degree floor a tetrahedron scores its shape: a needle of good angles is below a
+// regular tetrahedron, and no shape brings a tetrahedron of good angles under the floor.
+TEST(Improvement, NeedlesOfGoodAnglesScoreBelowRegularTetrahedra)
+{
+  using namespace LDC::internal;
+  const Point_3 a(0, 0, 0), b(1, 0, 0), c(0.5, std::sqrt(0.75), 0), top(0.5, std::sqrt(0.75) / 3, std::sqrt(2.0 / 3));
+  const double regular = improvement_quality_3(a, b, c, top);
+  EXPECT_NEAR(regular, improvement_shape_floor + improvement_joe_liu_weight, 1e-9); // Joe-Liu 1
+  // A cap of a 20-degree min dihedral: its quality is its angle, as before.
+  for(double h : {0.05, 0.1, 0.2}) {
+    const Point_3 low(0.5, std::sqrt(0.75) / 3, h);
+    const double q = improvement_quality_3(a, b, c, low);
+    const auto tq = LDC::tetrahedron_quality(a, b, c, low);
+    if(std::min(tq.min_dihedral, 0.6 * (180 - tq.max_dihedral)) < improvement_shape_floor)
+      EXPECT_NEAR(q, std::min(tq.min_dihedral, 0.6 * (180 - tq.max_dihedral)), 1e-6) << h;
+    else
+      EXPECT_GE(q, improvement_shape_floor) << h;
+  }
+  // Stretched along one axis: angles still above 15, Joe-Liu falling, quality falling with it.
+  double previous = regular;
+  for(double s : {1.5, 2.0, 3.0}) {
+    const Point_3 tall(0.5, std::sqrt(0.75) / 3, s * std::sqrt(2.0 / 3));
+    const auto tq = LDC::tetrahedron_quality(a, b, c, tall);
+    ASSERT_GE(std::min(tq.min_dihedral, 0.6 * (180 - tq.max_dihedral)), improvement_shape_floor) << s;
+    const double q = improvement_quality_3(a, b, c, tall);
+    EXPECT_LT(q, previous) << s;
+    EXPECT_GE(q, improvement_shape_floor) << s;
+    previous = q;
+  }
 }
 
 TEST(Improvement, SevenVertexGroups)
@@ -315,6 +393,26 @@ TEST(Improvement, NeedlesAreWorkedOnWhateverTheirAngles)
   EXPECT_GE(st.worst_quality_after, st.worst_quality_before);
   EXPECT_EQ(count_not_positive_epeck(im), 0u);
   EXPECT_EQ(neutral_failures(im, img), 0u);
+}
+
+// With the shape in the measure the worst Joe-Liu parameter of a 12^3 polycrystal's mesh rises
+// to 0.25 or more (0.207 and 0.215 with the dihedral measure alone), and the angles hold.
+TEST(Improvement, WorstJoeLiuRisesWhileTheAnglesHold)
+{
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 1);
+  for(bool adaptive : {false, true}) {
+    const Mesh m = LDC::labeled_dual_contouring_3(img, params::adaptive(adaptive));
+    const Mesh im = LDC::improve_tetrahedral_mesh_3(m);
+    LDC::Mesh_statistics_3 q0, q1;
+    LDC::compute_mesh_quality_3(m, q0);
+    LDC::compute_mesh_quality_3(im, q1);
+    EXPECT_LT(q0.joe_liu.min, 0.15) << adaptive;
+    EXPECT_GE(q1.joe_liu.min, 0.25) << adaptive;
+    EXPECT_GE(q1.min_dihedral.min, 18.0) << adaptive;
+    EXPECT_LE(q1.edge_ratio.max, 6.0) << adaptive;
+    EXPECT_EQ(count_not_positive_epeck(im), 0u);
+    EXPECT_EQ(neutral_failures(im, img), 0u);
+  }
 }
 
 TEST(Improvement, VolumeBudgetBoundsEveryMaterialsChange)

@@ -41,7 +41,9 @@ struct Improvement_statistics_3
   std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
   std::array<std::size_t, 8> group_vertices{}, group_movable{};
-  double worst_quality_before = 0, worst_quality_after = 0; ///< min(min dihedral, 0.6 (180 - max dihedral))
+  /// The improvement's measure: min(min dihedral, 0.6 (180 - max dihedral)) in degrees, or where
+  /// that is at least 18, the smaller of it and 18 + (20/3) Joe-Liu.
+  double worst_quality_before = 0, worst_quality_after = 0;
   double seconds = 0;
 };
 
@@ -68,7 +70,9 @@ double mesher_interface_distance_3(const Spacing& h)
 /// interface edge), else, when none of its vertices may move freely, the split of an edge through
 /// its material (a new material-interior vertex). Every accepted operation keeps all touched
 /// tetrahedra positive under the exact `CGAL::orientation` and strictly raises the worst quality
-/// it touches; sheet vertices stay on the unimproved interfaces, curve vertices on the unimproved
+/// it touches (min(min dihedral, 0.6 (180 - max dihedral)) in degrees; where that is at least 18,
+/// the smaller of it and 18 + (20/3) Joe-Liu, so that needles of good angles are improved without
+/// taking a tetrahedron under 18 degrees); sheet vertices stay on the unimproved interfaces, curve vertices on the unimproved
 /// junction curves and junction points where they are (with an interface distance D: curve
 /// vertices and junction points within D of them), box vertices exactly on their planes; a
 /// tetrahedron changes material only across an interface it is folded over, where each of the two

@@ -68,7 +68,8 @@ struct Named_parameters
   /// Worst-first rounds of the improvement.
   int improvement_rounds_ = 6;
   /// Elements of a lower quality, in degrees, are worked on: tetrahedra by
-  /// min(min dihedral, 0.6 (180 - max dihedral)), triangles by their smallest angle.
+  /// min(min dihedral, 0.6 (180 - max dihedral)) (above 18 degrees at most 18 + (20/3) Joe-Liu),
+  /// triangles by their smallest angle.
   double improvement_threshold_ = 20;
   /// Largest net change of each material's volume (area in 2D) that interface moves may make, as
   /// a fraction of it.

@@ -4,9 +4,15 @@
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_QUALITY_3_H
 
 // The one quality measure every improvement operation maximises (the worst over the tetrahedra it
-// touches): min(smallest dihedral angle, 0.6 * (180 - largest dihedral angle)) in degrees. Both
-// ends matter to solvers; with the factor 0.6 the targets "min dihedral >= 15, max <= 155" are the
-// single condition quality >= 15. Legality never rests on it: that is the exact orientation test.
+// touches). Its dihedral part is d = min(smallest dihedral angle, 0.6 * (180 - largest dihedral
+// angle)) in degrees: both ends matter to solvers, and with the factor 0.6 the targets "min
+// dihedral >= 15, max <= 155" are the single condition d >= 15. Where d is at least
+// `improvement_shape_floor` (18) the quality is min(d, 18 + (20/3) Joe-Liu): a needle of good
+// angles (Joe-Liu 0.3, issue 9's bound, scores the 20 degrees of the default threshold) is worked
+// on, and an operation taken for it cannot take a tetrahedron it touches under 18 degrees. A
+// weighted Joe-Liu term for every tetrahedron cost up to 5.5 degrees of worst angle; floors of 15,
+// 17 and 19 degrees or a weight of 5 lost up to 4 (bench/README, "Needles of good angles in the
+// quality measure"). Legality never rests on it: that is the exact orientation test.
 
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 
@@ -54,7 +60,7 @@ bool improvement_dihedral_cosines_3(const P& p0, const P& p1, const P& p2, const
   return true;
 }
 
-// The quality from the extreme cosines of `improvement_dihedral_cosines_3`.
+// The dihedral measure from the extreme cosines of `improvement_dihedral_cosines_3`.
 inline double improvement_quality_from_cosines_3(double cmin, double cmax)
 {
   const double k = 180.0 / 3.14159265358979323846;
@@ -62,12 +68,32 @@ inline double improvement_quality_from_cosines_3(double cmin, double cmax)
   return std::min(min_d, 0.6 * (180.0 - max_d));
 }
 
+/// Above this dihedral measure [degrees] a tetrahedron's shape counts too (see above).
+constexpr double improvement_shape_floor = 18;
+/// Degrees per unit of Joe-Liu parameter above `improvement_shape_floor`.
+constexpr double improvement_joe_liu_weight = 20.0 / 3;
+
+/// The Joe-Liu parameter 12 (3V)^(2/3) / sum of squared edges (the bits of Mesh_statistics_3).
+template <class P>
+double improvement_joe_liu_3(const P& p0, const P& p1, const P& p2, const P& p3)
+{
+  return tetrahedron_joe_liu(p0, p1, p2, p3);
+}
+
+/// The quality from the dihedral measure d and the Joe-Liu parameter j. Monotone in both, so
+/// the worst over a set of tetrahedra is this function of the set's worst d and worst j.
+inline double improvement_quality_from_parts_3(double d, double j)
+{
+  return d < improvement_shape_floor ? d : std::min(d, improvement_shape_floor + improvement_joe_liu_weight * j);
+}
+
 template <class P>
 double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
 {
   double cmin, cmax;
   if(!improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax)) return -1.0;
-  return improvement_quality_from_cosines_3(cmin, cmax);
+  const double d = improvement_quality_from_cosines_3(cmin, cmax);
+  return d < improvement_shape_floor ? d : improvement_quality_from_parts_3(d, improvement_joe_liu_3(p0, p1, p2, p3));
 }
 
 /// Whether `improvement_quality_3` is certainly at most `floor` without an acos: the cosine bounds

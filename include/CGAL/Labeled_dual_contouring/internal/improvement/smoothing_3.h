@@ -252,7 +252,7 @@ public:
           if(ok && q > best) {
             best = q;
             moved = true;
-            m_q.swap(m_trial_q);
+            for(std::size_t i = 0; i < m_finite.size(); ++i) m_q[i] = cell_quality(m_finite[i]);
           } else
             vh->set_point(old);
         }
@@ -321,39 +321,40 @@ private:
 
   static Improvement_vector_3 vec(const Point_3& p) { return {p.x(), p.y(), p.z()}; }
 
-  // The star's worst quality if it is above `floor` (the qualities then in m_trial_q), else some
-  // value <= floor. Most trial positions fail: the cell that was worst fails first, so it is
-  // tried first and the rest are not evaluated.
+  // The star's worst quality if it is above `floor`, else some value <= floor. Most trial
+  // positions fail: the cell that was worst fails first, so it is tried first and the rest are
+  // not evaluated. The star's worst dihedral measure is one function of the largest and
+  // smallest cosines over the star (acos is monotone), and its worst quality one function of
+  // that and the star's smallest Joe-Liu parameter (improvement_quality_from_parts_3), so a
+  // trial takes two acos, not two per cell, and gives the bits the cells' own qualities give.
   double star_quality_above(double floor)
   {
     const std::size_t n = m_finite.size();
-    m_trial_q.resize(n);
     std::size_t w = 0;
     for(std::size_t i = 1; i < n; ++i)
       if(m_q[i] < m_q[w]) w = i;
-    const Cell_handle cw = m_finite[w];
     // The cosine bounds change only when a move is accepted (floor = the star's best so far).
     if(!(m_floor_value == floor)) {
       m_floor = Improvement_quality_floor_3(floor);
       m_floor_value = floor;
     }
-    // Its cosines once: for the bound, then (rarely) for its quality.
-    double cmin, cmax;
-    if(!improvement_dihedral_cosines_3(cw->vertex(0)->point(), cw->vertex(1)->point(), cw->vertex(2)->point(),
-                                       cw->vertex(3)->point(), cmin, cmax))
-      return -1.0;
-    if(m_floor.certainly_at_most(cmin, cmax)) return floor;
-    const double qw = improvement_quality_from_cosines_3(cmin, cmax);
-    if(!(qw > floor)) return qw;
-    m_trial_q[w] = qw;
-    double q = qw;
-    for(std::size_t i = 0; i < n; ++i) {
-      if(i == w) continue;
-      m_trial_q[i] = cell_quality(m_finite[i]);
-      if(!(m_trial_q[i] > floor)) return m_trial_q[i];
-      q = std::min(q, m_trial_q[i]);
+    double cmin_all = 1, cmax_all = -1;
+    for(std::size_t k = 0; k < n; ++k) {
+      const Cell_handle c = m_finite[k == 0 ? w : (k <= w ? k - 1 : k)];
+      double cmin, cmax;
+      if(!improvement_dihedral_cosines_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(),
+                                         c->vertex(3)->point(), cmin, cmax))
+        return -1.0;
+      if(m_floor.certainly_at_most(cmin, cmax)) return floor;
+      cmin_all = std::min(cmin_all, cmin);
+      cmax_all = std::max(cmax_all, cmax);
     }
-    return q;
+    const double d = improvement_quality_from_cosines_3(cmin_all, cmax_all);
+    if(!(d > floor) || d < improvement_shape_floor) return d;
+    double j = std::numeric_limits<double>::infinity();
+    for(Cell_handle c : m_finite)
+      j = std::min(j, improvement_joe_liu_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()));
+    return improvement_quality_from_parts_3(d, j);
   }
 
   Improvement_vector_3 gradient(Cell_handle c, Vertex_handle vh, double h) const
@@ -487,7 +488,7 @@ private:
   double m_distance;
   std::vector<Cell_handle> m_star, m_finite;
   std::vector<Improvement_vector_3> m_active; // tangential gradients of the near-worst qualities
-  std::vector<double> m_q, m_trial_q; // qualities of m_finite at the vertex's position, at a trial
+  std::vector<double> m_q; // qualities of m_finite at the vertex's position
   Improvement_quality_floor_3 m_floor{0};
   double m_floor_value = std::numeric_limits<double>::quiet_NaN();
 };
