@@ -334,6 +334,45 @@ TEST(Topology_3, AdaptiveMergeRefusedByASmallGrainInsideTheParent)
   }
 }
 
+namespace {
+std::size_t adaptive_count(const LDC::Mesh_statistics_3& st, const std::string& name)
+{
+  for(const auto& c : st.adaptive_counts)
+    if(c.first == name) return c.second;
+  ADD_FAILURE() << "no adaptive count " << name;
+  return 0;
+}
+} // namespace
+
+// Split cells away from the box keep only themselves at the finest level (algorithm.md section
+// 8, "Split cells next to coarse leaves"): coarse leaves are their neighbours, their rings mix
+// split pieces with leaves, every mesh is judged against the finest reference, and the rings that
+// fail at safe positions get their leaves split.
+TEST(Topology_3, AdaptiveLeavesNextToSplitCells)
+{
+  std::size_t next_to_coarse = 0;
+  for(std::uint64_t seed : {77, 78, 79}) {
+    Image img = LDC::voronoi_polycrystal_3({32, 32, 32}, 12, seed);
+    // An ambiguous face (a 2 x 2 checkerboard of two grains) in the middle of grain interiors.
+    img.set_label(16, 16, 16, 60);
+    img.set_label(17, 17, 16, 60);
+    img.set_label(17, 16, 16, 61);
+    img.set_label(16, 17, 16, 61);
+    for(double tol : {0.5, 1e9})
+      for(bool bg : {false, true}) {
+        LDC::Mesh_statistics_3 st;
+        const LDC::Tetrahedral_mesh_3 mesh =
+            LDC::labeled_dual_contouring_3(img, params(bg).adaptive(true).approximation_error(tol).statistics(&st));
+        const LDC::Validation_report_3 r = LDC::validate_tetrahedral_mesh_3(mesh, img, params(bg).adaptive(true));
+        EXPECT_TRUE(r.ok()) << "seed " << seed << " tolerance " << tol << " background " << bg << "\n" << r.text();
+        next_to_coarse += adaptive_count(st, "split_cells_next_to_coarse_leaves");
+        for(const auto& t : mesh.tetrahedra)
+          ASSERT_EQ(CGAL::orientation(mesh.points[t[0]], mesh.points[t[1]], mesh.points[t[2]], mesh.points[t[3]]), CGAL::POSITIVE);
+      }
+  }
+  EXPECT_GT(next_to_coarse, 0u);
+}
+
 TEST(Topology_3, AdaptiveVoronoiWithSmallGrains)
 {
   Image img = LDC::voronoi_polycrystal_3({32, 32, 32}, 12, 77);

@@ -107,7 +107,7 @@ class Adaptive_octree_3
 {
 public:
   Adaptive_octree_3(const Oracle& oracle, const Octree_3& tree, const Minimizers_3<Oracle>& mins)
-    : o_(oracle), t_(tree), m_(mins) {}
+    : o_(oracle), t_(tree), m_(mins), rings_(tree) {}
 
   bool active() const { return !level_.empty(); }
   int level(std::size_t cid) const { return level_.empty() ? 0 : level_[cid]; }
@@ -120,7 +120,8 @@ public:
     std::vector<std::pair<std::string, std::size_t>> c = {
       {"refused_child", count_[0]}, {"refused_protection", count_[1]}, {"refused_ambiguous", count_[2]},
       {"refused_samples", count_[3]}, {"refused_tolerance", count_[4]}, {"balance_splits", count_[5]},
-      {"clipped_splits", count_[6]}, {"qef_splits", count_[7]}};
+      {"clipped_splits", count_[6]}, {"qef_splits", count_[7]}, {"near_split_splits", count_[8]},
+      {"split_cells_next_to_coarse_leaves", split_next_to_coarse()}};
     static const char* why[5] = {"child", "protection", "ambiguous", "samples", "tolerance"};
     for(std::size_t L = 0; L < level_counts_.size(); ++L)
       for(int i = 0; i < 5; ++i)
@@ -149,6 +150,22 @@ public:
           np.mesh_background_, loop);
   }
 
+  // Split image cells with a coarse leaf among their 26 neighbours (build(), merge rule (a)).
+  std::size_t split_next_to_coarse() const
+  {
+    std::size_t n = 0;
+    for(std::size_t cid : loose_split_) {
+      std::size_t C[3];
+      t_.cell_coords(cid, C);
+      bool coarse = false;
+      for(std::size_t k = C[2] - 1; k <= C[2] + 1 && !coarse; ++k)
+        for(std::size_t j = C[1] - 1; j <= C[1] + 1 && !coarse; ++j)
+          for(std::size_t i = C[0] - 1; i <= C[0] + 1 && !coarse; ++i) coarse = level_[t_.cell_index(i, j, k)] > 0;
+      n += coarse;
+    }
+    return n;
+  }
+
   // Builds the leaves. t_.kind must hold the uniform split decisions. `tolerance` is in world
   // units, `max_cells` the largest leaf edge in cells (0: no limit).
   template <class Loop>
@@ -163,14 +180,29 @@ public:
     std::array<std::size_t, 3>& M = M_; // image cells per axis
     for(int a = 0; a < 3; ++a) M[a] = t_.grid_points(a) >= 2 ? t_.grid_points(a) - 1 : 0;
     if(M[0] == 0 || M[1] == 0 || M[2] == 0) { level_.clear(); return; }
-    // The face and edge neighbours of a split cell (image or pad) stay at the finest level, so
-    // that every ring holding a split piece is a uniform ring: a ring is the cells around one
-    // edge, so it never holds a neighbour that shares only a corner, and those may merge.
+    // A split image cell with no pad cell among its 26 neighbours is never merged, but its
+    // neighbours may be: the rings around its edges and face diagonals that then hold a coarse
+    // leaf are checked at safe positions after balance, and the coarse leaves of a failing one
+    // split (split_unsafe_near_split). Near the box, and for split pad cells, the face and edge
+    // neighbours stay at the finest level, so that every ring holding such a split piece is a
+    // uniform ring: a ring is the cells around one edge, so it never holds a neighbour that
+    // shares only a corner, and those may merge.
     std::vector<std::uint8_t> prot(ncell, 0);
+    loose_split_.clear();
     for(std::size_t K = 0; K < ncz; ++K)
       for(std::size_t J = 0; J < ncy; ++J)
         for(std::size_t I = 0; I < ncx; ++I) {
-          if(t_.kind[t_.cell_index(I, J, K)] == Octree_3::single_piece) continue;
+          const std::size_t cid = t_.cell_index(I, J, K);
+          if(t_.kind[cid] == Octree_3::single_piece) continue;
+          const std::size_t C[3] = {I, J, K};
+          bool loose = t_.kind[cid] == Octree_3::split_image;
+          for(int a = 0; a < 3 && loose; ++a)
+            loose = C[a] >= 1 && C[a] + 1 < t_.ext_cells(a) && !t_.cell_padded(a, C[a] - 1) && !t_.cell_padded(a, C[a] + 1);
+          if(loose) {
+            prot[cid] = 1;
+            loose_split_.push_back(cid);
+            continue;
+          }
           for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
             for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
               for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i)
@@ -280,6 +312,7 @@ public:
     // Then leaves whose minimizer the repair would move from its QEF position are split.
     for(;;) {
       std::size_t n = split_unsafe_clipped(loop);
+      if(n == 0) n = split_unsafe_near_split(loop);
       if(n == 0 && split_at_qef) n = split_unsafe_at_qef(mesh_background, loop);
       if(n == 0) break;
       if(balance) balance_levels(M);
@@ -565,14 +598,16 @@ private:
             const int b = (a + 1) % 3, c = (a + 2) % 3;
             if(P[a] + 1 >= ne[a] || P[b] == 0 || P[c] == 0 || P[b] + 1 >= ne[b] || P[c] + 1 >= ne[c]) continue;
             std::size_t cells[4][3], lv[4];
-            bool any = false;
+            bool any = false, split = false;
             for(int q = 0; q < 4; ++q) {
               for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
               cells[q][b] -= ring_db_3[q];
               cells[q][c] -= ring_dc_3[q];
               any = any || clipped(cells[q]);
+              split = split || t_.kind[t_.cell_index(cells[q][0], cells[q][1], cells[q][2])] == Octree_3::split_image;
             }
-            if(!any) continue;
+            // Rings holding split pieces are split_unsafe_near_split's.
+            if(!any || split) continue;
             leaves_around(P, a, lv);
             int n = 0;
             for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
@@ -601,18 +636,7 @@ private:
             }
           }
     });
-    std::vector<std::size_t> bad;
-    for(const auto& b : bad_in) bad.insert(bad.end(), b.begin(), b.end());
-    std::sort(bad.begin(), bad.end());
-    bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
-    std::size_t n = 0;
-    for(std::size_t cid : bad) { // distinct leaves: splitting one leaves the others as they are
-      const int L = level_[cid];
-      std::size_t O[3];
-      t_.cell_coords(cid, O);
-      set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
-      ++n;
-    }
+    const std::size_t n = split_leaves(bad_in);
     count_[6] += n;
     return n;
   }
@@ -691,18 +715,142 @@ private:
               for(P[a] = lo[a]; P[a] < hi[a]; ++P[a]) check_ring_at_qef(P, a, mesh_background, bad_in[n]);
           }
     });
+    const std::size_t n = split_leaves(bad_in);
+    count_[7] += n;
+    return n;
+  }
+
+  // A split image cell away from the box may have coarse neighbours (build()); the safe-position
+  // argument of algorithm.md section 8 is made for rings of leaves, not of split pieces. So every
+  // ring around an edge or face diagonal of such a cell that holds a coarse leaf is built as the
+  // extraction will build it and tested with the exact orientation at safe positions; the coarse
+  // leaves of a failing ring are split into their children. Returns the number split; cells in
+  // parallel, the split set sorted, so the result does not depend on the schedule. It ends: the
+  // levels only go down, and a ring of finest cells is a uniform ring.
+  template <class Loop>
+  std::size_t split_unsafe_near_split(const Loop& loop)
+  {
+    if(loose_split_.empty()) return 0;
+    std::vector<std::vector<std::size_t>> bad_in(loose_split_.size());
+    loop(0, loose_split_.size(), [&](std::size_t n) {
+      std::size_t C[3];
+      t_.cell_coords(loose_split_[n], C);
+      bool coarse = false;
+      for(std::size_t k = C[2] - 1; k <= C[2] + 1 && !coarse; ++k)
+        for(std::size_t j = C[1] - 1; j <= C[1] + 1 && !coarse; ++j)
+          for(std::size_t i = C[0] - 1; i <= C[0] + 1 && !coarse; ++i) coarse = level_[t_.cell_index(i, j, k)] > 0;
+      if(!coarse) return;
+      for(int a = 0; a < 3; ++a)
+        for(int e = 0; e < 4; ++e) {
+          std::size_t P[3] = {C[0], C[1], C[2]};
+          P[(a + 1) % 3] += std::size_t(e & 1);
+          P[(a + 2) % 3] += std::size_t(e >> 1);
+          check_grid_edge_near_split(P, a, bad_in[n]);
+        }
+      for(int a = 0; a < 3; ++a)
+        for(int side = 0; side < 2; ++side) check_diagonal_near_split(C, a, side, bad_in[n]);
+    });
+    const std::size_t n = split_leaves(bad_in);
+    count_[8] += n;
+    return n;
+  }
+
+  // Splits each distinct leaf (origin cell) of the lists into its children, in sorted order so
+  // that the result does not depend on how the lists were filled. Returns the number split.
+  std::size_t split_leaves(const std::vector<std::vector<std::size_t>>& lists)
+  {
     std::vector<std::size_t> bad;
-    for(const auto& b : bad_in) bad.insert(bad.end(), b.begin(), b.end());
+    for(const auto& b : lists) bad.insert(bad.end(), b.begin(), b.end());
     std::sort(bad.begin(), bad.end());
     bad.erase(std::unique(bad.begin(), bad.end()), bad.end());
-    for(std::size_t c : bad) {
+    for(std::size_t c : bad) { // distinct leaves: splitting one leaves the others as they are
       const int L = level_[c];
       std::size_t O[3];
       t_.cell_coords(c, O);
       set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
     }
-    count_[7] += bad.size();
     return bad.size();
+  }
+
+  // Whether every tet (p, q, x_i, x_i+1) of a ring is positive (the tets with the edge node have
+  // the same signs: the node lies on p-q).
+  static bool ring_positive(const Tetrahedral_mesh_3::Point_3& p, const Tetrahedral_mesh_3::Point_3& q,
+                            const Tetrahedral_mesh_3::Point_3* x, int k)
+  {
+    for(int i = 0; i < k; ++i)
+      if(CGAL::orientation(p, q, x[i], x[(i + 1) % k]) != CGAL::POSITIVE) return false;
+    return true;
+  }
+
+  Tetrahedral_mesh_3::Point_3 point_at(const std::size_t P[3]) const
+  {
+    return Tetrahedral_mesh_3::Point_3(t_.coord(0, P[0]), t_.coord(1, P[1]), t_.coord(2, P[2]));
+  }
+
+  // The unit segment from P along a, an edge of a split image cell: its ring as
+  // Mixed_level_edges_3::walk builds it (two pieces of each split cell, one per leaf).
+  void check_grid_edge_near_split(const std::size_t P[3], int a, std::vector<std::size_t>& bad) const
+  {
+    typedef Tetrahedral_mesh_3::Point_3 Point_3;
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    std::size_t cells[4][3], lv[4];
+    bool coarse = false;
+    for(int q = 0; q < 4; ++q) {
+      for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
+      cells[q][b] -= ring_db_3[q];
+      cells[q][c] -= ring_dc_3[q];
+      coarse = coarse || level_[t_.cell_index(cells[q][0], cells[q][1], cells[q][2])] > 0;
+    }
+    if(!coarse) return; // a uniform ring
+    leaves_around(P, a, lv);
+    Point_3 ring[8];
+    int k = 0;
+    for(int q = 0; q < 4; ++q) {
+      if(q > 0 && lv[q] == lv[q - 1]) continue;
+      const std::size_t* X = cells[q];
+      if(t_.kind[t_.cell_index(X[0], X[1], X[2])] == Octree_3::split_image) {
+        int local[2];
+        rings_.split_pieces_around_grid_edge(P, a, q, local);
+        for(int l : local) {
+          const Vec_3 x = m_.piece(X[0], X[1], X[2], l, false);
+          ring[k++] = Point_3(x[0], x[1], x[2]);
+        }
+      } else {
+        const Vec_3 x = safe_position(X);
+        ring[k++] = Point_3(x[0], x[1], x[2]);
+      }
+    }
+    if(k > 1 && lv[3] == lv[0]) --k;
+    std::size_t Q[3] = {P[0], P[1], P[2]};
+    ++Q[a];
+    if(ring_positive(point_at(P), point_at(Q), ring, k)) return;
+    for(int q = 0; q < 4; ++q)
+      if(level_[lv[q]] > 0) bad.push_back(lv[q]);
+  }
+
+  // The diagonal of face (normal a, side) of split image cell C, when the cell across is in a
+  // coarse leaf: the ring of Rings_3::diagonal_ring with that leaf's piece.
+  void check_diagonal_near_split(const std::size_t C[3], int a, int side, std::vector<std::size_t>& bad) const
+  {
+    typedef Tetrahedral_mesh_3::Point_3 Point_3;
+    std::size_t N[3] = {C[0], C[1], C[2]};
+    N[a] = side ? N[a] + 1 : N[a] - 1;
+    const std::size_t nid = t_.cell_index(N[0], N[1], N[2]);
+    if(level_[nid] == 0) return;
+    std::size_t cell[4], pp, qq;
+    int local[4];
+    const int k = rings_.diagonal_ring_local(C, a, side, cell, local, pp, qq);
+    Point_3 ring[4];
+    for(int i = 0; i < k; ++i) {
+      std::size_t X[3];
+      t_.cell_coords(cell[i], X);
+      const Vec_3 x = cell[i] == nid ? safe_position(X) : m_.piece(X[0], X[1], X[2], local[i], false);
+      ring[i] = Point_3(x[0], x[1], x[2]);
+    }
+    std::size_t P[3], Q[3];
+    t_.point_coords(pp, P);
+    t_.point_coords(qq, Q);
+    if(!ring_positive(point_at(P), point_at(Q), ring, k)) bad.push_back(leaf(N[0], N[1], N[2]));
   }
 
   // The tets of the minimal edge that starts with the segment from P along a, as the extraction
@@ -722,6 +870,8 @@ private:
       for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
       cells[q][b] -= ring_db_3[q];
       cells[q][c] -= ring_dc_3[q];
+      // 2:1 balance keeps split cells away from these leaves; their rings are checked elsewhere.
+      if(t_.kind[t_.cell_index(cells[q][0], cells[q][1], cells[q][2])] == Octree_3::split_image) return;
     }
     const std::uint32_t* lab = t_.labels();
     const std::size_t pid = t_.point_index(P[0], P[1], P[2]), qid = pid + len * t_.point_stride(a);
@@ -895,7 +1045,9 @@ private:
   std::vector<std::vector<Vec_3>> mins_;               // per level, per block: QEF minimizer
   std::vector<std::array<std::size_t, 3>> nb_;         // per level: blocks per axis
   std::size_t coarse_leaves_ = 0, refused_topology_ = 0;
-  std::size_t count_[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+  std::size_t count_[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
+  std::vector<std::size_t> loose_split_; // split image cells whose neighbours may merge
+  Rings_3 rings_;
   std::vector<std::array<std::size_t, 5>> level_counts_;
   int max_level_ = 0;
 };
@@ -911,7 +1063,16 @@ class Mixed_level_edges_3
 {
 public:
   Mixed_level_edges_3(const Octree_3& t, const Adaptive_octree_3<Oracle>& a, const Minimizers_3<Oracle>& m, bool bg)
-    : t_(t), a_(a), m_(m), bg_(bg) {}
+    : t_(t), a_(a), m_(m), rings_(t), bg_(bg) {}
+
+  // The piece `local` of cell cid, or the piece of its coarse leaf.
+  std::uint32_t piece(std::size_t cid, int local) const
+  {
+    if(a_.level(cid) == 0) return t_.first_piece[cid] + std::uint32_t(local);
+    std::size_t C[3];
+    t_.cell_coords(cid, C);
+    return t_.first_piece[a_.leaf(C[0], C[1], C[2])];
+  }
 
   // True when some cell around the segment from P along a is in a coarse leaf.
   bool is_mixed(const std::size_t P[3], int a) const
@@ -939,10 +1100,23 @@ public:
     if(!mp && !mq) return;
     if((mp && gp_vid[p] == no_vertex_3) || (mq && gp_vid[q] == no_vertex_3))
       throw std::logic_error("labeled_dual_contouring_3: a minimal edge ends at a point that is no leaf corner");
-    std::uint32_t ring[4];
+    // One piece per leaf; a split image cell (its own leaf, away from the box: build()) gives the
+    // two pieces at the edge, as in the uniform ring.
+    std::uint32_t ring[8];
     int k = 0;
-    for(int i = 0; i < 4; ++i)
-      if(k == 0 || lv[i] != lv[i - 1]) ring[k++] = piece_vid[t_.first_piece[lv[i]]];
+    for(int i = 0; i < 4; ++i) {
+      if(i > 0 && lv[i] == lv[i - 1]) continue;
+      const std::uint8_t kind = t_.kind[lv[i]];
+      if(kind == Octree_3::split_image) {
+        int local[2];
+        rings_.split_pieces_around_grid_edge(P, a, i, local);
+        ring[k++] = piece_vid[t_.first_piece[lv[i]] + std::uint32_t(local[0])];
+        ring[k++] = piece_vid[t_.first_piece[lv[i]] + std::uint32_t(local[1])];
+      } else if(kind == Octree_3::single_piece)
+        ring[k++] = piece_vid[t_.first_piece[lv[i]]];
+      else
+        throw std::logic_error("labeled_dual_contouring_3: a split pad cell in a mixed ring");
+    }
     if(k > 1 && lv[3] == lv[0]) --k;
     for(int i = 0; i < k; ++i)
       if(ring[i] == no_vertex_3) throw std::logic_error("labeled_dual_contouring_3: an unused leaf in a mixed ring");
@@ -961,6 +1135,7 @@ private:
   const Octree_3& t_;
   const Adaptive_octree_3<Oracle>& a_;
   const Minimizers_3<Oracle>& m_;
+  Rings_3 rings_;
   bool bg_;
 };
 

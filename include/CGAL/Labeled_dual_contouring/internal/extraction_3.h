@@ -76,11 +76,10 @@ public:
       if(kind == Octree_3::single_piece) { ring[n++] = first; continue; }
       const std::size_t cp = t_.point_index(C[0], C[1], C[2]);
       if(kind == Octree_3::split_image) {
-        const int t_c = face_triangle_holding_edge(cp, c, dc[q], a, db[q]);
-        const int t_b = face_triangle_holding_edge(cp, b, db[q], a, dc[q]);
-        const std::uint32_t pc = first + 2 * (2 * c + dc[q]) + t_c, pb = first + 2 * (2 * b + db[q]) + t_b;
-        if(db[q] == dc[q]) { ring[n++] = pc; ring[n++] = pb; }
-        else { ring[n++] = pb; ring[n++] = pc; }
+        int local[2];
+        split_pieces_around_grid_edge(P, a, q, local);
+        ring[n++] = first + local[0];
+        ring[n++] = first + local[1];
         continue;
       }
       // split_pad: exactly one padded axis.
@@ -109,8 +108,28 @@ public:
     return n;
   }
 
-  // Ring around the diagonal of face (normal a, side s) of split cell C, and its ends.
-  int diagonal_ring(const std::size_t C[3], int a, int s, std::uint32_t* ring, std::size_t& p, std::size_t& q) const
+  // The two pieces (local indices, in ring order) of the split image cell at position q of the
+  // ring around the grid edge from P along a (the cell P - ring offsets, as in grid_edge_ring).
+  void split_pieces_around_grid_edge(const std::size_t P[3], int a, int q, int local[2]) const
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    static const int db[4] = {0, 1, 1, 0}, dc[4] = {0, 0, 1, 1};
+    std::size_t C[3] = {P[0], P[1], P[2]};
+    C[b] -= db[q];
+    C[c] -= dc[q];
+    const std::size_t cp = t_.point_index(C[0], C[1], C[2]);
+    const int t_c = face_triangle_holding_edge(cp, c, dc[q], a, db[q]);
+    const int t_b = face_triangle_holding_edge(cp, b, db[q], a, dc[q]);
+    const int pc = 2 * (2 * c + dc[q]) + t_c, pb = 2 * (2 * b + db[q]) + t_b;
+    local[0] = db[q] == dc[q] ? pc : pb;
+    local[1] = db[q] == dc[q] ? pb : pc;
+  }
+
+  // Ring around the diagonal of face (normal a, side s) of split cell C, and its ends, as the
+  // cells of the pieces and their local indices (a single-piece cell: 0; the extraction maps a
+  // cell of a coarse leaf to the leaf's piece).
+  int diagonal_ring_local(const std::size_t C[3], int a, int s, std::size_t* cell, int* local, std::size_t& p,
+                          std::size_t& q) const
   {
     std::size_t lo[3] = {C[0], C[1], C[2]}, hi[3] = {C[0], C[1], C[2]};
     if(s == 1) ++hi[a]; else --lo[a];
@@ -121,16 +140,16 @@ public:
     const int plus = d ^ (a == 1 ? 1 : 0), minus = 1 - plus;
     int n = 0;
     const std::size_t hid = t_.cell_index(hi[0], hi[1], hi[2]), lid = t_.cell_index(lo[0], lo[1], lo[2]);
-    const std::uint32_t hf = t_.first_piece[hid], lf = t_.first_piece[lid];
+    auto put = [&](std::size_t c, int l) { cell[n] = c; local[n++] = l; };
     switch(t_.kind[hid]) {
-    case Octree_3::split_image: ring[n++] = hf + 2 * (2 * a) + minus; ring[n++] = hf + 2 * (2 * a) + plus; break;
-    case Octree_3::split_pad: ring[n++] = hf + minus; ring[n++] = hf + plus; break;
-    default: ring[n++] = hf;
+    case Octree_3::split_image: put(hid, 2 * (2 * a) + minus); put(hid, 2 * (2 * a) + plus); break;
+    case Octree_3::split_pad: put(hid, minus); put(hid, plus); break;
+    default: put(hid, 0);
     }
     switch(t_.kind[lid]) {
-    case Octree_3::split_image: ring[n++] = lf + 2 * (2 * a + 1) + plus; ring[n++] = lf + 2 * (2 * a + 1) + minus; break;
-    case Octree_3::split_pad: ring[n++] = lf + plus; ring[n++] = lf + minus; break;
-    default: ring[n++] = lf;
+    case Octree_3::split_image: put(lid, 2 * (2 * a + 1) + plus); put(lid, 2 * (2 * a + 1) + minus); break;
+    case Octree_3::split_pad: put(lid, plus); put(lid, minus); break;
+    default: put(lid, 0);
     }
     return n;
   }

@@ -80,10 +80,14 @@ public:
       for(int i = 0; i < k; ++i) vring[i] = ids_.piece[ring[i]];
     };
     auto diagonal = [&](const std::size_t C[3], int a, int s2) {
-      std::size_t pp, qq;
-      const int k = rings_.diagonal_ring(C, a, s2, ring, pp, qq);
+      std::size_t pp, qq, cell[4];
+      int local[4];
+      const int k = rings_.diagonal_ring_local(C, a, s2, cell, local, pp, qq);
       const std::uint32_t lp = lab[pp], lq = lab[qq];
       if(!meshed(lp) && !meshed(lq)) return;
+      // The cell across may be in a coarse leaf (split cells away from the box, section 8).
+      for(int i = 0; i < k; ++i)
+        ring[i] = adaptive_ ? mixed_.piece(cell[i], local[i]) : tree.first_piece[cell[i]] + std::uint32_t(local[i]);
       to_vids(k);
       std::uint32_t c = no_vertex_3;
       if(lp != lq) {
