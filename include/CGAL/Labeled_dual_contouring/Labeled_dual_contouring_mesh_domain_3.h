@@ -128,7 +128,7 @@ private:
 /// interfaces (the uniform mesh: over six small images, 4 materials of the wrong topology against
 /// 11 with the adaptive mesh as the domain) with junction curves that are no longer lattice
 /// staircases (the improvement moves them by at most 0.4 voxel and contracts their short
-/// segments: over six small polycrystals, 1 material of the wrong topology and 6 non-manifold
+/// segments: over six small polycrystals, no material of the wrong topology and 3 non-manifold
 /// edges against 8 and 52 with the unimproved uniform mesh, 22 and 37 with Mesh_3 on the image;
 /// bench/README.md, "The domain's mesh: improved").
 /// To build a domain from another mesh, pass it to the constructor.
