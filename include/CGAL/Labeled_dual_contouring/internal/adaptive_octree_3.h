@@ -154,15 +154,7 @@ public:
   std::size_t split_next_to_coarse() const
   {
     std::size_t n = 0;
-    for(std::size_t cid : loose_split_) {
-      std::size_t C[3];
-      t_.cell_coords(cid, C);
-      bool coarse = false;
-      for(std::size_t k = C[2] - 1; k <= C[2] + 1 && !coarse; ++k)
-        for(std::size_t j = C[1] - 1; j <= C[1] + 1 && !coarse; ++j)
-          for(std::size_t i = C[0] - 1; i <= C[0] + 1 && !coarse; ++i) coarse = level_[t_.cell_index(i, j, k)] > 0;
-      n += coarse;
-    }
+    for(std::size_t cid : loose_split_) n += coarse_neighbour(cid);
     return n;
   }
 
@@ -733,13 +725,9 @@ private:
     if(loose_split_.empty()) return 0;
     std::vector<std::vector<std::size_t>> bad_in(loose_split_.size());
     loop(0, loose_split_.size(), [&](std::size_t n) {
+      if(!coarse_neighbour(loose_split_[n])) return;
       std::size_t C[3];
       t_.cell_coords(loose_split_[n], C);
-      bool coarse = false;
-      for(std::size_t k = C[2] - 1; k <= C[2] + 1 && !coarse; ++k)
-        for(std::size_t j = C[1] - 1; j <= C[1] + 1 && !coarse; ++j)
-          for(std::size_t i = C[0] - 1; i <= C[0] + 1 && !coarse; ++i) coarse = level_[t_.cell_index(i, j, k)] > 0;
-      if(!coarse) return;
       for(int a = 0; a < 3; ++a)
         for(int e = 0; e < 4; ++e) {
           std::size_t P[3] = {C[0], C[1], C[2]};
@@ -770,6 +758,19 @@ private:
       set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
     }
     return bad.size();
+  }
+
+  // Whether one of the 26 neighbours of cell cid (not on the extended grid's border) is in a
+  // coarse leaf.
+  bool coarse_neighbour(std::size_t cid) const
+  {
+    std::size_t C[3];
+    t_.cell_coords(cid, C);
+    for(std::size_t k = C[2] - 1; k <= C[2] + 1; ++k)
+      for(std::size_t j = C[1] - 1; j <= C[1] + 1; ++j)
+        for(std::size_t i = C[0] - 1; i <= C[0] + 1; ++i)
+          if(level_[t_.cell_index(i, j, k)] > 0) return true;
+    return false;
   }
 
   // Whether every tet (p, q, x_i, x_i+1) of a ring is positive (the tets with the edge node have
