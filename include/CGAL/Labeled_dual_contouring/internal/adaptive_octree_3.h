@@ -357,12 +357,36 @@ public:
       lv[q] = leaf(C[0], C[1], C[2]);
     }
   }
+  // A shortcut of minimal_edge's test for most segments of coarse regions (two thirds of a
+  // 256^3 run's time was in leaves_around): when the four cells around the unit segment from P
+  // along a have one level L and none is padded across the segment, their leaves pair up along
+  // the axis b or c where the two cell coordinates lie in one block of 2^L cells, and then at
+  // most two distinct leaves are around it. False when that does not decide it.
+  bool inside_a_leaf_face(const std::size_t P[3], int a) const
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    if(P[b] < 2 || P[c] < 2 || t_.cell_padded(b, P[b]) || t_.cell_padded(c, P[c]) || t_.cell_padded(b, P[b] - 1) ||
+       t_.cell_padded(c, P[c] - 1))
+      return false;
+    std::size_t C[3] = {P[0], P[1], P[2]};
+    const int L = level_[t_.cell_index(C[0], C[1], C[2])];
+    if(L == 0) return false;
+    for(int q = 1; q < 4; ++q) {
+      C[b] = P[b] - ring_db_3[q];
+      C[c] = P[c] - ring_dc_3[q];
+      if(level_[t_.cell_index(C[0], C[1], C[2])] != L) return false;
+    }
+    // Cell coordinate x is in the block (x - 1) >> L (origins at 1 + multiples of 2^L).
+    return ((P[b] - 2) >> L) == ((P[b] - 1) >> L) || ((P[c] - 2) >> L) == ((P[c] - 1) >> L);
+  }
+
   // The minimal edge (algorithm.md section 8) that starts with the unit segment from P along a
   // (an interior segment: its four cells exist): false when the segment lies inside a leaf or a
   // leaf's face (fewer than three distinct leaves around it) or is not the first segment of its
   // minimal edge; else the four leaves and the edge's length in segments.
   bool minimal_edge(const std::size_t P[3], int a, std::size_t lv[4], std::size_t& len) const
   {
+    if(inside_a_leaf_face(P, a)) return false;
     leaves_around(P, a, lv);
     int n = 0;
     for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
