@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <random>
 #include <set>
@@ -249,7 +250,7 @@ TEST(Improvement, StarQualityIsTheWorstOfItsTetrahedra)
       ASSERT_TRUE(improvement_dihedral_cosines_3(p[0], p[1], p[2], p[3], cmin, cmax));
       cmin_all = std::min(cmin_all, cmin);
       cmax_all = std::max(cmax_all, cmax);
-      jl = std::min(jl, improvement_joe_liu_3(p[0], p[1], p[2], p[3]));
+      jl = std::min(jl, LDC::tetrahedron_joe_liu(p[0], p[1], p[2], p[3]));
       worst = std::min(worst, improvement_quality_3(p[0], p[1], p[2], p[3]));
     }
     const double d = improvement_quality_from_cosines_3(cmin_all, cmax_all);
@@ -889,17 +890,37 @@ bool contract_onto_a_neighbour(LDC::internal::Improvement_complex_3& C, LDC::int
   return false;
 }
 
+// The mesh of a 12^3 polycrystal in an improvement complex with its strata and a contractor (the
+// contractor refers to C and S: built in place, never copied).
+struct Contraction_setup
+{
+  const LDC::Labeled_image_3<std::uint16_t> img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 3);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  LDC::internal::Improvement_complex_3 C;
+  LDC::internal::Box_planes_3 B;
+  std::vector<LDC::internal::Vertex_stratum_3> S;
+  std::unique_ptr<LDC::internal::Edge_collapser_3> collapser;
+  Contraction_setup()
+  {
+    LDC::internal::build_improvement_complex_3(m, C);
+    B = LDC::internal::improvement_box_3(C);
+    S = LDC::internal::compute_vertex_strata_3(C, B);
+    collapser.reset(new LDC::internal::Edge_collapser_3(C, S));
+  }
+  Contraction_setup(const Contraction_setup&) = delete;
+};
+
 // Any legal contraction, wanted or not, keeps every interface, box face and material volume: the
 // cavity is retriangulated inside one material.
 TEST(Improvement, LegalContractionsKeepInterfacesVolumesAndTopology)
 {
   using namespace LDC::internal;
-  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 3);
-  const Mesh m = LDC::labeled_dual_contouring_3(img);
-  Improvement_complex_3 C;
-  build_improvement_complex_3(m, C);
-  auto S = compute_vertex_strata_3(C, improvement_box_3(C));
-  Edge_collapser_3 collapser(C, S);
+  Contraction_setup X;
+  const auto& img = X.img;
+  const Mesh& m = X.m;
+  Improvement_complex_3& C = X.C;
+  const auto& S = X.S;
+  Edge_collapser_3& collapser = *X.collapser;
   std::size_t done = 0, refused = 0;
   for(std::size_t v = 0; v < C.vertices.size() && done < 300; v += 3) {
     const auto vh = C.vertices[v];
@@ -924,13 +945,13 @@ TEST(Improvement, LegalContractionsKeepInterfacesVolumesAndTopology)
 TEST(Improvement, LegalBoxFaceContractionsKeepTheBoxInterfacesAndVolumes)
 {
   using namespace LDC::internal;
-  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 3);
-  const Mesh m = LDC::labeled_dual_contouring_3(img);
-  Improvement_complex_3 C;
-  build_improvement_complex_3(m, C);
-  const Box_planes_3 B = improvement_box_3(C);
-  auto S = compute_vertex_strata_3(C, B);
-  Edge_collapser_3 collapser(C, S);
+  Contraction_setup X;
+  const auto& img = X.img;
+  const Mesh& m = X.m;
+  Improvement_complex_3& C = X.C;
+  const Box_planes_3& B = X.B;
+  const auto& S = X.S;
+  Edge_collapser_3& collapser = *X.collapser;
   std::size_t done = 0, refused = 0, off_plane = 0;
   for(std::size_t v = 0; v < C.vertices.size(); ++v) {
     const auto vh = C.vertices[v];

@@ -133,8 +133,9 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   // 20 degrees or more had the worst edge ratios; bench/README, "Where the worst edge ratios are").
   // An operation on a needle is still taken only if it raises the worst quality it touches.
   const double threshold = np.improvement_threshold_;
-  auto needle = [](Cell_handle c) {
-    return improvement_needle_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+  auto scheduled = [threshold](Cell_handle c, double q) {
+    return q < threshold ||
+           improvement_needle_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
   };
   struct Bad { double q; std::array<std::uint32_t, 4> v; };
   std::vector<Bad> bad;
@@ -189,7 +190,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
          changed[it->vertex(2)->info()] < round && changed[it->vertex(3)->info()] < round)
         continue;
       const double q = Cell_flipper_3::quality(Cell_handle(it));
-      if(q >= threshold && !needle(Cell_handle(it))) continue;
+      if(!scheduled(Cell_handle(it), q)) continue;
       Bad b{q, {it->vertex(0)->info(), it->vertex(1)->info(), it->vertex(2)->info(), it->vertex(3)->info()}};
       std::sort(b.v.begin(), b.v.end());
       bad.push_back(b);
@@ -209,7 +210,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
          V[b.v[3]] == Vertex_handle())
         continue; // contracted
       if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
-      if(Cell_flipper_3::quality(c) >= threshold && !needle(c)) continue;
+      if(!scheduled(c, Cell_flipper_3::quality(c))) continue;
       if(flipped(c, b)) {
         ++changes;
         continue;

@@ -357,6 +357,41 @@ public:
       lv[q] = leaf(C[0], C[1], C[2]);
     }
   }
+  // The four finest cells around the unit segment from P along a, in the same order.
+  static void cells_around(const std::size_t P[3], int a, std::size_t cells[4][3])
+  {
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    for(int q = 0; q < 4; ++q) {
+      for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
+      cells[q][b] -= ring_db_3[q];
+      cells[q][c] -= ring_dc_3[q];
+    }
+  }
+  // The members of the ring around the unit segment from P along a whose four leaves are lv, in
+  // ring order: one per leaf (local -1), and for a split image cell (its own leaf) its two pieces
+  // at the segment, as in the uniform ring (local: their indices in the cell). q: the position
+  // (0..3) of the member's cell around the segment. Returns the count (at most 8). A split pad
+  // cell keeps its face and edge neighbours at the finest level, so no ring of leaves holds one.
+  struct Ring_member { int q, local; };
+  int ring_members(const std::size_t P[3], int a, const std::size_t lv[4], Ring_member* m) const
+  {
+    int k = 0;
+    for(int q = 0; q < 4; ++q) {
+      if(q > 0 && lv[q] == lv[q - 1]) continue;
+      const std::uint8_t kind = t_.kind[lv[q]];
+      if(kind == Octree_3::split_image) {
+        int local[2];
+        rings_.split_pieces_around_grid_edge(P, a, q, local);
+        m[k++] = {q, local[0]};
+        m[k++] = {q, local[1]};
+      } else if(kind == Octree_3::single_piece)
+        m[k++] = {q, -1};
+      else
+        throw std::logic_error("labeled_dual_contouring_3: a split pad cell in a mixed ring");
+    }
+    if(k > 1 && lv[3] == lv[0]) --k;
+    return k;
+  }
   // A shortcut of minimal_edge's test for most segments of coarse regions (two thirds of a
   // 256^3 run's time was in leaves_around): when the four cells around the unit segment from P
   // along a have one level L and none is padded across the segment, their leaves pair up along
@@ -614,11 +649,9 @@ private:
             const int b = (a + 1) % 3, c = (a + 2) % 3;
             if(P[a] + 1 >= ne[a] || P[b] == 0 || P[c] == 0 || P[b] + 1 >= ne[b] || P[c] + 1 >= ne[c]) continue;
             std::size_t cells[4][3], lv[4];
+            cells_around(P, a, cells);
             bool any = false, split = false;
             for(int q = 0; q < 4; ++q) {
-              for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
-              cells[q][b] -= ring_db_3[q];
-              cells[q][c] -= ring_dc_3[q];
               any = any || clipped(cells[q]);
               split = split || t_.kind[t_.cell_index(cells[q][0], cells[q][1], cells[q][2])] == Octree_3::split_image;
             }
@@ -628,14 +661,13 @@ private:
             int n = 0;
             for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
             if(n < 3) continue;
-            Point_3 ring[4];
-            int k = 0;
-            for(int q = 0; q < 4; ++q)
-              if(k == 0 || lv[q] != lv[q - 1]) {
-                const Vec_3 x = safe_position(cells[q]);
-                ring[k++] = Point_3(x[0], x[1], x[2]);
-              }
-            if(lv[3] == lv[0]) --k;
+            Ring_member mem[8];
+            const int k = ring_members(P, a, lv, mem);
+            Point_3 ring[8];
+            for(int i = 0; i < k; ++i) {
+              const Vec_3 x = safe_position(cells[mem[i].q]);
+              ring[i] = Point_3(x[0], x[1], x[2]);
+            }
             const Point_3 p(t_.coord(0, I), t_.coord(1, J), t_.coord(2, K));
             std::size_t Q[3] = {I, J, K};
             ++Q[a];
@@ -817,35 +849,20 @@ private:
   void check_grid_edge_near_split(const std::size_t P[3], int a, std::vector<std::size_t>& bad) const
   {
     typedef Tetrahedral_mesh_3::Point_3 Point_3;
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
     std::size_t cells[4][3], lv[4];
+    cells_around(P, a, cells);
     bool coarse = false;
-    for(int q = 0; q < 4; ++q) {
-      for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
-      cells[q][b] -= ring_db_3[q];
-      cells[q][c] -= ring_dc_3[q];
-      coarse = coarse || level_[t_.cell_index(cells[q][0], cells[q][1], cells[q][2])] > 0;
-    }
+    for(int q = 0; q < 4; ++q) coarse = coarse || level_[t_.cell_index(cells[q][0], cells[q][1], cells[q][2])] > 0;
     if(!coarse) return; // a uniform ring
     leaves_around(P, a, lv);
+    Ring_member mem[8];
+    const int k = ring_members(P, a, lv, mem);
     Point_3 ring[8];
-    int k = 0;
-    for(int q = 0; q < 4; ++q) {
-      if(q > 0 && lv[q] == lv[q - 1]) continue;
-      const std::size_t* X = cells[q];
-      if(t_.kind[t_.cell_index(X[0], X[1], X[2])] == Octree_3::split_image) {
-        int local[2];
-        rings_.split_pieces_around_grid_edge(P, a, q, local);
-        for(int l : local) {
-          const Vec_3 x = m_.piece(X[0], X[1], X[2], l, false);
-          ring[k++] = Point_3(x[0], x[1], x[2]);
-        }
-      } else {
-        const Vec_3 x = safe_position(X);
-        ring[k++] = Point_3(x[0], x[1], x[2]);
-      }
+    for(int i = 0; i < k; ++i) {
+      const std::size_t* X = cells[mem[i].q];
+      const Vec_3 x = mem[i].local >= 0 ? m_.piece(X[0], X[1], X[2], mem[i].local, false) : safe_position(X);
+      ring[i] = Point_3(x[0], x[1], x[2]);
     }
-    if(k > 1 && lv[3] == lv[0]) --k;
     std::size_t Q[3] = {P[0], P[1], P[2]};
     ++Q[a];
     if(ring_positive(point_at(P), point_at(Q), ring, k)) return;
@@ -891,13 +908,10 @@ private:
     std::size_t lv[4], len = 0;
     if(!minimal_edge(P, a, lv, len)) return;
     std::size_t cells[4][3];
-    for(int q = 0; q < 4; ++q) {
-      for(int x = 0; x < 3; ++x) cells[q][x] = P[x];
-      cells[q][b] -= ring_db_3[q];
-      cells[q][c] -= ring_dc_3[q];
-      // 2:1 balance keeps split cells away from these leaves; their rings are checked elsewhere.
+    cells_around(P, a, cells);
+    // 2:1 balance keeps split cells away from these leaves; their rings are checked elsewhere.
+    for(int q = 0; q < 4; ++q)
       if(t_.kind[t_.cell_index(cells[q][0], cells[q][1], cells[q][2])] == Octree_3::split_image) return;
-    }
     const std::uint32_t* lab = t_.labels();
     const std::size_t pid = t_.point_index(P[0], P[1], P[2]), qid = pid + len * t_.point_stride(a);
     const std::uint32_t lp = lab[pid], lq = lab[qid];
@@ -905,21 +919,21 @@ private:
     if(!mp && !mq) return;
     // The ring at QEF and safe positions (a finest member may be at either).
     Point_3 pos[4][2];
-    int cq[4], k = 0;
+    int cq[4];
     bool fine[4];
-    for(int q = 0; q < 4; ++q)
-      if(k == 0 || lv[q] != lv[q - 1]) {
-        const std::size_t* X = cells[q];
-        fine[k] = level_[t_.cell_index(X[0], X[1], X[2])] == 0;
-        std::size_t O[3];
-        origin(X, O);
-        const Vec_3 x = fine[k] ? m_.piece(X[0], X[1], X[2], 0, true) : coarse_piece(O, true);
-        const Vec_3 y = fine[k] ? m_.piece(X[0], X[1], X[2], 0, false) : coarse_piece(O, false);
-        pos[k][0] = Point_3(x[0], x[1], x[2]);
-        pos[k][1] = Point_3(y[0], y[1], y[2]);
-        cq[k++] = q;
-      }
-    if(lv[3] == lv[0]) --k;
+    Ring_member mem[8];
+    const int k = ring_members(P, a, lv, mem); // one per leaf: no split cell here
+    for(int i = 0; i < k; ++i) {
+      const std::size_t* X = cells[mem[i].q];
+      fine[i] = level_[t_.cell_index(X[0], X[1], X[2])] == 0;
+      std::size_t O[3];
+      origin(X, O);
+      const Vec_3 x = fine[i] ? m_.piece(X[0], X[1], X[2], 0, true) : coarse_piece(O, true);
+      const Vec_3 y = fine[i] ? m_.piece(X[0], X[1], X[2], 0, false) : coarse_piece(O, false);
+      pos[i][0] = Point_3(x[0], x[1], x[2]);
+      pos[i][1] = Point_3(y[0], y[1], y[2]);
+      cq[i] = mem[i].q;
+    }
     std::size_t Q[3] = {P[0], P[1], P[2]};
     Q[a] += len;
     const Point_3 pp(t_.coord(0, P[0]), t_.coord(1, P[1]), t_.coord(2, P[2]));
@@ -1088,7 +1102,7 @@ class Mixed_level_edges_3
 {
 public:
   Mixed_level_edges_3(const Octree_3& t, const Adaptive_octree_3<Oracle>& a, const Minimizers_3<Oracle>& m, bool bg)
-    : t_(t), a_(a), m_(m), rings_(t), bg_(bg) {}
+    : t_(t), a_(a), m_(m), bg_(bg) {}
 
   // The piece `local` of cell cid, or the piece of its coarse leaf.
   std::uint32_t piece(std::size_t cid, int local) const
@@ -1126,23 +1140,12 @@ public:
     if((mp && gp_vid[p] == no_vertex_3) || (mq && gp_vid[q] == no_vertex_3))
       throw std::logic_error("labeled_dual_contouring_3: a minimal edge ends at a point that is no leaf corner");
     // One piece per leaf; a split image cell (its own leaf, away from the box: build()) gives the
-    // two pieces at the edge, as in the uniform ring.
+    // two pieces at the edge.
+    typename Adaptive_octree_3<Oracle>::Ring_member mem[8];
+    const int k = a_.ring_members(P, a, lv, mem);
     std::uint32_t ring[8];
-    int k = 0;
-    for(int i = 0; i < 4; ++i) {
-      if(i > 0 && lv[i] == lv[i - 1]) continue;
-      const std::uint8_t kind = t_.kind[lv[i]];
-      if(kind == Octree_3::split_image) {
-        int local[2];
-        rings_.split_pieces_around_grid_edge(P, a, i, local);
-        ring[k++] = piece_vid[t_.first_piece[lv[i]] + std::uint32_t(local[0])];
-        ring[k++] = piece_vid[t_.first_piece[lv[i]] + std::uint32_t(local[1])];
-      } else if(kind == Octree_3::single_piece)
-        ring[k++] = piece_vid[t_.first_piece[lv[i]]];
-      else
-        throw std::logic_error("labeled_dual_contouring_3: a split pad cell in a mixed ring");
-    }
-    if(k > 1 && lv[3] == lv[0]) --k;
+    for(int i = 0; i < k; ++i)
+      ring[i] = piece_vid[t_.first_piece[lv[mem[i].q]] + std::uint32_t(mem[i].local >= 0 ? mem[i].local : 0)];
     for(int i = 0; i < k; ++i)
       if(ring[i] == no_vertex_3) throw std::logic_error("labeled_dual_contouring_3: an unused leaf in a mixed ring");
     std::uint32_t node = no_vertex_3;
@@ -1160,7 +1163,6 @@ private:
   const Octree_3& t_;
   const Adaptive_octree_3<Oracle>& a_;
   const Minimizers_3<Oracle>& m_;
-  Rings_3 rings_;
   bool bg_;
 };
 

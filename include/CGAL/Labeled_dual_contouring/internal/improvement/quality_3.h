@@ -73,13 +73,6 @@ constexpr double improvement_shape_floor = 18;
 /// Degrees per unit of Joe-Liu parameter above `improvement_shape_floor`.
 constexpr double improvement_joe_liu_weight = 20.0 / 3;
 
-/// The Joe-Liu parameter 12 (3V)^(2/3) / sum of squared edges (the bits of Mesh_statistics_3).
-template <class P>
-double improvement_joe_liu_3(const P& p0, const P& p1, const P& p2, const P& p3)
-{
-  return tetrahedron_joe_liu(p0, p1, p2, p3);
-}
-
 /// The quality from the dihedral measure d and the Joe-Liu parameter j. Monotone in both, so
 /// the worst over a set of tetrahedra is this function of the set's worst d and worst j.
 inline double improvement_quality_from_parts_3(double d, double j)
@@ -93,7 +86,8 @@ double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
   double cmin, cmax;
   if(!improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax)) return -1.0;
   const double d = improvement_quality_from_cosines_3(cmin, cmax);
-  return d < improvement_shape_floor ? d : improvement_quality_from_parts_3(d, improvement_joe_liu_3(p0, p1, p2, p3));
+  // The Joe-Liu parameter (the bits of Mesh_statistics_3) only where it can count.
+  return d < improvement_shape_floor ? d : improvement_quality_from_parts_3(d, tetrahedron_joe_liu(p0, p1, p2, p3));
 }
 
 /// Whether `improvement_quality_3` is certainly at most `floor` without an acos: the cosine bounds
@@ -122,19 +116,15 @@ struct Improvement_quality_floor_3
 /// Issue 9's bound on the edge ratio (longest over shortest edge of a tetrahedron).
 constexpr double improvement_needle_edge_ratio = 6;
 
-/// Whether the tetrahedron's edge ratio is above `improvement_needle_edge_ratio` (no root taken).
+/// Whether the tetrahedron's edge ratio is above `improvement_needle_edge_ratio` (no root taken;
+/// the squared edges of Mesh_statistics_3).
 template <class P>
 bool improvement_needle_3(const P& p0, const P& p1, const P& p2, const P& p3)
 {
-  const P* p[4] = {&p0, &p1, &p2, &p3};
-  double lmin = std::numeric_limits<double>::infinity(), lmax = 0;
-  for(int i = 0; i < 4; ++i)
-    for(int j = i + 1; j < 4; ++j) {
-      const double l = CGAL::to_double(CGAL::squared_distance(*p[i], *p[j]));
-      lmin = std::min(lmin, l);
-      lmax = std::max(lmax, l);
-    }
-  return lmax > improvement_needle_edge_ratio * improvement_needle_edge_ratio * lmin;
+  const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
+  const Tet_lengths_3 t(v);
+  const auto e = std::minmax_element(t.l2, t.l2 + 6);
+  return *e.second > improvement_needle_edge_ratio * improvement_needle_edge_ratio * *e.first;
 }
 
 /// Exact (EPICK's filtered predicate): is (a, b, c, d) positively oriented?

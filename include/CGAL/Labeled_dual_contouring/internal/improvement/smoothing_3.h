@@ -353,7 +353,7 @@ private:
     if(!(d > floor) || d < improvement_shape_floor) return d;
     double j = std::numeric_limits<double>::infinity();
     for(Cell_handle c : m_finite)
-      j = std::min(j, improvement_joe_liu_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()));
+      j = std::min(j, tetrahedron_joe_liu(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()));
     return improvement_quality_from_parts_3(d, j);
   }
 
