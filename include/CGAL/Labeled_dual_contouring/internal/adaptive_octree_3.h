@@ -19,6 +19,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -168,6 +169,10 @@ public:
     const std::size_t ncell = t_.number_of_cells();
     thr_ = svd_threshold;
     level_.assign(ncell, 0);
+    checked_levels_.clear();
+    clipped_levels_.clear();
+    balanced_once_ = false;
+    split_log_.clear();
     merged_top_ = 0;
     std::array<std::size_t, 3>& M = M_; // image cells per axis
     for(int a = 0; a < 3; ++a) M[a] = t_.grid_points(a) >= 2 ? t_.grid_points(a) - 1 : 0;
@@ -310,6 +315,9 @@ public:
       if(balance) balance_levels(M);
       project_pads();
     }
+    // The split checks' snapshots of the levels are a byte per cell: not kept past the build.
+    std::vector<std::uint8_t>().swap(checked_levels_);
+    std::vector<std::uint8_t>().swap(clipped_levels_);
     for(std::size_t c = 0; c < ncell; ++c)
       if(level_[c] > 0 && is_origin(c)) {
         ++coarse_leaves_;
@@ -419,27 +427,31 @@ public:
   // (an interior segment: its four cells exist): false when the segment lies inside a leaf or a
   // leaf's face (fewer than three distinct leaves around it) or is not the first segment of its
   // minimal edge; else the four leaves and the edge's length in segments.
+  // The segments of a minimal edge are those with the same four leaves, and leaves are boxes: a
+  // neighbouring segment along a has the same four leaves iff it stays inside each of them along
+  // a, so the first segment and the length follow from the leaves' extents along a.
   bool minimal_edge(const std::size_t P[3], int a, std::size_t lv[4], std::size_t& len) const
   {
     if(inside_a_leaf_face(P, a)) return false;
-    leaves_around(P, a, lv);
+    const int b = (a + 1) % 3, c = (a + 2) % 3;
+    std::size_t end = t_.ext_cells(a);
+    bool first = false;
+    for(int q = 0; q < 4; ++q) {
+      std::size_t C[3] = {P[0], P[1], P[2]};
+      C[b] -= ring_db_3[q];
+      C[c] -= ring_dc_3[q];
+      std::size_t O[3];
+      origin(C, O);
+      const std::size_t cid = t_.cell_index(O[0], O[1], O[2]);
+      lv[q] = cid;
+      first = first || O[a] == P[a];
+      const std::size_t e = t_.cell_padded(a, O[a]) ? O[a] + 1 : std::min(O[a] + (std::size_t(1) << level(cid)), M_[a] + 1);
+      end = std::min(end, e);
+    }
     int n = 0;
     for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
-    if(n < 3) return false;
-    std::size_t Q[3] = {P[0], P[1], P[2]}, ov[4];
-    if(P[a] > 0) {
-      --Q[a];
-      leaves_around(Q, a, ov);
-      if(std::equal(lv, lv + 4, ov)) return false;
-    }
-    len = 1;
-    for(;;) {
-      Q[a] = P[a] + len;
-      if(Q[a] + 1 >= t_.ext_points(a)) break;
-      leaves_around(Q, a, ov);
-      if(!std::equal(lv, lv + 4, ov)) break;
-      ++len;
-    }
+    if(n < 3 || !first) return false;
+    len = end - P[a];
     return true;
   }
   // The node of a minimal edge whose end labels differ: the labels along it change once
@@ -626,13 +638,35 @@ private:
   // the extraction will build it; the clipped leaves of a failing ring are split into their
   // children (image leaves; a pad leaf's image leaf behind it). Returns the number split.
   // Layers in parallel (sequential, it was 12% of the profile of a 256^3 adaptive run); the split
-  // set is sorted afterwards, so the result does not depend on the schedule.
+  // set is sorted afterwards, so the result does not depend on the schedule. A ring's verdict
+  // depends only on the levels of its four cells (their leaves, clipping and safe positions), so
+  // after the first scan only rings with a cell whose level changed since are looked at again
+  // (the repeated scans of the far slabs were 5% of a 256^3 run).
   template <class Loop>
   std::size_t split_unsafe_clipped(const Loop& loop)
   {
     typedef Tetrahedral_mesh_3::Point_3 Point_3;
     const std::size_t ne[3] = {t_.ext_points(0), t_.ext_points(1), t_.ext_points(2)};
+    const std::size_t nc[3] = {t_.ext_cells(0), t_.ext_cells(1), t_.ext_cells(2)};
     std::vector<std::vector<std::size_t>> bad_in(ne[2]); // per layer: image cells whose leaf is split
+    // Rows of cells (J, K) with a level changed since the last scan; empty: look at every ring.
+    std::vector<std::uint8_t> row_changed;
+    if(clipped_levels_.size() == level_.size()) {
+      row_changed.assign(nc[1] * nc[2], 0);
+      loop(0, nc[2], [&](std::size_t K) {
+        for(std::size_t J = 0; J < nc[1]; ++J) {
+          const std::size_t c0 = t_.cell_index(0, J, K);
+          row_changed[J + nc[1] * K] = std::memcmp(&level_[c0], &clipped_levels_[c0], nc[0]) != 0;
+        }
+      });
+    }
+    auto row_may_change = [&](std::size_t J, std::size_t K) {
+      if(row_changed.empty()) return true;
+      for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K, nc[2] - 1); ++k)
+        for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J, nc[1] - 1); ++j)
+          if(row_changed[j + nc[1] * k]) return true;
+      return false;
+    };
     // A leaf of level L is clipped along a only in the last, partial block of 2^L cells, which
     // starts at or after the last whole block of the coarsest level present, at thr[a]. The four
     // cells around an edge at point P have coordinates <= P: below thr on every axis, none is
@@ -642,7 +676,8 @@ private:
     for(int a = 0; a < 3; ++a) thr[a] = 1 + ((M_[a] >> top) << top);
     loop(0, ne[2], [&](std::size_t K) {
       std::vector<std::size_t>& bad = bad_in[K];
-      for(std::size_t J = 0; J < ne[1]; ++J)
+      for(std::size_t J = 0; J < ne[1]; ++J) {
+        if(!row_may_change(J, K)) continue; // every cell of its rings as last time
         for(std::size_t I = (K < thr[2] && J < thr[1]) ? thr[0] : 0; I < ne[0]; ++I)
           for(int a = 0; a < 3; ++a) {
             const std::size_t P[3] = {I, J, K};
@@ -657,6 +692,14 @@ private:
             }
             // Rings holding split pieces are split_unsafe_near_split's.
             if(!any || split) continue;
+            if(!row_changed.empty()) {
+              bool changed = false;
+              for(int q = 0; q < 4 && !changed; ++q) {
+                const std::size_t ci = t_.cell_index(cells[q][0], cells[q][1], cells[q][2]);
+                changed = level_[ci] != clipped_levels_[ci];
+              }
+              if(!changed) continue;
+            }
             leaves_around(P, a, lv);
             int n = 0;
             for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
@@ -683,7 +726,9 @@ private:
               bad.push_back(leaf(C[0], C[1], C[2]));
             }
           }
+      }
     });
+    clipped_levels_ = level_; // before the splits: the split leaves' rings are looked at next time
     const std::size_t n = split_leaves(bad_in);
     count_[6] += n;
     return n;
@@ -812,6 +857,7 @@ private:
       std::size_t O[3];
       t_.cell_coords(c, O);
       set_block_level(O[0], O[1], O[2], std::size_t(1) << L, L - 1);
+      split_log_.emplace_back(c, L);
     }
     return bad.size();
   }
@@ -982,41 +1028,93 @@ private:
   // the leaves it was merged from. A one-material leaf's minimizer is its centre, its safe
   // position, which the repair never moves; so grading two levels at a time next to it costs
   // tets' shape, not accuracy (bench/README, "Two-level grading inside grains").
+  // Splits only lower levels and a leaf that must split in a tree must split in every finer one,
+  // so the result (and the number of splits) is the coarsest balanced refinement whatever the
+  // order: the first call tests every leaf, later ones the leaves around those split since
+  // (split_log_), each split then queueing its children and the coarser leaves touching it.
   void balance_levels(const std::array<std::size_t, 3>& M)
   {
-    const std::size_t lim[3] = {M[0], M[1], M[2]}; // image cells are 1..M
-    for(bool changed = true; changed;) {
-      changed = false;
-      for(std::size_t K = 1; K <= lim[2]; ++K)
-        for(std::size_t J = 1; J <= lim[1]; ++J)
-          for(std::size_t I = 1; I <= lim[0]; ++I) {
-            const std::size_t cid = t_.cell_index(I, J, K);
-            const int L = level_[cid];
-            if(L < 2 || !is_origin(cid)) continue;
-            const std::size_t H = std::size_t(1) << L;
+    std::vector<std::size_t> work;
+    if(!balanced_once_) {
+      for(std::size_t K = 1; K <= M[2]; ++K)
+        for(std::size_t J = 1; J <= M[1]; ++J)
+          for(std::size_t I = 1; I <= M[0];) {
             const std::size_t C[3] = {I, J, K};
-            std::size_t lo[3], hi[3], e[3];
-            extent(C, lo, e);
-            for(int a = 0; a < 3; ++a) {
-              lo[a] = std::max<std::size_t>(1, C[a] - 1);
-              hi[a] = std::min(lim[a], e[a]);
-            }
-            const int gap = one_material_leaf(C, e) ? 2 : 1;
-            bool split = false;
-            for(std::size_t k = lo[2]; k <= hi[2] && !split; ++k)
-              for(std::size_t j = lo[1]; j <= hi[1] && !split; ++j)
-                for(std::size_t i = lo[0]; i <= hi[0] && !split; ++i) {
-                  const bool inside = i >= I && i < e[0] && j >= J && j < e[1] && k >= K && k < e[2];
-                  if(inside) { i = e[0] - 1; continue; }
-                  if(level_[t_.cell_index(i, j, k)] + gap < L) split = true;
-                }
-            if(split) {
-              ++count_[5];
-              set_block_level(I, J, K, H, L - 1);
-              changed = true;
-            }
+            std::size_t O[3];
+            origin(C, O);
+            const int L = level_[t_.cell_index(I, J, K)];
+            if(L >= 2 && O[0] == I && O[1] == J && O[2] == K) work.push_back(t_.cell_index(I, J, K));
+            I = O[0] + (std::size_t(1) << L); // the next leaf along the row
           }
+      balanced_once_ = true;
+    } else
+      for(const auto& s : split_log_) queue_after_split(s.first, s.second, M, work);
+    split_log_.clear();
+    while(!work.empty()) {
+      std::sort(work.begin(), work.end());
+      work.erase(std::unique(work.begin(), work.end()), work.end());
+      std::vector<std::size_t> next;
+      for(std::size_t cid : work) {
+        const int L = level_[cid];
+        if(L < 2 || !is_origin(cid) || !unbalanced(cid, M)) continue;
+        ++count_[5];
+        std::size_t C[3];
+        t_.cell_coords(cid, C);
+        set_block_level(C[0], C[1], C[2], std::size_t(1) << L, L - 1);
+        queue_after_split(cid, L, M, next);
+      }
+      work.swap(next);
     }
+    split_log_.clear(); // the splits above are balanced already
+  }
+
+  // Whether the image leaf with origin cid has a neighbour cell more than its gap finer.
+  bool unbalanced(std::size_t cid, const std::array<std::size_t, 3>& M) const
+  {
+    const int L = level_[cid];
+    std::size_t C[3];
+    t_.cell_coords(cid, C);
+    std::size_t lo[3], hi[3], e[3];
+    extent(C, lo, e);
+    for(int a = 0; a < 3; ++a) {
+      lo[a] = std::max<std::size_t>(1, C[a] - 1);
+      hi[a] = std::min(M[a], e[a]);
+    }
+    const int gap = one_material_leaf(C, e) ? 2 : 1;
+    for(std::size_t k = lo[2]; k <= hi[2]; ++k)
+      for(std::size_t j = lo[1]; j <= hi[1]; ++j)
+        for(std::size_t i = lo[0]; i <= hi[0]; ++i) {
+          const bool inside = i >= C[0] && i < e[0] && j >= C[1] && j < e[1] && k >= C[2] && k < e[2];
+          if(inside) { i = e[0] - 1; continue; }
+          if(level_[t_.cell_index(i, j, k)] + gap < L) return true;
+        }
+    return false;
+  }
+
+  // After the leaf with origin cid and level L became its children: the children that may be
+  // unbalanced (level >= 2) and the leaves touching it that are now more than one level coarser.
+  void queue_after_split(std::size_t cid, int L, const std::array<std::size_t, 3>& M, std::vector<std::size_t>& out) const
+  {
+    std::size_t C[3];
+    t_.cell_coords(cid, C);
+    const std::size_t h = std::size_t(1) << (L - 1);
+    std::size_t lo[3], hi[3];
+    for(int a = 0; a < 3; ++a) {
+      lo[a] = std::max<std::size_t>(1, C[a] - 1);
+      hi[a] = std::min(M[a], C[a] + 2 * h); // the block [C, C + 2h) clipped, and one cell around
+    }
+    if(L - 1 >= 2)
+      for(std::size_t k = C[2]; k < std::min(C[2] + 2 * h, M[2] + 1); k += h)
+        for(std::size_t j = C[1]; j < std::min(C[1] + 2 * h, M[1] + 1); j += h)
+          for(std::size_t i = C[0]; i < std::min(C[0] + 2 * h, M[0] + 1); i += h) out.push_back(t_.cell_index(i, j, k));
+    for(std::size_t k = lo[2]; k <= hi[2]; ++k)
+      for(std::size_t j = lo[1]; j <= hi[1]; ++j)
+        for(std::size_t i = lo[0]; i <= hi[0]; ++i) {
+          const bool inside = i >= C[0] && i < C[0] + 2 * h && j >= C[1] && j < C[1] + 2 * h && k >= C[2] && k < C[2] + 2 * h;
+          if(inside) { i = std::min(M[0], C[0] + 2 * h - 1); continue; }
+          // Cells of level L - 1 now border it: only a leaf above level L can be unbalanced by them.
+          if(level_[t_.cell_index(i, j, k)] > L) out.push_back(leaf(i, j, k));
+        }
   }
 
   // The leaf with lowest point lo and far corner hi carries one label at its corners, hence
@@ -1079,6 +1177,9 @@ private:
   double thr_ = 0.1;
   std::vector<std::uint8_t> level_, corner_;
   std::vector<std::uint8_t> checked_levels_; // level_ when split_unsafe_at_qef last looked
+  std::vector<std::uint8_t> clipped_levels_; // level_ when split_unsafe_clipped last looked
+  bool balanced_once_ = false;
+  std::vector<std::pair<std::size_t, int>> split_log_; // leaves split (origin, level) since balance
   std::array<std::size_t, 3> M_{{0, 0, 0}};
   int merged_top_ = 0; // highest level any block merged to
   std::vector<std::vector<Vec_3>> mins_;               // per level, per block: QEF minimizer
