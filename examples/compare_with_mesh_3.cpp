@@ -11,7 +11,8 @@
 //   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file; --rows: the meshes to make
 //   (e.g. "ab" for the two Mesh_3 runs on a large image; not made by default: "e", Mesh_3 with the
 //   domain of our adaptive mesh instead of the factory's improved uniform one, "f", with the domain
-//   of the uniform mesh without the improvement); --verbose: the validator's report of
+//   of the uniform mesh without the improvement, "g", with the domain of the improved adaptive
+//   mesh, the one for images too large to improve uniformly); --verbose: the validator's report of
 //   every row (components and Euler characteristic per material) after the table.
 //   Exit status 1 when (c) or (d) fails the validator.
 
@@ -160,6 +161,16 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     const C3t3 c3t3 = mesh_3(domain);
     const double t1 = now();
     rows.push_back(make_row("(e) Mesh_3, our adaptive mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
+                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
+  }
+  if(wanted('g')) { // (g) as (b), the domain built from the improved adaptive mesh: for images whose
+    // uniform mesh (about 12 tets per voxel) is too large to improve
+    const double t0 = now();
+    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain(
+        LDC::labeled_dual_contouring_3(image, LDC::parameters::improve_quality(true)));
+    const C3t3 c3t3 = mesh_3(domain);
+    const double t1 = now();
+    rows.push_back(make_row("(g) Mesh_3, our improved adaptive mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
   if(wanted('f')) { // (f) as (b), the domain built from the uniform mesh without the improvement

@@ -131,7 +131,11 @@ private:
 /// segments: over six small polycrystals, no material of the wrong topology and 3 non-manifold
 /// edges against 8 and 52 with the unimproved uniform mesh, 22 and 37 with Mesh_3 on the image;
 /// bench/README.md, "The domain's mesh: improved").
-/// To build a domain from another mesh, pass it to the constructor.
+/// To build a domain from another mesh, pass it to the constructor: for an image whose uniform
+/// mesh (about 12 tetrahedra per voxel) is too large to improve, the improved adaptive mesh
+/// (`labeled_dual_contouring_3(oracle, parameters::improve_quality(true))`), with which Mesh_3
+/// lost no grain either on the 128^3 Voronoi and the IN100 crop but left 1.2-3.5 times the
+/// non-manifold edges (bench/README.md, "Rerun with the improved domain").
 template <class Oracle, class K = CGAL::Exact_predicates_inexact_constructions_kernel>
 Labeled_dual_contouring_mesh_domain_3<K>
 make_labeled_dual_contouring_mesh_domain_3(const Oracle& oracle,

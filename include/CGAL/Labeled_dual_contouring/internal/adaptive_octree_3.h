@@ -261,9 +261,11 @@ public:
             const int ts = topology_safe(l27);
             if(ts) { ++refused[bk][1 + ts]; continue; }
             Qef_sum_3& q = cur[B];
-            if(L == 1)
-              add_block_planes(O, w, ref, q);
-            else
+            if(L == 1) {
+              // The 27 points are the block's grid points: one label there, no crossing in it.
+              if(std::find_if(l27 + 1, l27 + 27, [&](std::uint32_t x) { return x != l27[0]; }) != l27 + 27)
+                add_block_planes(O, w, ref, q);
+            } else
               for(int c = 0; c < 8; ++c) {
                 if(((c & 1) && !two[0]) || ((c & 2) && !two[1]) || ((c & 4) && !two[2])) continue;
                 const std::size_t ci = 2 * bi + (c & 1), cj = 2 * bj + ((c >> 1) & 1), ck = 2 * bk + ((c >> 2) & 1);
