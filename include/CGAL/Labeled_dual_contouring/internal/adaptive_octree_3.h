@@ -25,6 +25,10 @@
 #include <utility>
 #include <vector>
 
+#ifdef __GLIBC__
+#include <malloc.h>
+#endif
+
 namespace CGAL {
 namespace Labeled_dual_contouring {
 namespace internal {
@@ -206,7 +210,11 @@ public:
                 if((i != I) + (j != J) + (k != K) < 3) prot[t_.cell_index(i, j, k)] = 1;
         }
     const Vec_3 ref = {t_.coord(0, 1), t_.coord(1, 1), t_.coord(2, 1)};
-    std::vector<Qef_sum_3> prev, cur;
+    // The QEF sums of the previous and this level's blocks that merged with a crossing in them,
+    // per layer of blocks, where mins_ has their minimizers (Level_minimizers). Most blocks hold
+    // one label and no crossing; a dense array of sums (112 bytes a first-level block) and its
+    // zeroing were 5% of a 256^3 run. Empty sums add nothing (their zeros leave every bit).
+    std::vector<std::vector<Qef_sum_3>> prev, cur;
     std::array<std::size_t, 3> pnb{{0, 0, 0}};
     mins_.assign(1, {});
     nb_.assign(1, {{0, 0, 0}});
@@ -220,8 +228,10 @@ public:
       std::array<std::size_t, 3> nb;
       for(int a = 0; a < 3; ++a) nb[a] = (M[a] + H - 1) / H;
       const std::size_t nblocks = nb[0] * nb[1] * nb[2];
-      cur.assign(nblocks, Qef_sum_3());
-      std::vector<Vec_3> mn(nblocks);
+      cur.assign(nb[2], {});
+      Level_minimizers mn;
+      mn.index.assign(nblocks, 0);
+      mn.layer.assign(nb[2], {});
       std::vector<std::uint8_t> ok(nblocks, 0);
       std::vector<std::array<std::size_t, 5>> refused(nb[2], {{0, 0, 0, 0, 0}});
       loop(0, nb[2], [&](std::size_t bk) {
@@ -260,7 +270,7 @@ public:
                 for(int i = 0; i < 3; ++i) l27[i + 3 * j + 9 * k] = lab[t_.point_index(X[0][i], X[1][j], X[2][k])];
             const int ts = topology_safe(l27);
             if(ts) { ++refused[bk][1 + ts]; continue; }
-            Qef_sum_3& q = cur[B];
+            Qef_sum_3 q;
             if(L == 1) {
               // The 27 points are the block's grid points: one label there, no crossing in it.
               if(std::find_if(l27 + 1, l27 + 27, [&](std::uint32_t x) { return x != l27[0]; }) != l27 + 27)
@@ -269,7 +279,8 @@ public:
               for(int c = 0; c < 8; ++c) {
                 if(((c & 1) && !two[0]) || ((c & 2) && !two[1]) || ((c & 4) && !two[2])) continue;
                 const std::size_t ci = 2 * bi + (c & 1), cj = 2 * bj + ((c >> 1) & 1), ck = 2 * bk + ((c >> 2) & 1);
-                q.add(prev[ci + pnb[0] * (cj + pnb[1] * ck)]);
+                const std::uint32_t x = mins_[L - 1].index[ci + pnb[0] * (cj + pnb[1] * ck)];
+                if(x) q.add(prev[ck][x - 1]);
               }
             Vec_3 lo, hi;
             for(int a = 0; a < 3; ++a) {
@@ -280,8 +291,12 @@ public:
             Vec_3 x = q.solve(svd_threshold, lo, hi, rms);
             if(!(rms <= tolerance)) { ++refused[bk][4]; continue; }
             for(int a = 0; a < 3; ++a) x[a] += ref[a];
-            mn[B] = x;
             ok[B] = 1;
+            if(q.n > 0) { // else the minimizer is the block's centre (coarse_piece)
+              cur[bk].push_back(q);
+              mn.layer[bk].push_back(x);
+              mn.index[B] = std::uint32_t(cur[bk].size());
+            }
           }
       });
       for(const auto& r : refused) {
@@ -302,9 +317,16 @@ public:
       mins_.push_back(std::move(mn));
       nb_.push_back(nb);
       if(!any) break;
-      prev.swap(cur);
+      std::swap(prev, cur);
       pnb = nb;
     }
+    // The sums were many small vectors grown in the layer loop's threads: give their pages back
+    // (glibc keeps freed memory in per-thread arenas, which cost a 512^3 run 190 MB of peak).
+    std::vector<std::vector<Qef_sum_3>>().swap(prev);
+    std::vector<std::vector<Qef_sum_3>>().swap(cur);
+#ifdef __GLIBC__
+    malloc_trim(0);
+#endif
     if(balance) balance_levels(M);
     project_pads();
     // Clipped leaves are boxes: their rings are checked at safe positions, failing leaves split.
@@ -487,7 +509,12 @@ public:
       const std::size_t H = std::size_t(1) << L;
       const auto& nb = nb_[L];
       const std::size_t bi = (C[0] - 1) / H, bj = (C[1] - 1) / H, bk = (C[2] - 1) / H;
-      return mins_[L][bi + nb[0] * (bj + nb[1] * bk)];
+      const std::uint32_t i = mins_[L].index[bi + nb[0] * (bj + nb[1] * bk)];
+      if(i) return mins_[L].layer[bk][i - 1];
+      // No crossing: the centre as Qef_sum_3::solve gives it (relative to the first grid point).
+      const Vec_3 ref = {t_.coord(0, 1), t_.coord(1, 1), t_.coord(2, 1)};
+      for(int a = 0; a < 3; ++a) x[a] = 0.5 * ((t_.coord(a, lo[a]) - ref[a]) + (t_.coord(a, hi[a]) - ref[a])) + ref[a];
+      return x;
     }
     // The image part of the pad leaf: a face (2 free axes) or a segment (1).
     std::array<std::size_t, 3> img;
@@ -1184,7 +1211,14 @@ private:
   std::vector<std::pair<std::size_t, int>> split_log_; // leaves split (origin, level) since balance
   std::array<std::size_t, 3> M_{{0, 0, 0}};
   int merged_top_ = 0; // highest level any block merged to
-  std::vector<std::vector<Vec_3>> mins_;               // per level, per block: QEF minimizer
+  // Per level, the QEF minimizers of the merged blocks with a crossing: index per block (0 for
+  // none, else the position in the block's layer plus one), the minimizers per layer of blocks.
+  struct Level_minimizers
+  {
+    std::vector<std::uint32_t> index;
+    std::vector<std::vector<Vec_3>> layer;
+  };
+  std::vector<Level_minimizers> mins_;
   std::vector<std::array<std::size_t, 3>> nb_;         // per level: blocks per axis
   std::size_t coarse_leaves_ = 0, refused_topology_ = 0;
   std::size_t count_[9] = {0, 0, 0, 0, 0, 0, 0, 0, 0};
