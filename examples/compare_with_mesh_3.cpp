@@ -147,40 +147,26 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     rows.push_back(make_row("(a) Mesh_3 on the image", image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
-  if(wanted('b')) { // (b) Mesh_3 with our domain; the time includes our meshing, its improvement and the domain's set-up
+  // Mesh_3 with our domain, built by `make` (the time includes our meshing, any improvement of it
+  // and the domain's set-up).
+  typedef LDC::Labeled_dual_contouring_mesh_domain_3<K> Our_domain;
+  auto our_domain_row = [&](const char* name, auto make) {
     const double t0 = now();
-    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain = LDC::make_labeled_dual_contouring_mesh_domain_3(image);
+    const Our_domain domain = make();
     const C3t3 c3t3 = mesh_3(domain);
     const double t1 = now();
-    rows.push_back(make_row("(b) Mesh_3, our domain", image, LDC::from_c3t3(c3t3), t1 - t0,
-                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
-  }
-  if(wanted('e')) { // (e) as (b), the domain built from the adaptive mesh (not the factory's uniform one)
-    const double t0 = now();
-    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain(LDC::labeled_dual_contouring_3(image));
-    const C3t3 c3t3 = mesh_3(domain);
-    const double t1 = now();
-    rows.push_back(make_row("(e) Mesh_3, our adaptive mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
-                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
-  }
-  if(wanted('g')) { // (g) as (b), the domain built from the improved adaptive mesh: for images whose
-    // uniform mesh (about 12 tets per voxel) is too large to improve
-    const double t0 = now();
-    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain(
-        LDC::labeled_dual_contouring_3(image, LDC::parameters::improve_quality(true)));
-    const C3t3 c3t3 = mesh_3(domain);
-    const double t1 = now();
-    rows.push_back(make_row("(g) Mesh_3, our improved adaptive mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
-                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
-  }
-  if(wanted('f')) { // (f) as (b), the domain built from the uniform mesh without the improvement
-    const double t0 = now();
-    const LDC::Labeled_dual_contouring_mesh_domain_3<K> domain(LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false)));
-    const C3t3 c3t3 = mesh_3(domain);
-    const double t1 = now();
-    rows.push_back(make_row("(f) Mesh_3, our unimproved uniform mesh as domain", image, LDC::from_c3t3(c3t3), t1 - t0,
-                                   LDC::validate_tetrahedral_mesh_3(c3t3, image)));
-  }
+    rows.push_back(make_row(name, image, LDC::from_c3t3(c3t3), t1 - t0, LDC::validate_tetrahedral_mesh_3(c3t3, image)));
+  };
+  if(wanted('b')) // (b) the factory's domain: the improved uniform mesh
+    our_domain_row("(b) Mesh_3, our domain", [&] { return LDC::make_labeled_dual_contouring_mesh_domain_3(image); });
+  if(wanted('e')) // (e) the adaptive mesh (not the factory's uniform one)
+    our_domain_row("(e) Mesh_3, our adaptive mesh as domain", [&] { return Our_domain(LDC::labeled_dual_contouring_3(image)); });
+  if(wanted('g')) // (g) the improved adaptive mesh: for images whose uniform mesh (about 12 tets per voxel) is too large to improve
+    our_domain_row("(g) Mesh_3, our improved adaptive mesh as domain",
+                   [&] { return Our_domain(LDC::labeled_dual_contouring_3(image, LDC::parameters::improve_quality(true))); });
+  if(wanted('f')) // (f) the uniform mesh without the improvement
+    our_domain_row("(f) Mesh_3, our unimproved uniform mesh as domain",
+                   [&] { return Our_domain(LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false))); });
   if(wanted('c')) { // (c) this package
     const double t0 = now();
     const LDC::Tetrahedral_mesh_3 mesh = LDC::labeled_dual_contouring_3(image);

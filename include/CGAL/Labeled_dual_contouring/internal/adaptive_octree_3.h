@@ -62,10 +62,16 @@ struct Qef_sum_3
   }
   // Minimizer clamped into [lo, hi] shrunk by the box margin (as for a uniform cube), and the
   // root mean square distance from it to the planes.
-  Vec_3 solve(double threshold, const Vec_3& lo, const Vec_3& hi, double& rms) const
+  // The minimizer of a block without planes.
+  static Vec_3 centre(const Vec_3& lo, const Vec_3& hi)
   {
     Vec_3 x;
     for(int a = 0; a < 3; ++a) x[a] = 0.5 * (lo[a] + hi[a]);
+    return x;
+  }
+  Vec_3 solve(double threshold, const Vec_3& lo, const Vec_3& hi, double& rms) const
+  {
+    Vec_3 x = centre(lo, hi);
     rms = 0;
     if(n == 0) return x;
     Eigen::Matrix3d A;
@@ -209,7 +215,7 @@ public:
               for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i)
                 if((i != I) + (j != J) + (k != K) < 3) prot[t_.cell_index(i, j, k)] = 1;
         }
-    const Vec_3 ref = {t_.coord(0, 1), t_.coord(1, 1), t_.coord(2, 1)};
+    const Vec_3 ref = qef_ref();
     // The QEF sums of the previous and this level's blocks that merged with a crossing in them,
     // per layer of blocks, where mins_ has their minimizers (Level_minimizers). Most blocks hold
     // one label and no crossing; a dense array of sums (112 bytes a first-level block) and its
@@ -282,11 +288,9 @@ public:
                 const std::uint32_t x = mins_[L - 1].index[ci + pnb[0] * (cj + pnb[1] * ck)];
                 if(x) q.add(prev[ck][x - 1]);
               }
+            const std::size_t E[3] = {O[0] + w[0], O[1] + w[1], O[2] + w[2]};
             Vec_3 lo, hi;
-            for(int a = 0; a < 3; ++a) {
-              lo[a] = t_.coord(a, O[a]) - ref[a];
-              hi[a] = t_.coord(a, O[a] + w[a]) - ref[a];
-            }
+            qef_box(O, E, lo, hi);
             double rms = 0;
             Vec_3 x = q.solve(svd_threshold, lo, hi, rms);
             if(!(rms <= tolerance)) { ++refused[bk][4]; continue; }
@@ -372,7 +376,22 @@ public:
     const int L = level(t_.cell_index(C[0], C[1], C[2]));
     for(int a = 0; a < 3; ++a) {
       lo[a] = C[a];
-      hi[a] = t_.cell_padded(a, C[a]) ? C[a] + 1 : std::min(C[a] + (std::size_t(1) << L), M_[a] + 1);
+      hi[a] = leaf_end(C, L, a);
+    }
+  }
+  // The far point along a of the leaf with origin C and level L.
+  std::size_t leaf_end(const std::size_t C[3], int L, int a) const
+  {
+    return t_.cell_padded(a, C[a]) ? C[a] + 1 : std::min(C[a] + (std::size_t(1) << L), M_[a] + 1);
+  }
+  // QEFs are summed and solved relative to the first grid point (build()); the box [lo, hi] so.
+  Vec_3 qef_ref() const { return {t_.coord(0, 1), t_.coord(1, 1), t_.coord(2, 1)}; }
+  void qef_box(const std::size_t lo[3], const std::size_t hi[3], Vec_3& l, Vec_3& h) const
+  {
+    const Vec_3 r = qef_ref();
+    for(int a = 0; a < 3; ++a) {
+      l[a] = t_.coord(a, lo[a]) - r[a];
+      h[a] = t_.coord(a, hi[a]) - r[a];
     }
   }
   bool is_corner(std::size_t pid) const { return corner_.empty() || corner_[pid]; }
@@ -381,13 +400,9 @@ public:
   // the ring order of Rings_3.
   void leaves_around(const std::size_t P[3], int a, std::size_t lv[4]) const
   {
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
-    for(int q = 0; q < 4; ++q) {
-      std::size_t C[3] = {P[0], P[1], P[2]};
-      C[b] -= ring_db_3[q];
-      C[c] -= ring_dc_3[q];
-      lv[q] = leaf(C[0], C[1], C[2]);
-    }
+    std::size_t cells[4][3];
+    cells_around(P, a, cells);
+    for(int q = 0; q < 4; ++q) lv[q] = leaf(cells[q][0], cells[q][1], cells[q][2]);
   }
   // The four finest cells around the unit segment from P along a, in the same order.
   static void cells_around(const std::size_t P[3], int a, std::size_t cells[4][3])
@@ -457,20 +472,15 @@ public:
   bool minimal_edge(const std::size_t P[3], int a, std::size_t lv[4], std::size_t& len) const
   {
     if(inside_a_leaf_face(P, a)) return false;
-    const int b = (a + 1) % 3, c = (a + 2) % 3;
-    std::size_t end = t_.ext_cells(a);
+    std::size_t cells[4][3], end = t_.ext_cells(a);
+    cells_around(P, a, cells);
     bool first = false;
     for(int q = 0; q < 4; ++q) {
-      std::size_t C[3] = {P[0], P[1], P[2]};
-      C[b] -= ring_db_3[q];
-      C[c] -= ring_dc_3[q];
       std::size_t O[3];
-      origin(C, O);
-      const std::size_t cid = t_.cell_index(O[0], O[1], O[2]);
-      lv[q] = cid;
+      origin(cells[q], O);
+      lv[q] = t_.cell_index(O[0], O[1], O[2]);
       first = first || O[a] == P[a];
-      const std::size_t e = t_.cell_padded(a, O[a]) ? O[a] + 1 : std::min(O[a] + (std::size_t(1) << level(cid)), M_[a] + 1);
-      end = std::min(end, e);
+      end = std::min(end, leaf_end(O, level(lv[q]), a));
     }
     int n = 0;
     for(int q = 0; q < 4; ++q) n += lv[q] != lv[(q + 3) % 4];
@@ -511,9 +521,11 @@ public:
       const std::size_t bi = (C[0] - 1) / H, bj = (C[1] - 1) / H, bk = (C[2] - 1) / H;
       const std::uint32_t i = mins_[L].index[bi + nb[0] * (bj + nb[1] * bk)];
       if(i) return mins_[L].layer[bk][i - 1];
-      // No crossing: the centre as Qef_sum_3::solve gives it (relative to the first grid point).
-      const Vec_3 ref = {t_.coord(0, 1), t_.coord(1, 1), t_.coord(2, 1)};
-      for(int a = 0; a < 3; ++a) x[a] = 0.5 * ((t_.coord(a, lo[a]) - ref[a]) + (t_.coord(a, hi[a]) - ref[a])) + ref[a];
+      // No crossing: the centre, as build() solved it.
+      Vec_3 l, h;
+      qef_box(lo, hi, l, h);
+      const Vec_3 c = Qef_sum_3::centre(l, h), ref = qef_ref();
+      for(int a = 0; a < 3; ++a) x[a] = c[a] + ref[a];
       return x;
     }
     // The image part of the pad leaf: a face (2 free axes) or a segment (1).
@@ -1094,7 +1106,6 @@ private:
       }
       work.swap(next);
     }
-    split_log_.clear(); // the splits above are balanced already
   }
 
   // Whether the image leaf with origin cid has a neighbour cell more than its gap finer.
