@@ -20,6 +20,7 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <limits>
 #include <map>
 #include <memory>
@@ -290,6 +291,101 @@ TEST(Improvement, NeedlesOfGoodAnglesScoreBelowRegularTetrahedra)
     EXPECT_GE(q, improvement_shape_floor) << s;
     previous = q;
   }
+}
+
+// The statistics pass computes two tetrahedra per SSE2 register: each lane must carry the bits
+// of tetrahedron_quality() (the scalar arithmetic the improvement's measure and the .vtu cell data
+// share), on shapes from regular to flat, inverted, repeated points, tiny and overflowing.
+TEST(Statistics, PairedQualityHasTheBitsOfTetrahedronQuality)
+{
+#ifndef CGAL_LDC_QUALITY_PAIRS
+  GTEST_SKIP() << "no SSE2 here: the statistics use tetrahedron_quality() itself";
+#else
+  using Pair = LDC::internal::Tetrahedron_quality_pair_3;
+  std::mt19937_64 rng(17);
+  std::uniform_real_distribution<double> u(-1, 1);
+  auto same = [](const LDC::Tetrahedron_quality& a, const LDC::Tetrahedron_quality& b) {
+    return std::memcmp(&a, &b, sizeof a) == 0;
+  };
+  auto random_tet = [&](int kind) {
+    std::array<Point_3, 4> p;
+    for(auto& q : p) q = Point_3(u(rng), u(rng), u(rng));
+    switch(kind) {
+    case 1: p[3] = CGAL::barycenter(p[0], 0.3, p[1], 0.5, p[2]); break;    // flat
+    case 2: p[2] = p[1]; break;                                             // a repeated point
+    case 3: std::swap(p[0], p[1]); break;                                   // either orientation
+    case 4: for(auto& q : p) q = Point_3(q.x() * 1e-160, q.y() * 1e-160, q.z() * 1e-160); break; // underflow
+    case 5: for(auto& q : p) q = Point_3(q.x() * 1e160, q.y() * 1e160, q.z() * 1e160); break;    // overflow
+    case 6: p[3] = Point_3(p[2].x(), p[2].y(), std::nextafter(p[2].z(), 2.0)); break;            // a sliver edge
+    case 7: p[1] = p[2] = p[3] = p[0]; break;                               // one point
+    default: break;
+    }
+    return p;
+  };
+  std::size_t compared = 0, mismatches = 0;
+  for(int i = 0; i < 40000; ++i) {
+    const auto a = random_tet(i % 8), b = random_tet((i / 8) % 8);
+    const LDC::Tetrahedron_quality qa = LDC::tetrahedron_quality(a[0], a[1], a[2], a[3]);
+    const LDC::Tetrahedron_quality qb = LDC::tetrahedron_quality(b[0], b[1], b[2], b[3]);
+    Pair pair;
+    pair.set({&a[0], &a[1], &a[2], &a[3]}, {&b[0], &b[1], &b[2], &b[3]});
+    LDC::Tetrahedron_quality q[2];
+    pair.compute(q, 2);
+    mismatches += !same(q[0], qa) + !same(q[1], qb);
+    LDC::Tetrahedron_quality one;
+    pair.compute(&one, 1);
+    mismatches += !same(one, qa);
+    compared += 3;
+  }
+  EXPECT_EQ(compared, 120000u);
+  EXPECT_EQ(mismatches, 0u);
+  // A regular tetrahedron's known values come through a lane.
+  const Point_3 r[4] = {Point_3(0, 0, 0), Point_3(1, 0, 0), Point_3(0.5, std::sqrt(0.75), 0),
+                        Point_3(0.5, std::sqrt(0.75) / 3, std::sqrt(2.0 / 3))};
+  Pair pair;
+  pair.set({&r[0], &r[1], &r[2], &r[3]}, {&r[1], &r[0], &r[2], &r[3]});
+  LDC::Tetrahedron_quality q[2];
+  pair.compute(q, 2);
+  EXPECT_NEAR(q[0].min_dihedral, std::acos(1.0 / 3) * 180 / 3.14159265358979323846, 1e-9);
+  EXPECT_NEAR(q[0].joe_liu, 1.0, 1e-12);
+  EXPECT_NEAR(q[0].edge_ratio, 1.0, 1e-12);
+  EXPECT_GT(q[0].volume, 0);
+  EXPECT_EQ(q[1].volume, -q[0].volume);
+  EXPECT_EQ(q[1].joe_liu, 0.0);
+#endif
+}
+
+// The statistics of a mesh with an odd number of tetrahedra (the last one alone in its pair)
+// agree with tetrahedron_quality() over every tetrahedron.
+TEST(Statistics, MeshQualityCoversEveryTetrahedron)
+{
+  auto im = LDC::voronoi_polycrystal_3({9, 8, 7}, 5, 3);
+  Mesh m = LDC::labeled_dual_contouring_3(im, params::adaptive(false));
+  if(m.tetrahedra.size() % 2 == 0) {
+    m.tetrahedra.pop_back();
+    m.tetrahedron_materials.pop_back();
+  }
+  ASSERT_EQ(m.tetrahedra.size() % 2, 1u);
+  LDC::Mesh_statistics_3 s;
+  LDC::compute_mesh_quality_3(m, s);
+  double min_d = 180, max_d = 0, min_jl = 1, sum_d = 0;
+  std::size_t under = 0;
+  for(const auto& T : m.tetrahedra) {
+    const auto q = LDC::tetrahedron_quality(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]);
+    min_d = std::min(min_d, q.min_dihedral);
+    max_d = std::max(max_d, q.max_dihedral);
+    min_jl = std::min(min_jl, q.joe_liu);
+    sum_d += q.min_dihedral;
+    under += q.min_dihedral < 10;
+  }
+  EXPECT_EQ(s.tetrahedra, m.tetrahedra.size());
+  EXPECT_EQ(s.min_dihedral.min, min_d);
+  EXPECT_EQ(s.max_dihedral.max, max_d);
+  EXPECT_EQ(s.joe_liu.min, min_jl);
+  EXPECT_EQ(s.min_dihedral.mean, sum_d / double(m.tetrahedra.size()));
+  EXPECT_EQ(s.min_dihedral.histogram[0], under); // bins of 10 degrees from 0
+  EXPECT_EQ(std::accumulate(s.min_dihedral.histogram.begin(), s.min_dihedral.histogram.end(), std::size_t(0)),
+            m.tetrahedra.size());
 }
 
 TEST(Improvement, SevenVertexGroups)

@@ -24,6 +24,12 @@
 #include <tbb/parallel_for.h>
 #endif
 
+// Two tetrahedra per SSE2 register in the statistics pass (every x86-64 has SSE2).
+#if defined(__SSE2__) || defined(_M_X64)
+#include <emmintrin.h>
+#define CGAL_LDC_QUALITY_PAIRS 1
+#endif
+
 namespace CGAL {
 namespace Labeled_dual_contouring {
 
@@ -229,6 +235,107 @@ inline Tetrahedron_quality tetrahedron_quality(const Tetrahedral_mesh_3::Point_3
   return q;
 }
 
+namespace internal {
+
+#ifdef CGAL_LDC_QUALITY_PAIRS
+// tetrahedron_quality() of two tetrahedra at once, one per lane: lane by lane the same IEEE
+// operations in the same order (so the same bits, test Statistics.PairedQualityHasTheBitsOfTetrahedronQuality),
+// with everything but the arc cosines and cube roots done for both in one instruction. The
+// statistics pass runs once per tetrahedron of every mesh; this took a third off it (bench/README,
+// "Statistics in pairs").
+struct Tetrahedron_quality_pair_3
+{
+  __m128d x[3][4]; // coordinate, vertex; lane 0 the first tetrahedron, lane 1 the second
+
+  typedef std::array<const Tetrahedral_mesh_3::Point_3*, 4> Corners;
+  void set(const Corners& a, const Corners& b)
+  {
+    for(int i = 0; i < 4; ++i) {
+      x[0][i] = _mm_set_pd(b[i]->x(), a[i]->x());
+      x[1][i] = _mm_set_pd(b[i]->y(), a[i]->y());
+      x[2][i] = _mm_set_pd(b[i]->z(), a[i]->z());
+    }
+  }
+
+  // out[0] and, if n == 2, out[1].
+  void compute(Tetrahedron_quality* out, int n) const
+  {
+    static const int E[6][2] = {{0, 1}, {0, 2}, {0, 3}, {1, 2}, {1, 3}, {2, 3}};
+    static const int F[4][3] = {{1, 2, 3}, {0, 3, 2}, {0, 1, 3}, {0, 2, 1}};
+    // std::min(a, b) is (b < a ? b : a), which is MINPD(b, a); the same for max.
+    auto vmin = [](__m128d a, __m128d b) { return _mm_min_pd(b, a); };
+    auto vmax = [](__m128d a, __m128d b) { return _mm_max_pd(b, a); };
+    auto sub = [](__m128d a, __m128d b) { return _mm_sub_pd(a, b); };
+    auto mul = [](__m128d a, __m128d b) { return _mm_mul_pd(a, b); };
+    auto dot = [&](const __m128d* a, const __m128d* b) {
+      return _mm_add_pd(_mm_add_pd(mul(a[0], b[0]), mul(a[1], b[1])), mul(a[2], b[2]));
+    };
+    auto cross = [&](const __m128d* a, const __m128d* b, __m128d* r) {
+      r[0] = sub(mul(a[1], b[2]), mul(a[2], b[1]));
+      r[1] = sub(mul(a[2], b[0]), mul(a[0], b[2]));
+      r[2] = sub(mul(a[0], b[1]), mul(a[1], b[0]));
+    };
+    auto edge = [&](int from, int to, __m128d* d) {
+      for(int c = 0; c < 3; ++c) d[c] = sub(x[c][to], x[c][from]);
+    };
+    const __m128d zero = _mm_setzero_pd(), one = _mm_set1_pd(1.0), minus_one = _mm_set1_pd(-1.0),
+                  inf = _mm_set1_pd(std::numeric_limits<double>::infinity()), sign = _mm_set1_pd(-0.0);
+    // Tet_lengths_3.
+    __m128d l2sum = zero, lmin2 = inf, lmax2 = zero;
+    for(int e = 0; e < 6; ++e) {
+      __m128d d[3];
+      edge(E[e][0], E[e][1], d);
+      const __m128d l2 = dot(d, d);
+      l2sum = _mm_add_pd(l2sum, l2);
+      lmin2 = vmin(lmin2, l2);
+      lmax2 = vmax(lmax2, l2);
+    }
+    __m128d u[3], v[3], w[3], vw[3];
+    edge(0, 1, u);
+    edge(0, 2, v);
+    edge(0, 3, w);
+    cross(v, w, vw);
+    const __m128d volume = _mm_div_pd(dot(u, vw), _mm_set1_pd(6.0));
+    const __m128d positive = _mm_cmpgt_pd(lmin2, zero);
+    const __m128d ratio = _mm_or_pd(_mm_and_pd(positive, _mm_sqrt_pd(_mm_div_pd(lmax2, lmin2))), _mm_andnot_pd(positive, inf));
+    __m128d n4[4][3];
+    for(int i = 0; i < 4; ++i) {
+      __m128d a[3], b[3];
+      edge(F[i][0], F[i][1], a);
+      edge(F[i][0], F[i][2], b);
+      cross(a, b, n4[i]);
+      const __m128d l = _mm_sqrt_pd(dot(n4[i], n4[i]));
+      const __m128d r = _mm_and_pd(_mm_cmpgt_pd(l, zero), _mm_div_pd(one, l));
+      for(int c = 0; c < 3; ++c) n4[i][c] = mul(n4[i][c], r);
+    }
+    __m128d cmin = one, cmax = minus_one;
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j) {
+        const __m128d c = vmax(minus_one, vmin(one, _mm_xor_pd(dot(n4[i], n4[j]), sign)));
+        cmin = vmin(cmin, c);
+        cmax = vmax(cmax, c);
+      }
+    double l2s[2], vol[2], er[2], cn[2], cx[2];
+    _mm_storeu_pd(l2s, l2sum);
+    _mm_storeu_pd(vol, volume);
+    _mm_storeu_pd(er, ratio);
+    _mm_storeu_pd(cn, cmin);
+    _mm_storeu_pd(cx, cmax);
+    for(int b = 0; b < n; ++b) {
+      Tetrahedron_quality& q = out[b];
+      q.edge_ratio = er[b];
+      q.volume = vol[b];
+      const double v3 = 3.0 * std::max(0.0, vol[b]); // Tet_lengths_3::joe_liu
+      q.joe_liu = l2s[b] > 0 ? 12.0 * std::cbrt(v3 * v3) / l2s[b] : 0.0;
+      q.min_dihedral = std::acos(cx[b]) * (180.0 / 3.14159265358979323846);
+      q.max_dihedral = std::acos(cn[b]) * (180.0 / 3.14159265358979323846);
+    }
+  }
+};
+#endif
+
+} // namespace internal
+
 /// Aspect ratio 2 r_in / r_out of a triangle (1 for the equilateral one, 0 when flat).
 inline double triangle_aspect_ratio(const Tetrahedral_mesh_3::Point_3& p0, const Tetrahedral_mesh_3::Point_3& p1,
                                     const Tetrahedral_mesh_3::Point_3& p2)
@@ -298,9 +405,26 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   };
   for_each_chunk_3(chunks, [&](std::size_t k) {
     Chunk& c = ch[k];
-    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) {
+#ifdef CGAL_LDC_QUALITY_PAIRS
+    Tetrahedron_quality_pair_3 pair;
+    Tetrahedron_quality qs[2];
+#endif
+    const std::size_t b = k * nt / chunks;
+    for(std::size_t t = b, e = (k + 1) * nt / chunks; t < e; ++t) {
+#ifdef CGAL_LDC_QUALITY_PAIRS
+      if((t - b) % 2 == 0) {
+        auto corners = [&](std::size_t u) {
+          const auto& T = mesh.tetrahedra[u];
+          return Tetrahedron_quality_pair_3::Corners{&mesh.points[T[0]], &mesh.points[T[1]], &mesh.points[T[2]], &mesh.points[T[3]]};
+        };
+        pair.set(corners(t), corners(t + 1 < e ? t + 1 : t));
+        pair.compute(qs, t + 1 < e ? 2 : 1);
+      }
+      const Tetrahedron_quality& q = qs[(t - b) % 2];
+#else
       const auto& T = mesh.tetrahedra[t];
       const auto q = tetrahedron_quality(mesh.points[T[0]], mesh.points[T[1]], mesh.points[T[2]], mesh.points[T[3]]);
+#endif
       c.er.add(q.edge_ratio);
       c.jl.add(q.joe_liu);
       c.mind.add(q.min_dihedral);
