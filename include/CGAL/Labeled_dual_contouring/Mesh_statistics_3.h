@@ -24,8 +24,9 @@
 #include <tbb/parallel_for.h>
 #endif
 
-// Two tetrahedra per SSE2 register in the statistics pass (every x86-64 has SSE2).
-#if defined(__SSE2__) || defined(_M_X64)
+// Two tetrahedra per SSE2 register in the statistics pass (every x86-64 has SSE2); defining
+// CGAL_LDC_NO_QUALITY_PAIRS keeps the scalar loop (the same statistics).
+#if (defined(__SSE2__) || defined(_M_X64)) && !defined(CGAL_LDC_NO_QUALITY_PAIRS)
 #include <emmintrin.h>
 #define CGAL_LDC_QUALITY_PAIRS 1
 #endif
