@@ -1207,6 +1207,54 @@ TEST(Improvement_2, AdaptiveGrainsReachTwentyDegreesWithInterfacesAreasAndRectan
   }, grains);
 }
 
+// Where flips and smoothing leave a triangle under the threshold (next to a short interface
+// segment between two fixed junction points), an edge split inside one material lifts it: a
+// 240^2 Voronoi polycrystal of 100 grains (sites on a 1/1000-pixel grid) reaches 20 degrees with
+// one new vertex and two new triangles (19.38 without splits); the interfaces, areas and box stay.
+TEST(Improvement_2, EdgeSplitsLiftWhatFlipsAndSmoothingCannot)
+{
+  const std::size_t n = 240;
+  std::mt19937 rng(4);
+  std::vector<std::array<double, 2>> sites(100);
+  for(auto& p : sites) {
+    p[0] = double(rng() % (n * 1000)) / 1000.0;
+    p[1] = double(rng() % (n * 1000)) / 1000.0;
+  }
+  Image img(n, n);
+  for(std::size_t j = 0; j < n; ++j)
+    for(std::size_t i = 0; i < n; ++i) {
+      double best = 1e300;
+      std::size_t l = 0;
+      for(std::size_t k = 0; k < sites.size(); ++k) {
+        const double d = std::hypot(double(i) - sites[k][0], double(j) - sites[k][1]);
+        if(d < best) { best = d; l = k; }
+      }
+      img.set_label(i, j, std::uint8_t(1 + l));
+    }
+  const auto np = P::max_cell_size(16);
+  const LDC::Triangle_mesh_2 m = LDC::labeled_dual_contouring_2(img, np);
+  const LDC::Triangle_mesh_2 b = LDC::improve_triangle_mesh_2(m);
+  EXPECT_LT(worst_min_angle_2(m), 5.0);
+  EXPECT_GE(worst_min_angle_2(b), 20.0);
+  // Splits only: one vertex and two triangles each, appended.
+  ASSERT_GT(b.points.size(), m.points.size());
+  EXPECT_EQ(b.triangles.size() - m.triangles.size(), 2 * (b.points.size() - m.points.size()));
+  const auto r = LDC::validate_triangle_mesh_2(b, img, np);
+  EXPECT_TRUE(r.ok()) << r.summary();
+  EXPECT_EQ(r.mesh_topology, r.reference_topology);
+  EXPECT_EQ(b.interface_segments, m.interface_segments);
+  EXPECT_EQ(b.segment_materials, m.segment_materials);
+  for(std::size_t t = 0; t < b.triangles.size(); ++t)
+    EXPECT_EQ(CGAL::orientation(b.points[b.triangles[t][0]], b.points[b.triangles[t][1]], b.points[b.triangles[t][2]]), CGAL::LEFT_TURN);
+  const auto a0 = material_areas_2(m), a1 = material_areas_2(b);
+  double worst = 0;
+  for(const auto& e : a0) worst = std::max(worst, std::abs(a1.at(e.first) - e.second) / e.second);
+  EXPECT_LE(worst, 0.004 * (1 + 1e-9));
+  // The new vertices are inside a material: no interface segment or rectangle side uses them.
+  for(const auto& e : b.interface_segments)
+    for(std::uint32_t v : e) EXPECT_LT(v, m.points.size());
+}
+
 TEST(Improvement_2, RandomImagesStayValidNeverWorseAndDeterministic)
 {
   // Uniform and adaptive (tolerance 0.5 and topology only), background meshed and not.

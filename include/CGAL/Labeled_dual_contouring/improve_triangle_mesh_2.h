@@ -22,7 +22,12 @@ namespace Labeled_dual_contouring {
 /// rounds over the triangles whose smallest angle is below `improvement_threshold` (degrees,
 /// default 20), worst first; per triangle the best edge flip across one of its edges inside one
 /// material, else smoothing of its three vertices within their strata (internal/improvement/
-/// vertex_strata_2.h). Every operation is legal only if all new triangles are counterclockwise
+/// vertex_strata_2.h). If some triangle is still below the threshold after those rounds, as many
+/// rounds again may also split an edge of it between two triangles of one material at a new
+/// material-interior vertex (next to a short interface segment between fixed junction points,
+/// flips and smoothing alone could not lift it; bench/README.md, "2D: edge splits"); a mesh the
+/// first rounds bring above the threshold keeps its vertices and triangles.
+/// Every operation is legal only if all new triangles are counterclockwise
 /// under the exact `CGAL::orientation` and the smallest angle of what it touches strictly rises.
 /// Interface segments and the image rectangle are never changed: the topology per material is the
 /// input's, the interface vertices stay on the unimproved interface polylines, and each material's
@@ -34,7 +39,7 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
 {
   using namespace internal;
   Triangle_complex_2 C(mesh);
-  const std::vector<Vertex_stratum_2> strata = compute_vertex_strata_2(C);
+  std::vector<Vertex_stratum_2> strata = compute_vertex_strata_2(C);
   Vertex_smoother_2 smoother(C, strata, np.improvement_volume_tolerance_);
   const double threshold = np.improvement_threshold_;
   struct Bad { double q; std::array<std::uint32_t, 3> v; std::uint32_t t; };
@@ -45,22 +50,62 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
   auto mark = [&](std::uint32_t t, int round) {
     for(std::uint32_t w : C.tris[t]) changed[w] = round + 1;
   };
-  for(int round = 0; round < np.improvement_rounds_; ++round) {
+  // The best split of an edge of t inside one material at a new free vertex, if the worst of the
+  // four new triangles is above the worst of the two it replaces: a compass search from the
+  // edge's midpoint (the vertex may leave the edge: both sides are one material, so no area
+  // changes). For triangles that flips and smoothing leave below the threshold, e.g. next to a
+  // short interface segment between two fixed junction points.
+  auto split = [&](std::uint32_t t, int round) {
+    int bi = -1;
+    double bq = -1;
+    Triangle_complex_2::Point_2 bx;
+    for(int i = 0; i < 3; ++i) {
+      if(!C.flippable(t, i)) continue;
+      const double before = std::min(C.quality(t), C.quality(C.across[t][i]));
+      const auto& a = C.points[C.tris[t][(i + 1) % 3]];
+      const auto& b = C.points[C.tris[t][(i + 2) % 3]];
+      Triangle_complex_2::Point_2 x = CGAL::midpoint(a, b);
+      double q = C.split_quality(t, i, x);
+      const double len = std::sqrt(CGAL::squared_distance(a, b));
+      for(double step = 0.25 * len; step > 1e-3 * len;) {
+        bool moved = false;
+        for(int d = 0; d < 4 && !moved; ++d) {
+          const Triangle_complex_2::Point_2 y(x.x() + (d == 0 ? step : d == 1 ? -step : 0),
+                                              x.y() + (d == 2 ? step : d == 3 ? -step : 0));
+          const double qy = C.split_quality(t, i, y);
+          if(qy > q) { q = qy; x = y; moved = true; }
+        }
+        if(!moved) step *= 0.5;
+      }
+      if(q > before && q > bq) { bq = q; bi = i; bx = x; }
+    }
+    if(bi < 0) return false;
+    const std::uint32_t v = C.split(t, bi, bx);
+    Vertex_stratum_2 st;
+    st.kind = Move_kind_2::free;
+    strata.push_back(st);
+    changed.push_back(round + 1);
+    for(std::uint32_t n : C.star[v]) mark(n, round);
+    return true;
+  };
+  // `refine`: splits are allowed (after the plain rounds, so that a mesh those bring above the
+  // threshold keeps its vertices and triangles); `all`: every triangle below the threshold is
+  // looked at, changed around or not.
+  auto pass = [&](int round, bool refine, bool all) {
     bad.clear();
     for(std::uint32_t t = 0; t < C.tris.size(); ++t) {
       const auto& T = C.tris[t];
-      if(round > 0 && changed[T[0]] < round && changed[T[1]] < round && changed[T[2]] < round) continue;
+      if(!all && changed[T[0]] < round && changed[T[1]] < round && changed[T[2]] < round) continue;
       const double q = C.quality(t);
       if(q >= threshold) continue;
       Bad b{q, T, t};
       std::sort(b.v.begin(), b.v.end());
       bad.push_back(b);
     }
-    if(bad.empty()) break;
     std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.q != b.q ? a.q < b.q : a.v < b.v; });
     std::size_t changes = 0;
     for(const Bad& b : bad) {
-      // The slot may hold another triangle since a flip.
+      // The slot may hold another triangle since a flip or a split.
       std::array<std::uint32_t, 3> now = C.tris[b.t];
       std::sort(now.begin(), now.end());
       if(now != b.v) continue;
@@ -88,9 +133,18 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
           ++changes;
           for(std::uint32_t t : C.star[v]) mark(t, round);
         }
+      if(refine && C.quality(b.t) < threshold && split(b.t, round)) ++changes;
     }
-    if(changes == 0) break;
-  }
+    return changes;
+  };
+  const int rounds = np.improvement_rounds_;
+  for(int round = 0; round < rounds; ++round)
+    if(pass(round, false, round == 0) == 0) break;
+  bool below = false;
+  for(std::uint32_t t = 0; t < C.tris.size() && !below; ++t) below = C.quality(t) < threshold;
+  if(below)
+    for(int round = rounds; round < 2 * rounds; ++round)
+      if(pass(round, true, round == rounds) == 0) break;
   Triangle_mesh_2 out;
   out.points = C.points;
   out.triangles = C.tris;

@@ -7,6 +7,7 @@
 // the triangles around each vertex, and the edge flip. A flip is made only across an edge between
 // two triangles of one material, so interfaces (and the image rectangle) never change; it is
 // legal only if both new triangles are counterclockwise under the exact `CGAL::orientation`.
+// The same holds for the split of such an edge at a new vertex.
 
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
 #include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
@@ -101,6 +102,56 @@ struct Triangle_complex_2
     drop(q, t);
     star[r].push_back(u);
     star[s].push_back(t);
+  }
+
+  /// The worst quality of the four triangles that splitting the edge opposite vertex i of t at x
+  /// would make (-1 if one of them is not counterclockwise under the exact `CGAL::orientation`).
+  double split_quality(std::uint32_t t, int i, const Point_2& x) const
+  {
+    std::uint32_t r, p, q, s;
+    corners(t, i, r, p, q, s);
+    const std::array<std::array<std::uint32_t, 2>, 4> sides = {{{r, p}, {q, r}, {s, q}, {p, s}}};
+    double w = std::numeric_limits<double>::infinity();
+    for(const auto& e : sides) {
+      if(CGAL::orientation(points[e[0]], points[e[1]], x) != CGAL::LEFT_TURN) return -1;
+      w = std::min(w, triangle_min_angle_2(points[e[0]], points[e[1]], x));
+    }
+    return w;
+  }
+
+  /// Splits the edge opposite vertex i of t (between two triangles) at a new vertex x, returned:
+  /// t = (r, p, q) and u = (s, q, p) become (r, p, x), (s, q, x) in their slots and (r, x, q),
+  /// (s, x, p) appended, all of t's material.
+  std::uint32_t split(std::uint32_t t, int i, const Point_2& x)
+  {
+    const std::uint32_t u = across[t][i];
+    const int j = index_of_apex(u, t);
+    std::uint32_t r, p, q, s;
+    corners(t, i, r, p, q, s);
+    const std::uint32_t A = across[t][(i + 1) % 3], B = across[t][(i + 2) % 3];
+    const std::uint32_t Cn = across[u][(j + 2) % 3], D = across[u][(j + 1) % 3];
+    const std::uint32_t v = std::uint32_t(points.size()), t2 = std::uint32_t(tris.size()), u2 = t2 + 1;
+    points.push_back(x);
+    tris[t] = {r, p, v};
+    across[t] = {u2, t2, B};
+    tris[u] = {s, q, v};
+    across[u] = {t2, u2, Cn};
+    tris.push_back({r, v, q});
+    across.push_back({u, A, t});
+    tris.push_back({s, v, p});
+    across.push_back({t, D, u});
+    material.push_back(material[t]);
+    material.push_back(material[t]);
+    if(A != none) repoint(A, t, t2);
+    if(D != none) repoint(D, u, u2);
+    drop(q, t);
+    drop(p, u);
+    star[q].push_back(t2);
+    star[p].push_back(u2);
+    star[r].push_back(t2);
+    star[s].push_back(u2);
+    star.push_back({t, t2, u, u2});
+    return v;
   }
 
 private:
