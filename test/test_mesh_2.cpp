@@ -1207,15 +1207,13 @@ TEST(Improvement_2, AdaptiveGrainsReachTwentyDegreesWithInterfacesAreasAndRectan
   }, grains);
 }
 
-// Where flips and smoothing leave a triangle under the threshold (next to a short interface
-// segment between two fixed junction points), an edge split inside one material lifts it: a
-// 240^2 Voronoi polycrystal of 100 grains (sites on a 1/1000-pixel grid) reaches 20 degrees with
-// one new vertex and two new triangles (19.38 without splits); the interfaces, areas and box stay.
-TEST(Improvement_2, EdgeSplitsLiftWhatFlipsAndSmoothingCannot)
+namespace {
+// A Voronoi polycrystal of `grains` sites on a 1/1000-pixel grid (std::mt19937 draws only, so
+// the same image everywhere), labels 1..grains.
+Image site_voronoi_2(std::size_t n, std::size_t grains, unsigned seed)
 {
-  const std::size_t n = 240;
-  std::mt19937 rng(4);
-  std::vector<std::array<double, 2>> sites(100);
+  std::mt19937 rng(seed);
+  std::vector<std::array<double, 2>> sites(grains);
   for(auto& p : sites) {
     p[0] = double(rng() % (n * 1000)) / 1000.0;
     p[1] = double(rng() % (n * 1000)) / 1000.0;
@@ -1231,28 +1229,75 @@ TEST(Improvement_2, EdgeSplitsLiftWhatFlipsAndSmoothingCannot)
       }
       img.set_label(i, j, std::uint8_t(1 + l));
     }
-  const auto np = P::max_cell_size(16);
-  const LDC::Triangle_mesh_2 m = LDC::labeled_dual_contouring_2(img, np);
-  const LDC::Triangle_mesh_2 b = LDC::improve_triangle_mesh_2(m);
-  EXPECT_LT(worst_min_angle_2(m), 5.0);
-  EXPECT_GE(worst_min_angle_2(b), 20.0);
-  // Splits only: one vertex and two triangles each, appended.
-  ASSERT_GT(b.points.size(), m.points.size());
-  EXPECT_EQ(b.triangles.size() - m.triangles.size(), 2 * (b.points.size() - m.points.size()));
+  return img;
+}
+
+// What every improved mesh keeps: validity and topology, the interface segments' count and
+// materials, exact orientation, each material's area within the default budget.
+void expect_improvement_keeps_2(const LDC::Triangle_mesh_2& m, const LDC::Triangle_mesh_2& b, const Image& img,
+                                const LDC::parameters::Named_parameters& np)
+{
   const auto r = LDC::validate_triangle_mesh_2(b, img, np);
   EXPECT_TRUE(r.ok()) << r.summary();
   EXPECT_EQ(r.mesh_topology, r.reference_topology);
-  EXPECT_EQ(b.interface_segments, m.interface_segments);
+  EXPECT_EQ(b.interface_segments.size(), m.interface_segments.size());
   EXPECT_EQ(b.segment_materials, m.segment_materials);
+  for(const auto& e : b.interface_segments)
+    for(std::uint32_t v : e) EXPECT_LT(v, b.points.size());
   for(std::size_t t = 0; t < b.triangles.size(); ++t)
     EXPECT_EQ(CGAL::orientation(b.points[b.triangles[t][0]], b.points[b.triangles[t][1]], b.points[b.triangles[t][2]]), CGAL::LEFT_TURN);
   const auto a0 = material_areas_2(m), a1 = material_areas_2(b);
   double worst = 0;
   for(const auto& e : a0) worst = std::max(worst, std::abs(a1.at(e.first) - e.second) / e.second);
   EXPECT_LE(worst, 0.004 * (1 + 1e-9));
-  // The new vertices are inside a material: no interface segment or rectangle side uses them.
-  for(const auto& e : b.interface_segments)
-    for(std::uint32_t v : e) EXPECT_LT(v, m.points.size());
+}
+
+// The adaptive mesh (cells up to 16 pixels) of site_voronoi_2 and its improvement, which must
+// lift its slivers to the 20-degree threshold.
+struct Improved_voronoi_2
+{
+  Image img;
+  LDC::Triangle_mesh_2 mesh, improved;
+  Improved_voronoi_2(std::size_t n, std::size_t grains, unsigned seed)
+    : img(site_voronoi_2(n, grains, seed)), mesh(LDC::labeled_dual_contouring_2(img, P::max_cell_size(16))),
+      improved(LDC::improve_triangle_mesh_2(mesh))
+  {
+    EXPECT_LT(worst_min_angle_2(mesh), 5.0);
+    EXPECT_GE(worst_min_angle_2(improved), 20.0);
+  }
+};
+} // namespace
+
+// Where flips and smoothing leave a triangle under the threshold (next to a short interface
+// segment between two fixed junction points), an edge split inside one material lifts it: a
+// 240^2 Voronoi polycrystal of 100 grains reaches 20 degrees with one new vertex and two new
+// triangles (19.38 without splits); the interface segments stay as they were.
+TEST(Improvement_2, EdgeSplitsLiftWhatFlipsAndSmoothingCannot)
+{
+  const Improved_voronoi_2 v(240, 100, 4);
+  const LDC::Triangle_mesh_2 &m = v.mesh, &b = v.improved;
+  // Splits only: one vertex and two triangles each, appended; the new vertices are on no
+  // interface segment.
+  ASSERT_GT(b.points.size(), m.points.size());
+  EXPECT_EQ(b.triangles.size() - m.triangles.size(), 2 * (b.points.size() - m.points.size()));
+  EXPECT_EQ(b.interface_segments, m.interface_segments);
+  expect_improvement_keeps_2(m, b, v.img, P::max_cell_size(16));
+}
+
+// A wedge at a fixed junction held by more triangles than its angle allows: contracting the
+// free vertex inside it leaves fewer, wider triangles. A 120^2 Voronoi polycrystal of 40 grains
+// reaches 20 degrees with one vertex and two triangles fewer (19.27 with flips and moves alone,
+// 19.38 with splits too).
+TEST(Improvement_2, ContractionsWidenWedgesAtFixedJunctions)
+{
+  const Improved_voronoi_2 v(120, 40, 3);
+  const LDC::Triangle_mesh_2 &m = v.mesh, &b = v.improved;
+  ASSERT_LT(b.points.size(), m.points.size());
+  expect_improvement_keeps_2(m, b, v.img, P::max_cell_size(16));
+  // Deterministic.
+  const LDC::Triangle_mesh_2 c = LDC::improve_triangle_mesh_2(m);
+  EXPECT_EQ(b.points, c.points);
+  EXPECT_EQ(b.triangles, c.triangles);
 }
 
 TEST(Improvement_2, RandomImagesStayValidNeverWorseAndDeterministic)

@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 namespace CGAL {
@@ -23,10 +24,14 @@ namespace Labeled_dual_contouring {
 /// default 20), worst first; per triangle the best edge flip across one of its edges inside one
 /// material, else smoothing of its three vertices within their strata (internal/improvement/
 /// vertex_strata_2.h). If some triangle is still below the threshold after those rounds, as many
-/// rounds again may also split an edge of it between two triangles of one material at a new
-/// material-interior vertex (next to a short interface segment between fixed junction points,
-/// flips and smoothing alone could not lift it; bench/README.md, "2D: edge splits"); a mesh the
-/// first rounds bring above the threshold keeps its vertices and triangles.
+/// rounds again may also contract one of its material-interior vertices onto a neighbour (a
+/// wedge at a fixed junction held by more triangles than its angle allows) or split one of its
+/// edges between two triangles of one material at a new material-interior vertex (next to a
+/// short interface segment between fixed junction points): flips and smoothing alone could not
+/// lift those (bench/README.md, "2D: edge splits and contractions"). A mesh the first rounds bring
+/// above the threshold keeps its vertices and triangles; otherwise the points are renumbered
+/// without the contracted vertices, in the order of the rest (new vertices last), and the
+/// interface segments with them.
 /// Every operation is legal only if all new triangles are counterclockwise
 /// under the exact `CGAL::orientation` and the smallest angle of what it touches strictly rises.
 /// Interface segments and the image rectangle are never changed: the topology per material is the
@@ -47,6 +52,7 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
   // Round of the last change around each vertex: a triangle whose vertices saw no change since the
   // previous round failed everything then and would fail again.
   std::vector<int> changed(C.points.size(), 0);
+  std::vector<char> removed(C.points.size(), 0); // vertices contracted away
   auto mark = [&](std::uint32_t t, int round) {
     for(std::uint32_t w : C.tris[t]) changed[w] = round + 1;
   };
@@ -85,15 +91,45 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     st.kind = Move_kind_2::free;
     strata.push_back(st);
     changed.push_back(round + 1);
+    removed.push_back(0);
     for(std::uint32_t n : C.star[v]) mark(n, round);
     return true;
   };
-  // `refine`: splits are allowed (after the plain rounds, so that a mesh those bring above the
+  // The best contraction of a free vertex of t onto a neighbour, if the worst triangle left is
+  // above the worst of the vertex's star: a wedge at a fixed junction held by more triangles than
+  // its angle allows (two of 17 degrees in a wedge of 34) becomes fewer, wider ones.
+  auto contracted = [&](std::uint32_t t, int round) {
+    std::uint32_t bv = Triangle_complex_2::none, bw = Triangle_complex_2::none;
+    double bq = -1;
+    for(std::uint32_t v : C.tris[t]) {
+      if(strata[v].kind != Move_kind_2::free) continue;
+      double before = std::numeric_limits<double>::infinity();
+      std::vector<std::uint32_t> around;
+      for(std::uint32_t s : C.star[v]) {
+        before = std::min(before, C.quality(s));
+        for(std::uint32_t w : C.tris[s])
+          if(w != v && std::find(around.begin(), around.end(), w) == around.end()) around.push_back(w);
+      }
+      std::sort(around.begin(), around.end());
+      for(std::uint32_t w : around) {
+        const double q = C.contraction_quality(v, w);
+        if(q > before && q > bq) { bq = q; bv = v; bw = w; }
+      }
+    }
+    if(bv == Triangle_complex_2::none) return false;
+    C.contract(bv, bw);
+    strata[bv].kind = Move_kind_2::fixed;
+    removed[bv] = 1;
+    for(std::uint32_t n : C.star[bw]) mark(n, round);
+    return true;
+  };
+  // `refine`: contractions and splits are allowed (after the plain rounds, so that a mesh those bring above the
   // threshold keeps its vertices and triangles); `all`: every triangle below the threshold is
   // looked at, changed around or not.
   auto pass = [&](int round, bool refine, bool all) {
     bad.clear();
     for(std::uint32_t t = 0; t < C.tris.size(); ++t) {
+      if(C.is_dead(t)) continue;
       const auto& T = C.tris[t];
       if(!all && changed[T[0]] < round && changed[T[1]] < round && changed[T[2]] < round) continue;
       const double q = C.quality(t);
@@ -133,7 +169,7 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
           ++changes;
           for(std::uint32_t t : C.star[v]) mark(t, round);
         }
-      if(refine && C.quality(b.t) < threshold && split(b.t, round)) ++changes;
+      if(refine && !C.is_dead(b.t) && C.quality(b.t) < threshold && (contracted(b.t, round) || split(b.t, round))) ++changes;
     }
     return changes;
   };
@@ -141,15 +177,26 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
   for(int round = 0; round < rounds; ++round)
     if(pass(round, false, round == 0) == 0) break;
   bool below = false;
-  for(std::uint32_t t = 0; t < C.tris.size() && !below; ++t) below = C.quality(t) < threshold;
+  for(std::uint32_t t = 0; t < C.tris.size() && !below; ++t) below = !C.is_dead(t) && C.quality(t) < threshold;
   if(below)
     for(int round = rounds; round < 2 * rounds; ++round)
       if(pass(round, true, round == rounds) == 0) break;
+  // Without the contracted vertices and their triangles, in the order of the rest.
   Triangle_mesh_2 out;
-  out.points = C.points;
-  out.triangles = C.tris;
-  out.triangle_materials = C.material;
+  std::vector<std::uint32_t> id(C.points.size(), Triangle_complex_2::none);
+  for(std::uint32_t v = 0; v < C.points.size(); ++v)
+    if(!removed[v]) {
+      id[v] = std::uint32_t(out.points.size());
+      out.points.push_back(C.points[v]);
+    }
+  for(std::uint32_t t = 0; t < C.tris.size(); ++t) {
+    if(C.is_dead(t)) continue;
+    out.triangles.push_back({id[C.tris[t][0]], id[C.tris[t][1]], id[C.tris[t][2]]});
+    out.triangle_materials.push_back(C.material[t]);
+  }
   out.interface_segments = mesh.interface_segments;
+  for(auto& e : out.interface_segments)
+    for(auto& v : e) v = id[v];
   out.segment_materials = mesh.segment_materials;
   return out;
 }

@@ -154,6 +154,78 @@ struct Triangle_complex_2
     return v;
   }
 
+  /// Triangles removed by contractions (their slots are kept until the output is made).
+  std::vector<char> dead;
+  bool is_dead(std::uint32_t t) const { return t < dead.size() && dead[t]; }
+
+  /// The worst quality of the triangles that contracting the free vertex v onto its neighbour w
+  /// would leave (-1 if illegal): the two triangles at edge vw go, v is replaced by w in the
+  /// others, which must be counterclockwise under the exact `CGAL::orientation`; v and w must
+  /// have no common neighbour but the two apexes (the link condition).
+  double contraction_quality(std::uint32_t v, std::uint32_t w) const
+  {
+    std::uint32_t gone[2];
+    int n = 0;
+    for(std::uint32_t t : star[v])
+      if(std::find(tris[t].begin(), tris[t].end(), w) != tris[t].end()) {
+        if(n == 2) return -1;
+        gone[n++] = t;
+      }
+    if(n != 2) return -1;
+    std::vector<std::uint32_t> common;
+    for(std::uint32_t t : star[v])
+      for(std::uint32_t x : tris[t])
+        if(x != v && x != w && std::find(common.begin(), common.end(), x) == common.end()) {
+          for(std::uint32_t u : star[w])
+            if(std::find(tris[u].begin(), tris[u].end(), x) != tris[u].end()) {
+              common.push_back(x);
+              break;
+            }
+        }
+    if(common.size() != 2) return -1;
+    double q = std::numeric_limits<double>::infinity();
+    for(std::uint32_t t : star[v]) {
+      if(t == gone[0] || t == gone[1]) continue;
+      std::array<Point_2, 3> P;
+      for(int k = 0; k < 3; ++k) P[k] = points[tris[t][k] == v ? w : tris[t][k]];
+      if(CGAL::orientation(P[0], P[1], P[2]) != CGAL::LEFT_TURN) return -1;
+      q = std::min(q, triangle_min_angle_2(P[0], P[1], P[2]));
+    }
+    return q;
+  }
+
+  /// Contracts v onto w (see contraction_quality, which must have been positive).
+  void contract(std::uint32_t v, std::uint32_t w)
+  {
+    if(dead.size() < tris.size()) dead.resize(tris.size(), 0);
+    std::vector<std::uint32_t> gone;
+    for(std::uint32_t t : star[v])
+      if(std::find(tris[t].begin(), tris[t].end(), w) != tris[t].end()) gone.push_back(t);
+    for(std::uint32_t t : gone) {
+      // t = {v, w, a}: the triangles across (v, a) and (w, a) become neighbours across (w, a).
+      const int iv = int(std::find(tris[t].begin(), tris[t].end(), v) - tris[t].begin());
+      const int iw = int(std::find(tris[t].begin(), tris[t].end(), w) - tris[t].begin());
+      const int ia = 3 - iv - iw;
+      const std::uint32_t n_va = across[t][iw], n_wa = across[t][iv];
+      if(n_va != none) repoint(n_va, t, n_wa);
+      if(n_wa != none) repoint(n_wa, t, n_va);
+      drop(tris[t][ia], t);
+      drop(w, t);
+    }
+    for(std::uint32_t t : star[v]) {
+      if(std::find(gone.begin(), gone.end(), t) != gone.end()) continue;
+      for(auto& x : tris[t])
+        if(x == v) x = w;
+      star[w].push_back(t);
+    }
+    for(std::uint32_t t : gone) {
+      dead[t] = 1;
+      tris[t] = {none, none, none};
+      across[t] = {none, none, none};
+    }
+    star[v].clear();
+  }
+
 private:
   // t = (r, p, q) with r at index i; s the apex of the triangle across pq.
   void corners(std::uint32_t t, int i, std::uint32_t& r, std::uint32_t& p, std::uint32_t& q, std::uint32_t& s) const
