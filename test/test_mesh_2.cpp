@@ -1169,6 +1169,26 @@ std::map<std::uint32_t, double> material_areas_2(const LDC::Triangle_mesh_2& m)
     a[m.triangle_materials[t]] += CGAL::area(m.points[m.triangles[t][0]], m.points[m.triangles[t][1]], m.points[m.triangles[t][2]]);
   return a;
 }
+// What every improved mesh keeps: validity and topology, the interface segments' count and
+// materials, exact orientation, each material's area within the default budget.
+template <class Oracle>
+void expect_improvement_keeps_2(const LDC::Triangle_mesh_2& m, const LDC::Triangle_mesh_2& b, const Oracle& img,
+                                const LDC::parameters::Named_parameters& np)
+{
+  const auto r = LDC::validate_triangle_mesh_2(b, img, np);
+  EXPECT_TRUE(r.ok()) << r.summary();
+  EXPECT_EQ(r.mesh_topology, r.reference_topology);
+  EXPECT_EQ(b.interface_segments.size(), m.interface_segments.size());
+  EXPECT_EQ(b.segment_materials, m.segment_materials);
+  for(const auto& e : b.interface_segments)
+    for(std::uint32_t v : e) EXPECT_LT(v, b.points.size());
+  for(std::size_t t = 0; t < b.triangles.size(); ++t)
+    EXPECT_EQ(CGAL::orientation(b.points[b.triangles[t][0]], b.points[b.triangles[t][1]], b.points[b.triangles[t][2]]), CGAL::LEFT_TURN);
+  const auto a0 = material_areas_2(m), a1 = material_areas_2(b);
+  double worst = 0;
+  for(const auto& e : a0) worst = std::max(worst, std::abs(a1.at(e.first) - e.second) / e.second);
+  EXPECT_LE(worst, 0.004 * (1 + 1e-9));
+}
 } // namespace
 
 TEST(Improvement_2, AdaptiveGrainsReachTwentyDegreesWithInterfacesAreasAndRectangleKept)
@@ -1182,20 +1202,11 @@ TEST(Improvement_2, AdaptiveGrainsReachTwentyDegreesWithInterfacesAreasAndRectan
     // The coarse leaves leave slivers (under 2 degrees); the 2D target is 20.
     EXPECT_LT(worst_min_angle_2(m), 5.0);
     EXPECT_GE(worst_min_angle_2(b), 20.0);
-    const auto r = LDC::validate_triangle_mesh_2(b, img, np);
-    EXPECT_TRUE(r.ok()) << r.summary();
-    EXPECT_EQ(r.mesh_topology, r.reference_topology);
-    // No triangle gained or lost, interfaces are the same vertex pairs with the same materials.
+    // Valid, same topology and materials, exactly oriented, areas within the default budget.
+    expect_improvement_keeps_2(m, b, img, np);
+    // No triangle gained or lost, interfaces are the same vertex pairs; something did move.
     EXPECT_EQ(b.triangles.size(), m.triangles.size());
     EXPECT_EQ(b.interface_segments, m.interface_segments);
-    EXPECT_EQ(b.segment_materials, m.segment_materials);
-    for(std::size_t t = 0; t < b.triangles.size(); ++t)
-      EXPECT_EQ(CGAL::orientation(b.points[b.triangles[t][0]], b.points[b.triangles[t][1]], b.points[b.triangles[t][2]]), CGAL::LEFT_TURN);
-    // Areas within the default budget (0.4% of each material), and something did move.
-    const auto a0 = material_areas_2(m), a1 = material_areas_2(b);
-    double worst = 0;
-    for(const auto& e : a0) worst = std::max(worst, std::abs(a1.at(e.first) - e.second) / e.second);
-    EXPECT_LE(worst, 0.004 * (1 + 1e-9));
     EXPECT_NE(b.points, m.points);
     // Vertices on the rectangle stay exactly on their sides.
     double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
@@ -1230,26 +1241,6 @@ Image site_voronoi_2(std::size_t n, std::size_t grains, unsigned seed)
       img.set_label(i, j, std::uint8_t(1 + l));
     }
   return img;
-}
-
-// What every improved mesh keeps: validity and topology, the interface segments' count and
-// materials, exact orientation, each material's area within the default budget.
-void expect_improvement_keeps_2(const LDC::Triangle_mesh_2& m, const LDC::Triangle_mesh_2& b, const Image& img,
-                                const LDC::parameters::Named_parameters& np)
-{
-  const auto r = LDC::validate_triangle_mesh_2(b, img, np);
-  EXPECT_TRUE(r.ok()) << r.summary();
-  EXPECT_EQ(r.mesh_topology, r.reference_topology);
-  EXPECT_EQ(b.interface_segments.size(), m.interface_segments.size());
-  EXPECT_EQ(b.segment_materials, m.segment_materials);
-  for(const auto& e : b.interface_segments)
-    for(std::uint32_t v : e) EXPECT_LT(v, b.points.size());
-  for(std::size_t t = 0; t < b.triangles.size(); ++t)
-    EXPECT_EQ(CGAL::orientation(b.points[b.triangles[t][0]], b.points[b.triangles[t][1]], b.points[b.triangles[t][2]]), CGAL::LEFT_TURN);
-  const auto a0 = material_areas_2(m), a1 = material_areas_2(b);
-  double worst = 0;
-  for(const auto& e : a0) worst = std::max(worst, std::abs(a1.at(e.first) - e.second) / e.second);
-  EXPECT_LE(worst, 0.004 * (1 + 1e-9));
 }
 
 // The adaptive mesh (cells up to 16 pixels) of site_voronoi_2 and its improvement, which must

@@ -162,6 +162,16 @@ struct Tetrahedron_quality
 
 namespace internal {
 
+// The Joe-Liu parameter from a signed volume and the sum of the squared edges, and a dihedral
+// angle in degrees from its cosine: the scalar tails of tetrahedron_quality(), tetrahedron_joe_liu()
+// and the statistics' pairs, written once so that all give the same bits.
+inline double joe_liu_3(double volume, double l2sum)
+{
+  const double v3 = 3.0 * std::max(0.0, volume);
+  return l2sum > 0 ? 12.0 * std::cbrt(v3 * v3) / l2sum : 0.0;
+}
+inline double dihedral_degrees_3(double cosine) { return std::acos(cosine) * (180.0 / 3.14159265358979323846); }
+
 // The squared edge lengths (in a fixed edge order), the signed volume and the Joe-Liu parameter
 // from them: one piece of arithmetic for tetrahedron_quality() and tetrahedron_joe_liu(), so that
 // both give the same bits.
@@ -178,11 +188,7 @@ struct Tet_lengths_3
     }
     volume = q_dot_3(q_sub_3(v[1], v[0]), q_cross_3(q_sub_3(v[2], v[0]), q_sub_3(v[3], v[0]))) / 6.0;
   }
-  double joe_liu() const
-  {
-    const double v3 = 3.0 * std::max(0.0, volume);
-    return l2sum > 0 ? 12.0 * std::cbrt(v3 * v3) / l2sum : 0.0;
-  }
+  double joe_liu() const { return joe_liu_3(volume, l2sum); }
 };
 
 } // namespace internal
@@ -231,8 +237,8 @@ inline Tetrahedron_quality tetrahedron_quality(const Tetrahedral_mesh_3::Point_3
       cmin = std::min(cmin, c);
       cmax = std::max(cmax, c);
     }
-  q.min_dihedral = std::acos(cmax) * (180.0 / 3.14159265358979323846);
-  q.max_dihedral = std::acos(cmin) * (180.0 / 3.14159265358979323846);
+  q.min_dihedral = dihedral_degrees_3(cmax);
+  q.max_dihedral = dihedral_degrees_3(cmin);
   return q;
 }
 
@@ -326,10 +332,9 @@ struct Tetrahedron_quality_pair_3
       Tetrahedron_quality& q = out[b];
       q.edge_ratio = er[b];
       q.volume = vol[b];
-      const double v3 = 3.0 * std::max(0.0, vol[b]); // Tet_lengths_3::joe_liu
-      q.joe_liu = l2s[b] > 0 ? 12.0 * std::cbrt(v3 * v3) / l2s[b] : 0.0;
-      q.min_dihedral = std::acos(cx[b]) * (180.0 / 3.14159265358979323846);
-      q.max_dihedral = std::acos(cn[b]) * (180.0 / 3.14159265358979323846);
+      q.joe_liu = joe_liu_3(vol[b], l2s[b]);
+      q.min_dihedral = dihedral_degrees_3(cx[b]);
+      q.max_dihedral = dihedral_degrees_3(cn[b]);
     }
   }
 };

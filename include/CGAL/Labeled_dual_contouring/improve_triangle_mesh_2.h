@@ -123,9 +123,9 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     for(std::uint32_t n : C.star[bw]) mark(n, round);
     return true;
   };
-  // `refine`: contractions and splits are allowed (after the plain rounds, so that a mesh those bring above the
-  // threshold keeps its vertices and triangles); `all`: every triangle below the threshold is
-  // looked at, changed around or not.
+  // `refine`: contractions and splits are allowed (after the plain rounds, so that a mesh those
+  // bring above the threshold keeps its vertices and triangles); `all`: every triangle below the
+  // threshold is looked at, changed around or not.
   auto pass = [&](int round, bool refine, bool all) {
     bad.clear();
     for(std::uint32_t t = 0; t < C.tris.size(); ++t) {
@@ -173,14 +173,13 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     }
     return changes;
   };
+  // The refining rounds' first pass looks at every triangle: with none below the threshold it
+  // changes nothing and they end there.
   const int rounds = np.improvement_rounds_;
   for(int round = 0; round < rounds; ++round)
     if(pass(round, false, round == 0) == 0) break;
-  bool below = false;
-  for(std::uint32_t t = 0; t < C.tris.size() && !below; ++t) below = !C.is_dead(t) && C.quality(t) < threshold;
-  if(below)
-    for(int round = rounds; round < 2 * rounds; ++round)
-      if(pass(round, true, round == rounds) == 0) break;
+  for(int round = rounds; round < 2 * rounds; ++round)
+    if(pass(round, true, round == rounds) == 0) break;
   // Without the contracted vertices and their triangles, in the order of the rest.
   Triangle_mesh_2 out;
   std::vector<std::uint32_t> id(C.points.size(), Triangle_complex_2::none);

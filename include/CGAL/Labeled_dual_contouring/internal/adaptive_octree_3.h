@@ -60,8 +60,6 @@ struct Qef_sum_3
     btb += o.btb;
     n += o.n;
   }
-  // Minimizer clamped into [lo, hi] shrunk by the box margin (as for a uniform cube), and the
-  // root mean square distance from it to the planes.
   // The minimizer of a block without planes.
   static Vec_3 centre(const Vec_3& lo, const Vec_3& hi)
   {
@@ -69,6 +67,8 @@ struct Qef_sum_3
     for(int a = 0; a < 3; ++a) x[a] = 0.5 * (lo[a] + hi[a]);
     return x;
   }
+  // Minimizer clamped into [lo, hi] shrunk by the box margin (as for a uniform cube), and the
+  // root mean square distance from it to the planes.
   Vec_3 solve(double threshold, const Vec_3& lo, const Vec_3& hi, double& rms) const
   {
     Vec_3 x = centre(lo, hi);

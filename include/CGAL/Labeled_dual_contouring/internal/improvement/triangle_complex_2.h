@@ -74,43 +74,38 @@ struct Triangle_complex_2
   /// The quality after flipping the edge opposite vertex i of t (-1 if illegal), and the new pair.
   double flipped_quality(std::uint32_t t, int i) const
   {
-    std::uint32_t r, p, q, s;
-    corners(t, i, r, p, q, s);
-    if(CGAL::orientation(points[r], points[p], points[s]) != CGAL::LEFT_TURN ||
-       CGAL::orientation(points[r], points[s], points[q]) != CGAL::LEFT_TURN)
+    const Quad k = quad(t, i);
+    if(CGAL::orientation(points[k.r], points[k.p], points[k.s]) != CGAL::LEFT_TURN ||
+       CGAL::orientation(points[k.r], points[k.s], points[k.q]) != CGAL::LEFT_TURN)
       return -1;
-    return std::min(triangle_min_angle_2(points[r], points[p], points[s]), triangle_min_angle_2(points[r], points[s], points[q]));
+    return std::min(triangle_min_angle_2(points[k.r], points[k.p], points[k.s]),
+                    triangle_min_angle_2(points[k.r], points[k.s], points[k.q]));
   }
 
   /// Flips the edge opposite vertex i of t: t = (r, p, q), u = (s, q, p) become (r, p, s), (r, s, q)
   /// in the same two slots.
   void flip(std::uint32_t t, int i)
   {
-    const std::uint32_t u = across[t][i];
-    const int j = index_of_apex(u, t);
-    std::uint32_t r, p, q, s;
-    corners(t, i, r, p, q, s);
-    const std::uint32_t A = across[t][(i + 1) % 3], B = across[t][(i + 2) % 3];
-    const std::uint32_t Cn = across[u][(j + 1) % 3], D = across[u][(j + 2) % 3];
-    tris[t] = {r, p, s};
-    across[t] = {Cn, u, B};
-    tris[u] = {r, s, q};
-    across[u] = {D, A, t};
-    if(Cn != none) repoint(Cn, u, t);
-    if(A != none) repoint(A, t, u);
-    drop(p, u);
-    drop(q, t);
-    star[r].push_back(u);
-    star[s].push_back(t);
+    const Quad k = quad(t, i);
+    const std::uint32_t u = k.u;
+    tris[t] = {k.r, k.p, k.s};
+    across[t] = {k.ps, u, k.rp};
+    tris[u] = {k.r, k.s, k.q};
+    across[u] = {k.sq, k.qr, t};
+    if(k.ps != none) repoint(k.ps, u, t);
+    if(k.qr != none) repoint(k.qr, t, u);
+    drop(k.p, u);
+    drop(k.q, t);
+    star[k.r].push_back(u);
+    star[k.s].push_back(t);
   }
 
   /// The worst quality of the four triangles that splitting the edge opposite vertex i of t at x
   /// would make (-1 if one of them is not counterclockwise under the exact `CGAL::orientation`).
   double split_quality(std::uint32_t t, int i, const Point_2& x) const
   {
-    std::uint32_t r, p, q, s;
-    corners(t, i, r, p, q, s);
-    const std::array<std::array<std::uint32_t, 2>, 4> sides = {{{r, p}, {q, r}, {s, q}, {p, s}}};
+    const Quad k = quad(t, i);
+    const std::array<std::array<std::uint32_t, 2>, 4> sides = {{{k.r, k.p}, {k.q, k.r}, {k.s, k.q}, {k.p, k.s}}};
     double w = std::numeric_limits<double>::infinity();
     for(const auto& e : sides) {
       if(CGAL::orientation(points[e[0]], points[e[1]], x) != CGAL::LEFT_TURN) return -1;
@@ -124,32 +119,28 @@ struct Triangle_complex_2
   /// (s, x, p) appended, all of t's material.
   std::uint32_t split(std::uint32_t t, int i, const Point_2& x)
   {
-    const std::uint32_t u = across[t][i];
-    const int j = index_of_apex(u, t);
-    std::uint32_t r, p, q, s;
-    corners(t, i, r, p, q, s);
-    const std::uint32_t A = across[t][(i + 1) % 3], B = across[t][(i + 2) % 3];
-    const std::uint32_t Cn = across[u][(j + 2) % 3], D = across[u][(j + 1) % 3];
+    const Quad k = quad(t, i);
+    const std::uint32_t u = k.u;
     const std::uint32_t v = std::uint32_t(points.size()), t2 = std::uint32_t(tris.size()), u2 = t2 + 1;
     points.push_back(x);
-    tris[t] = {r, p, v};
-    across[t] = {u2, t2, B};
-    tris[u] = {s, q, v};
-    across[u] = {t2, u2, Cn};
-    tris.push_back({r, v, q});
-    across.push_back({u, A, t});
-    tris.push_back({s, v, p});
-    across.push_back({t, D, u});
+    tris[t] = {k.r, k.p, v};
+    across[t] = {u2, t2, k.rp};
+    tris[u] = {k.s, k.q, v};
+    across[u] = {t2, u2, k.sq};
+    tris.push_back({k.r, v, k.q});
+    across.push_back({u, k.qr, t});
+    tris.push_back({k.s, v, k.p});
+    across.push_back({t, k.ps, u});
     material.push_back(material[t]);
     material.push_back(material[t]);
-    if(A != none) repoint(A, t, t2);
-    if(D != none) repoint(D, u, u2);
-    drop(q, t);
-    drop(p, u);
-    star[q].push_back(t2);
-    star[p].push_back(u2);
-    star[r].push_back(t2);
-    star[s].push_back(u2);
+    if(k.qr != none) repoint(k.qr, t, t2);
+    if(k.ps != none) repoint(k.ps, u, u2);
+    drop(k.q, t);
+    drop(k.p, u);
+    star[k.q].push_back(t2);
+    star[k.p].push_back(u2);
+    star[k.r].push_back(t2);
+    star[k.s].push_back(u2);
     star.push_back({t, t2, u, u2});
     return v;
   }
@@ -164,14 +155,8 @@ struct Triangle_complex_2
   /// have no common neighbour but the two apexes (the link condition).
   double contraction_quality(std::uint32_t v, std::uint32_t w) const
   {
-    std::uint32_t gone[2];
-    int n = 0;
-    for(std::uint32_t t : star[v])
-      if(std::find(tris[t].begin(), tris[t].end(), w) != tris[t].end()) {
-        if(n == 2) return -1;
-        gone[n++] = t;
-      }
-    if(n != 2) return -1;
+    const std::vector<std::uint32_t> gone = triangles_at(v, w);
+    if(gone.size() != 2) return -1;
     std::vector<std::uint32_t> common;
     for(std::uint32_t t : star[v])
       for(std::uint32_t x : tris[t])
@@ -198,9 +183,7 @@ struct Triangle_complex_2
   void contract(std::uint32_t v, std::uint32_t w)
   {
     if(dead.size() < tris.size()) dead.resize(tris.size(), 0);
-    std::vector<std::uint32_t> gone;
-    for(std::uint32_t t : star[v])
-      if(std::find(tris[t].begin(), tris[t].end(), w) != tris[t].end()) gone.push_back(t);
+    const std::vector<std::uint32_t> gone = triangles_at(v, w);
     for(std::uint32_t t : gone) {
       // t = {v, w, a}: the triangles across (v, a) and (w, a) become neighbours across (w, a).
       const int iv = int(std::find(tris[t].begin(), tris[t].end(), v) - tris[t].begin());
@@ -227,14 +210,34 @@ struct Triangle_complex_2
   }
 
 private:
-  // t = (r, p, q) with r at index i; s the apex of the triangle across pq.
-  void corners(std::uint32_t t, int i, std::uint32_t& r, std::uint32_t& p, std::uint32_t& q, std::uint32_t& s) const
+  // The two triangles at the edge opposite vertex i of t: t = (r, p, q) with r at index i, u =
+  // (s, q, p) across pq, and the triangles across the quad's four sides (named by their ends).
+  struct Quad
   {
-    r = tris[t][i];
-    p = tris[t][(i + 1) % 3];
-    q = tris[t][(i + 2) % 3];
-    const std::uint32_t u = across[t][i];
-    s = tris[u][index_of_apex(u, t)];
+    std::uint32_t r, p, q, s, u, qr, rp, ps, sq;
+  };
+  Quad quad(std::uint32_t t, int i) const
+  {
+    Quad k;
+    k.u = across[t][i];
+    const int j = index_of_apex(k.u, t);
+    k.r = tris[t][i];
+    k.p = tris[t][(i + 1) % 3];
+    k.q = tris[t][(i + 2) % 3];
+    k.s = tris[k.u][j];
+    k.qr = across[t][(i + 1) % 3];
+    k.rp = across[t][(i + 2) % 3];
+    k.ps = across[k.u][(j + 1) % 3];
+    k.sq = across[k.u][(j + 2) % 3];
+    return k;
+  }
+  // The triangles of v's star that have w too.
+  std::vector<std::uint32_t> triangles_at(std::uint32_t v, std::uint32_t w) const
+  {
+    std::vector<std::uint32_t> r;
+    for(std::uint32_t t : star[v])
+      if(std::find(tris[t].begin(), tris[t].end(), w) != tris[t].end()) r.push_back(t);
+    return r;
   }
   int index_of_apex(std::uint32_t u, std::uint32_t t) const
   {
