@@ -1169,8 +1169,9 @@ std::map<std::uint32_t, double> material_areas_2(const LDC::Triangle_mesh_2& m)
     a[m.triangle_materials[t]] += CGAL::area(m.points[m.triangles[t][0]], m.points[m.triangles[t][1]], m.points[m.triangles[t][2]]);
   return a;
 }
-// What every improved mesh keeps: validity and topology, the interface segments' count and
-// materials, exact orientation, each material's area within the default budget.
+// What every improved mesh keeps: validity and topology, the interface segments' materials (a
+// segment split at a vertex moved onto it keeps its slot and its second half comes last, of its
+// materials), exact orientation, each material's area within the default budget.
 template <class Oracle>
 void expect_improvement_keeps_2(const LDC::Triangle_mesh_2& m, const LDC::Triangle_mesh_2& b, const Oracle& img,
                                 const LDC::parameters::Named_parameters& np)
@@ -1178,8 +1179,11 @@ void expect_improvement_keeps_2(const LDC::Triangle_mesh_2& m, const LDC::Triang
   const auto r = LDC::validate_triangle_mesh_2(b, img, np);
   EXPECT_TRUE(r.ok()) << r.summary();
   EXPECT_EQ(r.mesh_topology, r.reference_topology);
-  EXPECT_EQ(b.interface_segments.size(), m.interface_segments.size());
-  EXPECT_EQ(b.segment_materials, m.segment_materials);
+  EXPECT_EQ(b.interface_segments.size(), b.segment_materials.size());
+  ASSERT_GE(b.segment_materials.size(), m.segment_materials.size());
+  EXPECT_TRUE(std::equal(m.segment_materials.begin(), m.segment_materials.end(), b.segment_materials.begin()));
+  for(std::size_t e = m.segment_materials.size(); e < b.segment_materials.size(); ++e)
+    EXPECT_NE(std::find(m.segment_materials.begin(), m.segment_materials.end(), b.segment_materials[e]), m.segment_materials.end());
   for(const auto& e : b.interface_segments)
     for(std::uint32_t v : e) EXPECT_LT(v, b.points.size());
   for(std::size_t t = 0; t < b.triangles.size(); ++t)
@@ -1289,6 +1293,41 @@ TEST(Improvement_2, ContractionsWidenWedgesAtFixedJunctions)
   const LDC::Triangle_mesh_2 c = LDC::improve_triangle_mesh_2(m);
   EXPECT_EQ(b.points, c.points);
   EXPECT_EQ(b.triangles, c.triangles);
+}
+
+// A wedge at a fixed junction whose free vertex no neighbour can take, because the next vertices
+// along the side or the interface are too far: the vertex moves onto a new point of the side or
+// interface segment opposite it (the triangle there goes, the one across the segment is split).
+// A 100^2 Voronoi polycrystal of 40 grains: 14.94 degrees with flips, moves, contractions and
+// splits, 20.04 with one move onto a rectangle side (one triangle fewer, one segment more); a
+// 100^2 one of 20 grains: 19.91 -> 20.08 with one onto an interface between two grains.
+TEST(Improvement_2, FreeVerticesMoveOntoSidesAndInterfacesAtWedges)
+{
+  for(int k = 0; k < 2; ++k) {
+    const Improved_voronoi_2 v(100, k == 0 ? 40 : 20, k == 0 ? 1 : 2);
+    const LDC::Triangle_mesh_2 &m = v.mesh, &b = v.improved;
+    expect_improvement_keeps_2(m, b, v.img, P::max_cell_size(16));
+    // One vertex gone, one made (the last), on one segment more; the triangle on the rectangle
+    // side goes, the two on either side of an interface are split into four.
+    EXPECT_EQ(b.points.size(), m.points.size());
+    ASSERT_EQ(b.interface_segments.size(), m.interface_segments.size() + 1);
+    EXPECT_EQ(b.triangles.size() + (k == 0 ? 1 : 0), m.triangles.size());
+    const std::uint32_t x = std::uint32_t(b.points.size() - 1);
+    const auto& last = b.interface_segments.back();
+    std::size_t on = 0;
+    for(const auto& s : b.interface_segments) on += (s[0] == x) + (s[1] == x);
+    EXPECT_EQ(on, 2u);
+    EXPECT_EQ(last[0], x);
+    if(k == 0) {
+      // On the rectangle, exactly.
+      EXPECT_EQ(b.segment_materials.back()[1], LDC::outside_label);
+      const auto& p = b.points[x];
+      EXPECT_TRUE(p.x() == -0.5 || p.y() == -0.5 || p.x() == 99.5 || p.y() == 99.5) << p;
+    } else {
+      EXPECT_NE(b.segment_materials.back()[1], LDC::outside_label);
+      EXPECT_NE(b.segment_materials.back()[1], 0u);
+    }
+  }
 }
 
 TEST(Improvement_2, RandomImagesStayValidNeverWorseAndDeterministic)

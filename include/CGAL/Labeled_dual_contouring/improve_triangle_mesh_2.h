@@ -13,6 +13,8 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -25,18 +27,23 @@ namespace Labeled_dual_contouring {
 /// material, else smoothing of its three vertices within their strata (internal/improvement/
 /// vertex_strata_2.h). If some triangle is still below the threshold after those rounds, as many
 /// rounds again may also contract one of its material-interior vertices onto a neighbour (a
-/// wedge at a fixed junction held by more triangles than its angle allows) or split one of its
+/// wedge at a fixed junction held by more triangles than its angle allows), split one of its
 /// edges between two triangles of one material at a new material-interior vertex (next to a
-/// short interface segment between fixed junction points): flips and smoothing alone could not
-/// lift those (bench/README.md, "2D: edge splits and contractions"). A mesh the first rounds bring
-/// above the threshold keeps its vertices and triangles; otherwise the points are renumbered
-/// without the contracted vertices, in the order of the rest (new vertices last), and the
-/// interface segments with them.
+/// short interface segment between fixed junction points), or move one of its material-interior
+/// vertices onto a new point of an interface or rectangle segment opposite it in its star (the
+/// triangle there goes, the one across the segment is split; a wedge whose free vertex no
+/// neighbour can take): flips and smoothing alone could not lift those (bench/README.md, "2D:
+/// edge splits and contractions", "2D: free vertices onto sides and interfaces"). A mesh the
+/// first rounds bring above the threshold keeps its vertices and triangles; otherwise the points
+/// are renumbered without the removed vertices, in the order of the rest (new vertices last),
+/// and the interface segments with them; a segment split at a new vertex keeps its slot for the
+/// half at its first end, and the other half is appended, with the same materials.
 /// Every operation is legal only if all new triangles are counterclockwise
 /// under the exact `CGAL::orientation` and the smallest angle of what it touches strictly rises.
-/// Interface segments and the image rectangle are never changed: the topology per material is the
-/// input's, the interface vertices stay on the unimproved interface polylines, and each material's
-/// area changes by at most `improvement_volume_tolerance` (default 0.004) of it.
+/// Interface segments and the image rectangle are never moved (only split at points on them): the
+/// topology per material is the input's, the interface vertices stay on the interface polylines
+/// (a vertex moved onto a segment, on that segment as it was then), and each material's area
+/// changes by at most `improvement_volume_tolerance` (default 0.004) of it.
 /// Named parameters: `improvement_rounds` (default 6), `improvement_threshold`,
 /// `improvement_volume_tolerance`. Sequential: the output depends on the input only.
 inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
@@ -87,6 +94,7 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     }
     if(bi < 0) return false;
     const std::uint32_t v = C.split(t, bi, bx);
+    smoother.add_vertex();
     Vertex_stratum_2 st;
     st.kind = Move_kind_2::free;
     strata.push_back(st);
@@ -121,6 +129,88 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     strata[bv].kind = Move_kind_2::fixed;
     removed[bv] = 1;
     for(std::uint32_t n : C.star[bw]) mark(n, round);
+    return true;
+  };
+  // Interface segments (the rectangle's too) as they are split, and the one on each edge.
+  std::vector<std::array<std::uint32_t, 2>> segments = mesh.interface_segments;
+  std::vector<std::array<std::uint32_t, 2>> segment_materials = mesh.segment_materials;
+  auto edge_key = [](std::uint64_t a, std::uint64_t b) { return a < b ? (a << 32) | b : (b << 32) | a; };
+  std::unordered_map<std::uint64_t, std::uint32_t> segment_at;
+  for(std::uint32_t e = 0; e < segments.size(); ++e) segment_at[edge_key(segments[e][0], segments[e][1])] = e;
+  // The best move of a free vertex v of t onto a new point of an interface or rectangle segment
+  // opposite it in its star (the triangle there goes, the one across is split), if the worst
+  // triangle left is above the worst of v's star and of that one: a wedge at a fixed junction
+  // whose free vertex no neighbour can take, because the vertices along the interfaces are too
+  // far, gets one on an interface near the junction instead. A search of the point along the
+  // segment; on a rectangle side its coordinate there stays exact (p + f (q - p) with q - p = 0).
+  auto snapped = [&](std::uint32_t t, int round) {
+    std::uint32_t bo = Triangle_complex_2::none;
+    int bi = -1;
+    double bq = -1;
+    Triangle_complex_2::Point_2 bx;
+    for(std::uint32_t v : C.tris[t]) {
+      if(strata[v].kind != Move_kind_2::free) continue;
+      double before = std::numeric_limits<double>::infinity();
+      for(std::uint32_t o : C.star[v]) before = std::min(before, C.quality(o));
+      for(std::uint32_t o : C.star[v]) {
+        const int i = int(std::find(C.tris[o].begin(), C.tris[o].end(), v) - C.tris[o].begin());
+        if(C.flippable(o, i) || segment_at.count(edge_key(C.tris[o][(i + 1) % 3], C.tris[o][(i + 2) % 3])) == 0) continue;
+        const std::uint32_t u = C.across[o][i];
+        const double b = u == Triangle_complex_2::none ? before : std::min(before, C.quality(u));
+        const auto& P = C.points[C.tris[o][(i + 1) % 3]];
+        const auto& Q = C.points[C.tris[o][(i + 2) % 3]];
+        auto at = [&](double f) { return Triangle_complex_2::Point_2(P.x() + f * (Q.x() - P.x()), P.y() + f * (Q.y() - P.y())); };
+        double f = 0, q = -1;
+        for(int k = 1; k < 8; ++k) {
+          const double qk = C.snap_quality(o, i, at(k / 8.0));
+          if(qk > q) { q = qk; f = k / 8.0; }
+        }
+        if(q < 0) continue;
+        for(double step = 1.0 / 16; step > 1e-3;) {
+          bool moved = false;
+          for(double g : {f + step, f - step})
+            if(g > 0 && g < 1) {
+              const double qg = C.snap_quality(o, i, at(g));
+              if(qg > q) { q = qg; f = g; moved = true; break; }
+            }
+          if(!moved) step *= 0.5;
+        }
+        if(q > b && q > bq) { bq = q; bo = o; bi = i; bx = at(f); }
+      }
+    }
+    if(bo == Triangle_complex_2::none) return false;
+    const std::uint32_t v = C.tris[bo][bi], p = C.tris[bo][(bi + 1) % 3], q = C.tris[bo][(bi + 2) % 3];
+    const bool boundary = C.across[bo][bi] == Triangle_complex_2::none;
+    const std::uint32_t e = segment_at.at(edge_key(p, q));
+    const std::uint32_t n = C.snap(bo, bi, bx);
+    smoother.add_vertex();
+    Vertex_stratum_2 st;
+    if(boundary && segment_materials[e][1] == outside_label) {
+      st.kind = Move_kind_2::side;
+      st.axis = C.points[p].x() == C.points[q].x() ? 0 : 1;
+      st.value = C.points[p][st.axis];
+    } else {
+      st.kind = Move_kind_2::curve;
+      st.curve_neighbors[0] = p;
+      st.curve_neighbors[1] = q;
+    }
+    strata.push_back(st);
+    for(auto [a, b] : {std::make_pair(p, q), std::make_pair(q, p)})
+      if(strata[a].kind == Move_kind_2::curve)
+        for(auto& w : strata[a].curve_neighbors)
+          if(w == b) w = n;
+    strata[v].kind = Move_kind_2::fixed;
+    removed[v] = 1;
+    changed.push_back(round + 1);
+    removed.push_back(0);
+    const std::array<std::uint32_t, 2> ends = segments[e];
+    segment_at.erase(edge_key(p, q));
+    segments[e] = {ends[0], n};
+    segment_at[edge_key(ends[0], n)] = e;
+    segment_at[edge_key(n, ends[1])] = std::uint32_t(segments.size());
+    segments.push_back({n, ends[1]});
+    segment_materials.push_back(segment_materials[e]);
+    for(std::uint32_t o : C.star[n]) mark(o, round);
     return true;
   };
   // `refine`: contractions and splits are allowed (after the plain rounds, so that a mesh those
@@ -169,7 +259,7 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
           ++changes;
           for(std::uint32_t t : C.star[v]) mark(t, round);
         }
-      if(refine && !C.is_dead(b.t) && C.quality(b.t) < threshold && (contracted(b.t, round) || split(b.t, round))) ++changes;
+      if(refine && !C.is_dead(b.t) && C.quality(b.t) < threshold && (contracted(b.t, round) || split(b.t, round) || snapped(b.t, round))) ++changes;
     }
     return changes;
   };
@@ -193,10 +283,10 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     out.triangles.push_back({id[C.tris[t][0]], id[C.tris[t][1]], id[C.tris[t][2]]});
     out.triangle_materials.push_back(C.material[t]);
   }
-  out.interface_segments = mesh.interface_segments;
+  out.interface_segments = std::move(segments);
   for(auto& e : out.interface_segments)
     for(auto& v : e) v = id[v];
-  out.segment_materials = mesh.segment_materials;
+  out.segment_materials = std::move(segment_materials);
   return out;
 }
 

@@ -44,6 +44,9 @@ public:
 
   std::size_t moves = 0;
 
+  /// The vertex just appended to the complex is its own unimproved position.
+  void add_vertex() { m_ref.push_back(m_c.points.back()); }
+
   /// Tries to raise the smallest angle of v's star; true if v moved.
   bool smooth(std::uint32_t v, int max_iterations = 4)
   {
@@ -212,7 +215,7 @@ private:
 
   Triangle_complex_2& m_c;
   const std::vector<Vertex_stratum_2>& m_s;
-  const std::vector<Point_2> m_ref; // unimproved positions
+  std::vector<Point_2> m_ref; // unimproved positions (of new vertices: where they were made)
   Material_budget m_budget;
   std::vector<V2> m_active; // tangential gradients of the near-worst qualities
 };

@@ -7,7 +7,8 @@
 // the triangles around each vertex, and the edge flip. A flip is made only across an edge between
 // two triangles of one material, so interfaces (and the image rectangle) never change; it is
 // legal only if both new triangles are counterclockwise under the exact `CGAL::orientation`.
-// The same holds for the split of such an edge at a new vertex.
+// The same holds for the split of an edge at a new vertex (on the edge if it is an interface or
+// on the rectangle, so that no area changes) and for contractions.
 
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_2.h>
 #include <CGAL/Labeled_dual_contouring/Triangle_mesh_2.h>
@@ -114,35 +115,78 @@ struct Triangle_complex_2
     return w;
   }
 
-  /// Splits the edge opposite vertex i of t (between two triangles) at a new vertex x, returned:
-  /// t = (r, p, q) and u = (s, q, p) become (r, p, x), (s, q, x) in their slots and (r, x, q),
-  /// (s, x, p) appended, all of t's material.
+  /// Splits the edge opposite vertex i of t at a new vertex x, returned: t = (r, p, q) becomes
+  /// (r, p, x) in its slot and (r, x, q) appended, of t's material; the triangle u = (s, q, p)
+  /// across pq, if any, becomes (s, q, x) in its slot and (s, x, p) appended, of u's material.
+  /// On an interface or a rectangle side x must lie on pq for the areas to stay.
   std::uint32_t split(std::uint32_t t, int i, const Point_2& x)
   {
     const Quad k = quad(t, i);
     const std::uint32_t u = k.u;
-    const std::uint32_t v = std::uint32_t(points.size()), t2 = std::uint32_t(tris.size()), u2 = t2 + 1;
+    const std::uint32_t v = std::uint32_t(points.size()), t2 = std::uint32_t(tris.size());
+    const std::uint32_t u2 = u != none ? t2 + 1 : none;
     points.push_back(x);
     tris[t] = {k.r, k.p, v};
     across[t] = {u2, t2, k.rp};
-    tris[u] = {k.s, k.q, v};
-    across[u] = {t2, u2, k.sq};
     tris.push_back({k.r, v, k.q});
     across.push_back({u, k.qr, t});
-    tris.push_back({k.s, v, k.p});
-    across.push_back({t, k.ps, u});
-    material.push_back(material[t]);
     material.push_back(material[t]);
     if(k.qr != none) repoint(k.qr, t, t2);
-    if(k.ps != none) repoint(k.ps, u, u2);
     drop(k.q, t);
-    drop(k.p, u);
     star[k.q].push_back(t2);
-    star[k.p].push_back(u2);
     star[k.r].push_back(t2);
+    if(u == none) {
+      star.push_back({t, t2});
+      return v;
+    }
+    tris[u] = {k.s, k.q, v};
+    across[u] = {t2, u2, k.sq};
+    tris.push_back({k.s, v, k.p});
+    across.push_back({t, k.ps, u});
+    material.push_back(material[u]);
+    if(k.ps != none) repoint(k.ps, u, u2);
+    drop(k.p, u);
+    star[k.p].push_back(u2);
     star[k.s].push_back(u2);
     star.push_back({t, t2, u, u2});
     return v;
+  }
+
+  /// The worst quality of the triangles left by moving the vertex v of t onto a new point x of
+  /// the edge opposite v (index i) and dropping t: v's other triangles with x for v, and the
+  /// triangle across the edge split at x. -1 if one of them is not counterclockwise under the
+  /// exact `CGAL::orientation`, or if the apex across the edge is a neighbour of v (the split
+  /// followed by the contraction of v onto x would join them twice).
+  double snap_quality(std::uint32_t t, int i, const Point_2& x) const
+  {
+    const Quad k = quad(t, i);
+    double w = std::numeric_limits<double>::infinity();
+    auto add = [&](const Point_2& a, const Point_2& b, const Point_2& c) {
+      if(CGAL::orientation(a, b, c) != CGAL::LEFT_TURN) return false;
+      w = std::min(w, triangle_min_angle_2(a, b, c));
+      return true;
+    };
+    for(std::uint32_t o : star[k.r]) {
+      if(o == t) continue;
+      std::array<Point_2, 3> P;
+      for(int j = 0; j < 3; ++j) {
+        if(k.u != none && tris[o][j] == k.s) return -1;
+        P[j] = tris[o][j] == k.r ? x : points[tris[o][j]];
+      }
+      if(!add(P[0], P[1], P[2])) return -1;
+    }
+    if(k.u != none && (!add(points[k.s], points[k.q], x) || !add(points[k.s], x, points[k.p]))) return -1;
+    return w;
+  }
+
+  /// Moves v = the vertex i of t onto x (see snap_quality, which must have been positive): the
+  /// split of the edge opposite it at x, then the contraction of v onto x. Returns x's index.
+  std::uint32_t snap(std::uint32_t t, int i, const Point_2& x)
+  {
+    const std::uint32_t v = tris[t][i];
+    const std::uint32_t n = split(t, i, x);
+    contract(v, n);
+    return n;
   }
 
   /// Triangles removed by contractions (their slots are kept until the output is made).
@@ -211,7 +255,8 @@ struct Triangle_complex_2
 
 private:
   // The two triangles at the edge opposite vertex i of t: t = (r, p, q) with r at index i, u =
-  // (s, q, p) across pq, and the triangles across the quad's four sides (named by their ends).
+  // (s, q, p) across pq, and the triangles across the quad's four sides (named by their ends);
+  // u, s, ps and sq are none on the mesh boundary.
   struct Quad
   {
     std::uint32_t r, p, q, s, u, qr, rp, ps, sq;
@@ -220,13 +265,15 @@ private:
   {
     Quad k;
     k.u = across[t][i];
-    const int j = index_of_apex(k.u, t);
     k.r = tris[t][i];
     k.p = tris[t][(i + 1) % 3];
     k.q = tris[t][(i + 2) % 3];
-    k.s = tris[k.u][j];
     k.qr = across[t][(i + 1) % 3];
     k.rp = across[t][(i + 2) % 3];
+    k.s = k.ps = k.sq = none;
+    if(k.u == none) return k;
+    const int j = index_of_apex(k.u, t);
+    k.s = tris[k.u][j];
     k.ps = across[k.u][(j + 1) % 3];
     k.sq = across[k.u][(j + 2) % 3];
     return k;
