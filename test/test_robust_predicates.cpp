@@ -223,22 +223,24 @@ TEST(Improvement, QualityFloorRejectsExactlyWhatTheQualityRejects)
   EXPECT_TRUE(Improvement_quality_floor_3(5).certainly_at_most(Point_3(0, 0, 0), Point_3(0, 1, 0), Point_3(1, 0, 0), Point_3(0, 0, 1)));
 }
 
-// The smoother scores a trial position from the star's extreme dihedral cosines and its smallest
-// Joe-Liu parameter (two acos per trial, not two per tetrahedron); that must give the bits of the
-// worst of the tetrahedra's own qualities, on stars whose worst is an angle and on stars of good
-// angles whose worst is a shape.
+// The smoother scores a trial position from the star's extreme dihedral cosines, its smallest
+// Joe-Liu parameter and its smallest ratio of shortest to longest edge (two acos per trial, not
+// two per tetrahedron); that must give the bits of the worst of the tetrahedra's own qualities,
+// with and without the edge ratio in the measure, on stars whose worst is an angle and on stars
+// of good angles whose worst is a shape.
 TEST(Improvement, StarQualityIsTheWorstOfItsTetrahedra)
 {
   using namespace LDC::internal;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
   const Point_3 regular[4] = {Point_3(1, 1, 1), Point_3(1, -1, -1), Point_3(-1, 1, -1), Point_3(-1, -1, 1)};
-  std::size_t by_shape = 0, by_angle = 0;
+  std::size_t by_shape = 0, by_angle = 0, by_edges = 0;
   for(int n = 0; n < 4000; ++n) {
+    const bool edge_ratio = n % 4 >= 2;
     // Perturbed regular tetrahedra (good angles, Joe-Liu 0.3 to 1), with some stretched into
     // needles, and every third star holding a random one.
     const double jitter = 0.05 + 0.3 * (n % 5) / 4.0;
-    double worst = std::numeric_limits<double>::infinity(), cmin_all = 1, cmax_all = -1, jl = worst;
+    double worst = std::numeric_limits<double>::infinity(), cmin_all = 1, cmax_all = -1, jl = worst, sl = 1;
     const int k = 2 + n % 12;
     for(int t = 0; t < k; ++t) {
       Point_3 p[4];
@@ -246,20 +248,34 @@ TEST(Improvement, StarQualityIsTheWorstOfItsTetrahedra)
         p[i] = Point_3(regular[i].x() + jitter * u(rng), regular[i].y() + jitter * u(rng), regular[i].z() + jitter * u(rng));
       if(t == 0 && n % 2) p[0] = Point_3(p[0].x() * 1.8, p[0].y() * 1.8, p[0].z() * 1.8);
       if(t == 1 && n % 3 == 0) p[3] = Point_3(u(rng), u(rng), u(rng));
+      // Good angles (24 to 101 degrees) and edge ratio 3.1, where the edge ratio's term is below
+      // the Joe-Liu parameter's (21.8 against 22.1).
+      if(t == 2 && n % 2) {
+        const Point_3 w[4] = {Point_3(2.3316, 0.0731233, 0.86509), Point_3(3.19155, 0.522287, 0.187379),
+                              Point_3(1.64926, 0.540305, 0.13928), Point_3(2.96169, 0.847022, 0.475153)};
+        for(int i = 0; i < 4; ++i) p[i] = Point_3(w[i].x() + 0.01 * u(rng), w[i].y() + 0.01 * u(rng), w[i].z() + 0.01 * u(rng));
+      }
       if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) std::swap(p[2], p[3]);
       double cmin, cmax;
       ASSERT_TRUE(improvement_dihedral_cosines_3(p[0], p[1], p[2], p[3], cmin, cmax));
       cmin_all = std::min(cmin_all, cmin);
       cmax_all = std::max(cmax_all, cmax);
-      jl = std::min(jl, LDC::tetrahedron_joe_liu(p[0], p[1], p[2], p[3]));
-      worst = std::min(worst, improvement_quality_3(p[0], p[1], p[2], p[3]));
+      double j, s;
+      improvement_shape_parts_3(p[0], p[1], p[2], p[3], j, s);
+      EXPECT_EQ(j, LDC::tetrahedron_joe_liu(p[0], p[1], p[2], p[3]));
+      EXPECT_NEAR(s, 1 / LDC::tetrahedron_quality(p[0], p[1], p[2], p[3]).edge_ratio, 1e-12);
+      jl = std::min(jl, j);
+      sl = std::min(sl, s);
+      worst = std::min(worst, improvement_quality_3(p[0], p[1], p[2], p[3], edge_ratio));
     }
     const double d = improvement_quality_from_cosines_3(cmin_all, cmax_all);
-    EXPECT_EQ(improvement_quality_from_parts_3(d, jl), worst) << "star " << n;
+    EXPECT_EQ(improvement_quality_from_parts_3(d, jl, sl, edge_ratio), worst) << "star " << n;
     (d < worst + 1e-12 ? by_angle : by_shape) += 1;
+    by_edges += edge_ratio && improvement_quality_from_parts_3(d, jl) > worst + 1e-12;
   }
   EXPECT_GT(by_shape, 500u);
   EXPECT_GT(by_angle, 500u);
+  EXPECT_GT(by_edges, 100u);
 }
 
 // Above the 15 degree floor a tetrahedron scores its shape: a needle of good angles is below a
@@ -512,6 +528,27 @@ TEST(Improvement, WorstJoeLiuRisesWhileTheAnglesHold)
   }
 }
 
+// The needle rounds count the edge ratio too: a 24^3 polycrystal of 6 grains, whose adaptive mesh
+// the plain rounds leave at a worst edge ratio of 6.41 (measured with the needle rounds switched
+// off), is brought to issue 9's 6, its angles and Joe-Liu parameter kept.
+TEST(Improvement, NeedleRoundsBringTheEdgeRatioToSix)
+{
+  const auto img = LDC::voronoi_polycrystal_3({24, 24, 24}, 6, 1);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  // The interface distance the mesher gives its own improvement (0.4 voxel).
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(m, params::improvement_interface_distance(0.4));
+  LDC::Mesh_statistics_3 q0, q1;
+  LDC::compute_mesh_quality_3(m, q0);
+  LDC::compute_mesh_quality_3(im, q1);
+  EXPECT_GT(q0.edge_ratio.max, 10.0);
+  EXPECT_LE(q1.edge_ratio.max, 6.0);
+  EXPECT_GE(q1.min_dihedral.min, 20.0);
+  EXPECT_LE(q1.max_dihedral.max, 150.0);
+  EXPECT_GE(q1.joe_liu.min, 0.29);
+  EXPECT_EQ(count_not_positive_epeck(im), 0u);
+  EXPECT_EQ(neutral_failures(im, img), 0u);
+}
+
 TEST(Improvement, VolumeBudgetBoundsEveryMaterialsChange)
 {
   // Unbounded, interface moves change some material's volume by more than 1e-4 of it; with
@@ -705,7 +742,7 @@ TEST(Improvement, SliverOverAnInterfaceFlipsTheInterfaceEdge)
   EXPECT_EQ(relabeler.edge_flips, 1u);
   for(std::size_t i = 0; i < strata.size(); ++i) EXPECT_EQ(strata[i].kind, before[i].kind) << i;
   EXPECT_EQ(unoriented_interfaces(improvement_complex_to_mesh_3(C)), (std::set<std::array<std::uint32_t, 5>>{{v, x, y, 1, 2}, {w, x, y, 1, 2}}));
-  const double q0 = Cell_flipper_3::quality(sliver);
+  const double q0 = C.quality(sliver);
   ASSERT_TRUE(flipper.improve(sliver));
   const Mesh im = improvement_complex_to_mesh_3(C);
   EXPECT_EQ(im.tetrahedra.size(), 4u);

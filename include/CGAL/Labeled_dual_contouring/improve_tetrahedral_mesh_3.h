@@ -41,8 +41,8 @@ struct Improvement_statistics_3
   std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
   std::array<std::size_t, 8> group_vertices{}, group_movable{};
-  /// The improvement's measure: min(min dihedral, 0.6 (180 - max dihedral)) in degrees, or where
-  /// that is at least 18, the smaller of it and 18 + (20/3) Joe-Liu.
+  /// The improvement's measure (of its first rounds): min(min dihedral, 0.6 (180 - max dihedral))
+  /// in degrees, or where that is at least 18, the smaller of it and 18 + (20/3) Joe-Liu.
   double worst_quality_before = 0, worst_quality_after = 0;
   double seconds = 0;
 };
@@ -72,7 +72,8 @@ double mesher_interface_distance_3(const Spacing& h)
 /// tetrahedra positive under the exact `CGAL::orientation` and strictly raises the worst quality
 /// it touches (min(min dihedral, 0.6 (180 - max dihedral)) in degrees; where that is at least 18,
 /// the smaller of it and 18 + (20/3) Joe-Liu, so that needles of good angles are improved without
-/// taking a tetrahedron under 18 degrees); sheet vertices stay on the unimproved interfaces, curve vertices on the unimproved
+/// taking a tetrahedron under 18 degrees; in as many needle rounds after the first ones also at
+/// most 18 + 12 (shortest / longest edge), so that edge ratio 6 scores 20 too); sheet vertices stay on the unimproved interfaces, curve vertices on the unimproved
 /// junction curves and junction points where they are (with an interface distance D: curve
 /// vertices and junction points within D of them), box vertices exactly on their planes; a
 /// tetrahedron changes material only across an interface it is folded over, where each of the two
@@ -83,7 +84,7 @@ double mesher_interface_distance_3(const Spacing& h)
 /// renumbered without the contracted vertices, in the order of the rest (vertices inserted by
 /// splits come last).
 ///
-/// Named parameters: `improvement_rounds` (default 6), `improvement_threshold` (tetrahedra of a
+/// Named parameters: `improvement_rounds` (default 6, then as many needle rounds), `improvement_threshold` (tetrahedra of a
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
 /// volume changes by more than this fraction of it; default 0.004), `improvement_interface_distance`
 /// (the centre of an interface face a move changes stays this close to the input's interfaces,
@@ -142,7 +143,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   auto worst_quality = [&] {
     double w = 180;
     for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it)
-      if(!C.is_infinite(it)) w = std::min(w, Cell_flipper_3::quality(Cell_handle(it)));
+      if(!C.is_infinite(it)) w = std::min(w, C.quality(Cell_handle(it)));
     return w;
   };
   stats.worst_quality_before = worst_quality();
@@ -182,68 +183,83 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       }
     return moved;
   };
-  for(; round < np.improvement_rounds_; ++round) {
-    bad.clear();
-    for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
-      if(C.is_infinite(it)) continue;
-      if(round > 0 && changed[it->vertex(0)->info()] < round && changed[it->vertex(1)->info()] < round &&
-         changed[it->vertex(2)->info()] < round && changed[it->vertex(3)->info()] < round)
-        continue;
-      const double q = Cell_flipper_3::quality(Cell_handle(it));
-      if(!scheduled(Cell_handle(it), q)) continue;
-      Bad b{q, {it->vertex(0)->info(), it->vertex(1)->info(), it->vertex(2)->info(), it->vertex(3)->info()}};
-      std::sort(b.v.begin(), b.v.end());
-      bad.push_back(b);
-    }
-    if(bad.empty()) break;
-    std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.q != b.q ? a.q < b.q : a.v < b.v; });
-    ++stats.rounds;
-    std::size_t changes = 0;
-    const double r0 = round_start(round), r1 = round_start(round + 1);
-    std::size_t treated = 0;
-    for(const Bad& b : bad) {
-      if((++treated & 1023) == 0) progress.reach(r0 + (r1 - r0) * double(treated) / double(bad.size()));
-      Cell_handle c;
-      int i0, i1, i2, i3;
-      const Vertex_handle* V = &C.vertices[0];
-      if(V[b.v[0]] == Vertex_handle() || V[b.v[1]] == Vertex_handle() || V[b.v[2]] == Vertex_handle() ||
-         V[b.v[3]] == Vertex_handle())
-        continue; // contracted
-      if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
-      if(!scheduled(c, Cell_flipper_3::quality(c))) continue;
-      if(flipped(c, b)) {
-        ++changes;
-        continue;
+  // Rounds [first, last): the first looks at every cell, the others at those around a change.
+  auto run_rounds = [&](int first, int last) {
+    for(round = first; round < last; ++round) {
+      bad.clear();
+      for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
+        if(C.is_infinite(it)) continue;
+        if(round > first && changed[it->vertex(0)->info()] < round && changed[it->vertex(1)->info()] < round &&
+           changed[it->vertex(2)->info()] < round && changed[it->vertex(3)->info()] < round)
+          continue;
+        const double q = C.quality(Cell_handle(it));
+        if(!scheduled(Cell_handle(it), q)) continue;
+        Bad b{q, {it->vertex(0)->info(), it->vertex(1)->info(), it->vertex(2)->info(), it->vertex(3)->info()}};
+        std::sort(b.v.begin(), b.v.end());
+        bad.push_back(b);
       }
-      if(collapsed(c)) {
-        ++changes;
-        continue;
-      }
-      changes += smoothed(b);
-      // Folded over an interface: across it, if a flip or a move then helps.
-      Cell_relabeler_3::Change across;
-      if(Cell_flipper_3::quality(c) < threshold && relabeler.relabel(c, across)) {
+      if(bad.empty()) break;
+      std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.q != b.q ? a.q < b.q : a.v < b.v; });
+      ++stats.rounds;
+      std::size_t changes = 0;
+      const double r0 = round_start(round), r1 = round_start(round + 1);
+      std::size_t treated = 0;
+      for(const Bad& b : bad) {
+        if((++treated & 1023) == 0) progress.reach(r0 + (r1 - r0) * double(treated) / double(bad.size()));
+        Cell_handle c;
+        int i0, i1, i2, i3;
+        const Vertex_handle* V = &C.vertices[0];
+        if(V[b.v[0]] == Vertex_handle() || V[b.v[1]] == Vertex_handle() || V[b.v[2]] == Vertex_handle() ||
+           V[b.v[3]] == Vertex_handle())
+          continue; // contracted
+        if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
+        if(!scheduled(c, C.quality(c))) continue;
         if(flipped(c, b)) {
           ++changes;
           continue;
         }
-        if(smoothed(b)) ++changes;
-        else relabeler.undo(across);
+        if(collapsed(c)) {
+          ++changes;
+          continue;
+        }
+        changes += smoothed(b);
+        // Folded over an interface: across it, if a flip or a move then helps.
+        Cell_relabeler_3::Change across;
+        if(C.quality(c) < threshold && relabeler.relabel(c, across)) {
+          if(flipped(c, b)) {
+            ++changes;
+            continue;
+          }
+          if(smoothed(b)) ++changes;
+          else relabeler.undo(across);
+        }
+        // Four vertices that may not move freely: split an edge through the material instead.
+        bool pinned = true;
+        for(std::uint32_t v : b.v) pinned &= strata[v].kind != Move_kind_3::free;
+        if(pinned && C.quality(c) < threshold && splitter.improve(c)) {
+          ++changes;
+          const std::uint32_t nv = std::uint32_t(C.vertices.size() - 1);
+          changed.push_back(round + 1);
+          star.clear();
+          C.tds.incident_cells(C.vertices[nv], std::back_inserter(star));
+          for(Cell_handle n : star) mark_cell(n, round);
+        }
       }
-      // Four vertices that may not move freely: split an edge through the material instead.
-      bool pinned = true;
-      for(std::uint32_t v : b.v) pinned &= strata[v].kind != Move_kind_3::free;
-      if(pinned && Cell_flipper_3::quality(c) < threshold && splitter.improve(c)) {
-        ++changes;
-        const std::uint32_t nv = std::uint32_t(C.vertices.size() - 1);
-        changed.push_back(round + 1);
-        star.clear();
-        C.tds.incident_cells(C.vertices[nv], std::back_inserter(star));
-        for(Cell_handle n : star) mark_cell(n, round);
-      }
+      if(changes == 0) break;
     }
-    if(changes == 0) break;
-  }
+  };
+  const int rounds = np.improvement_rounds_;
+  run_rounds(0, rounds);
+  // Needle rounds: as many again with the edge ratio in the measure (quality_3.h), which counts
+  // only where the dihedral measure is 18 or more, so they cannot bring the worst angles under
+  // what the first rounds left or 18 degrees. In the first rounds the same measure had cost up
+  // to 2.4 degrees of worst angle; after them it took the worst edge ratio to 6 on most inputs
+  // (bench/README, "Edge ratio in needle rounds").
+  C.measure.edge_ratio = true;
+  std::fill(changed.begin(), changed.end(), 0);
+  run_rounds(rounds, 2 * rounds);
+  C.measure.edge_ratio = false;
+
   stats.flips_2_3 = flipper.counts.flips_2_3;
   stats.flips_3_2 = flipper.counts.flips_3_2;
   stats.edge_removals = flipper.counts.edge_removals;

@@ -65,7 +65,8 @@ struct Named_parameters
   /// Run improve_tetrahedral_mesh_3() (improve_triangle_mesh_2()) as the last stage of
   /// labeled_dual_contouring_3() (labeled_dual_contouring_2()).
   bool improve_quality_ = false;
-  /// Worst-first rounds of the improvement.
+  /// Worst-first rounds of the improvement (in 3D then as many needle rounds, with the edge ratio
+  /// in the measure).
   int improvement_rounds_ = 6;
   /// Elements of a lower quality, in degrees, are worked on: tetrahedra by
   /// min(min dihedral, 0.6 (180 - max dihedral)) (above 18 degrees at most 18 + (20/3) Joe-Liu),

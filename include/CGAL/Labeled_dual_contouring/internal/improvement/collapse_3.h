@@ -210,7 +210,7 @@ private:
         return false;
       }
       m_labels.push_back(c->info());
-      before = std::min(before, Cell_flipper_3::quality(c));
+      before = std::min(before, m_c.quality(c));
     }
     std::sort(m_labels.begin(), m_labels.end());
     m_labels.erase(std::unique(m_labels.begin(), m_labels.end()), m_labels.end());
@@ -320,7 +320,7 @@ private:
       if(s->has_vertex(u) || m_c.is_infinite(s)) continue;
       std::array<Point_3, 4> t;
       for(int k = 0; k < 4; ++k) t[k] = s->vertex(k) == v ? u->point() : s->vertex(k)->point();
-      after = std::min(after, improvement_quality_3(t[0], t[1], t[2], t[3]));
+      after = std::min(after, m_c.measure(t[0], t[1], t[2], t[3]));
       if(require_improvement && !(after > before)) return false;
       m_tets.push_back(t);
     }

@@ -45,14 +45,8 @@ public:
 
   Flip_counts_3 counts;
 
-  static double quality(const Tet& t)
-  {
-    return improvement_quality_3(t[0]->point(), t[1]->point(), t[2]->point(), t[3]->point());
-  }
-  static double quality(Cell_handle c)
-  {
-    return improvement_quality_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
-  }
+  double quality(const Tet& t) const { return m_c.measure(t[0]->point(), t[1]->point(), t[2]->point(), t[3]->point()); }
+  double quality(Cell_handle c) const { return m_c.quality(c); }
   static bool positive(const Tet& t)
   {
     return improvement_positive_3(t[0]->point(), t[1]->point(), t[2]->point(), t[3]->point());

@@ -91,7 +91,7 @@ private:
     } while(cc != done);
     double before = std::numeric_limits<double>::infinity();
     for(Cell_handle r : m_ring)
-      before = std::min(before, improvement_quality_3(r->vertex(0)->point(), r->vertex(1)->point(), r->vertex(2)->point(), r->vertex(3)->point()));
+      before = std::min(before, m_c.quality(r));
     // New tetrahedra: each ring cell with a, then b, replaced by the new vertex.
     m_tets.clear();
     for(Cell_handle r : m_ring)
@@ -108,7 +108,7 @@ private:
       double q = std::numeric_limits<double>::infinity();
       for(auto& t : m_tets) {
         t.first[t.second] = x;
-        q = std::min(q, improvement_quality_3(t.first[0], t.first[1], t.first[2], t.first[3]));
+        q = std::min(q, m_c.measure(t.first[0], t.first[1], t.first[2], t.first[3]));
       }
       return q;
     };

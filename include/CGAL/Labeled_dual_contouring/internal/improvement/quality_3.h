@@ -3,7 +3,7 @@
 #ifndef CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_QUALITY_3_H
 #define CGAL_LABELED_DUAL_CONTOURING_INTERNAL_IMPROVEMENT_QUALITY_3_H
 
-// The one quality measure every improvement operation maximises (the worst over the tetrahedra it
+// The quality measure every improvement operation maximises (the worst over the tetrahedra it
 // touches). Its dihedral part is d = min(smallest dihedral angle, 0.6 * (180 - largest dihedral
 // angle)) in degrees: both ends matter to solvers, and with the factor 0.6 the targets "min
 // dihedral >= 15, max <= 155" are the single condition d >= 15. Where d is at least
@@ -12,7 +12,11 @@
 // on, and an operation taken for it cannot take a tetrahedron it touches under 18 degrees. A
 // weighted Joe-Liu term for every tetrahedron cost up to 5.5 degrees of worst angle; floors of 15,
 // 17 and 19 degrees or a weight of 5 lost up to 4 (bench/README, "Needles of good angles in the
-// quality measure"). Legality never rests on it: that is the exact orientation test.
+// quality measure"). The needle rounds that follow the improvement's rounds count the edge ratio
+// too (`Improvement_measure_3::edge_ratio`): there, where d >= 18, also at most 18 + 12 / (edge
+// ratio), so that edge ratio 6 (issue 9's bound) scores 20 as well; in the first rounds the same
+// term cost up to 2.4 degrees of worst angle (bench/README, "Edge ratio in needle rounds").
+// Legality never rests on it: that is the exact orientation test.
 
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 
@@ -73,22 +77,56 @@ constexpr double improvement_shape_floor = 18;
 /// Degrees per unit of Joe-Liu parameter above `improvement_shape_floor`.
 constexpr double improvement_joe_liu_weight = 20.0 / 3;
 
-/// The quality from the dihedral measure d and the Joe-Liu parameter j. Monotone in both, so
-/// the worst over a set of tetrahedra is this function of the set's worst d and worst j.
-inline double improvement_quality_from_parts_3(double d, double j)
+/// Degrees per unit of shortest over longest edge above `improvement_shape_floor`, in the needle
+/// rounds: edge ratio 6 scores 20.
+constexpr double improvement_edge_ratio_weight = 12;
+
+/// The quality from the dihedral measure d, the Joe-Liu parameter j and the shortest over the
+/// longest edge s (counted only with `edge_ratio`). Monotone in each, so the worst over a set of
+/// tetrahedra is this function of the set's worst d, worst j and worst s.
+inline double improvement_quality_from_parts_3(double d, double j, double s = 1, bool edge_ratio = false)
 {
-  return d < improvement_shape_floor ? d : std::min(d, improvement_shape_floor + improvement_joe_liu_weight * j);
+  if(d < improvement_shape_floor) return d;
+  const double q = std::min(d, improvement_shape_floor + improvement_joe_liu_weight * j);
+  return edge_ratio ? std::min(q, improvement_shape_floor + improvement_edge_ratio_weight * s) : q;
 }
 
+/// The Joe-Liu parameter (the bits of Mesh_statistics_3) and the shortest over the longest edge.
 template <class P>
-double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3)
+void improvement_shape_parts_3(const P& p0, const P& p1, const P& p2, const P& p3, double& j, double& s)
+{
+  const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
+  const Tet_lengths_3 t(v);
+  j = t.joe_liu();
+  const auto e = std::minmax_element(t.l2, t.l2 + 6);
+  s = std::sqrt(*e.first / *e.second);
+}
+
+/// The measure, with or without the edge ratio (see above).
+template <class P>
+double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3, bool edge_ratio = false)
 {
   double cmin, cmax;
   if(!improvement_dihedral_cosines_3(p0, p1, p2, p3, cmin, cmax)) return -1.0;
   const double d = improvement_quality_from_cosines_3(cmin, cmax);
-  // The Joe-Liu parameter (the bits of Mesh_statistics_3) only where it can count.
-  return d < improvement_shape_floor ? d : improvement_quality_from_parts_3(d, tetrahedron_joe_liu(p0, p1, p2, p3));
+  // The shape only where it can count.
+  if(d < improvement_shape_floor) return d;
+  double j, s;
+  improvement_shape_parts_3(p0, p1, p2, p3, j, s);
+  return improvement_quality_from_parts_3(d, j, s, edge_ratio);
 }
+
+/// Which measure the operations maximise: every operation reads it from the complex it works on,
+/// and the improvement's driver switches it for its needle rounds.
+struct Improvement_measure_3
+{
+  bool edge_ratio = false;
+  template <class P>
+  double operator()(const P& p0, const P& p1, const P& p2, const P& p3) const
+  {
+    return improvement_quality_3(p0, p1, p2, p3, edge_ratio);
+  }
+};
 
 /// Whether `improvement_quality_3` is certainly at most `floor` without an acos: the cosine bounds
 /// of a floor lowered by 1e-7 degrees, far more than the rounding of acos and cos, so that a

@@ -294,10 +294,7 @@ public:
     return interface_deviation(vh, finite);
   }
 
-  double cell_quality(Cell_handle c) const
-  {
-    return improvement_quality_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
-  }
+  double cell_quality(Cell_handle c) const { return m_c.quality(c); }
 
 private:
   // The same over `finite`, vh's finite cells (the smoother's m_finite during a move).
@@ -325,7 +322,7 @@ private:
   // positions fail: the cell that was worst fails first, so it is tried first and the rest are
   // not evaluated. The star's worst dihedral measure is one function of the largest and
   // smallest cosines over the star (acos is monotone), and its worst quality one function of
-  // that and the star's smallest Joe-Liu parameter (improvement_quality_from_parts_3), so a
+  // that and the star's smallest Joe-Liu parameter and edge ratio (improvement_quality_from_parts_3), so a
   // trial takes two acos, not two per cell, and gives the bits the cells' own qualities give.
   double star_quality_above(double floor)
   {
@@ -351,10 +348,14 @@ private:
     }
     const double d = improvement_quality_from_cosines_3(cmin_all, cmax_all);
     if(!(d > floor) || d < improvement_shape_floor) return d;
-    double j = std::numeric_limits<double>::infinity();
-    for(Cell_handle c : m_finite)
-      j = std::min(j, tetrahedron_joe_liu(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point()));
-    return improvement_quality_from_parts_3(d, j);
+    double j = std::numeric_limits<double>::infinity(), s = 1;
+    for(Cell_handle c : m_finite) {
+      double jc, sc;
+      improvement_shape_parts_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), jc, sc);
+      j = std::min(j, jc);
+      s = std::min(s, sc);
+    }
+    return improvement_quality_from_parts_3(d, j, s, m_c.measure.edge_ratio);
   }
 
   Improvement_vector_3 gradient(Cell_handle c, Vertex_handle vh, double h) const
@@ -364,7 +365,7 @@ private:
     for(int i = 0; i < 4; ++i) p[i] = c->vertex(i)->point();
     return central_difference_gradient<3>(vec(p[iv]), h, [&](const Improvement_vector_3& y) {
       p[iv] = Point_3(y[0], y[1], y[2]);
-      return improvement_quality_3(p[0], p[1], p[2], p[3]);
+      return m_c.measure(p[0], p[1], p[2], p[3]);
     });
   }
 

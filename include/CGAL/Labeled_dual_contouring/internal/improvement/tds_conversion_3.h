@@ -12,6 +12,7 @@
 
 #include <CGAL/Labeled_dual_contouring/Hermite_data.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Triangulation_cell_base_with_info_3.h>
@@ -56,7 +57,14 @@ struct Improvement_complex_3
   /// cannot walk their star, so nothing touches them.
   std::vector<char> pinched;
 
+  /// The quality measure every operation on the complex maximises.
+  Improvement_measure_3 measure;
+
   bool is_infinite(Cell_handle c) const { return c->has_vertex(infinite); }
+  double quality(Cell_handle c) const
+  {
+    return measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+  }
 };
 
 // Parity of the permutation taking (0,1,2,3) to p.
