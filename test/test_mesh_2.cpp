@@ -1330,6 +1330,23 @@ TEST(Improvement_2, FreeVerticesMoveOntoSidesAndInterfacesAtWedges)
   }
 }
 
+// Where no move of a free vertex onto a segment raises the worst triangle alone, the best one
+// followed by smoothing around it may: an 80^2 Voronoi polycrystal of 20 grains reaches 20.04
+// degrees with one such move onto an interface (19.80 without the smoothing after it).
+TEST(Improvement_2, MovesOntoSegmentsWithSmoothingAfterThem)
+{
+  const Improved_voronoi_2 v(80, 20, 3);
+  const LDC::Triangle_mesh_2 &m = v.mesh, &b = v.improved;
+  expect_improvement_keeps_2(m, b, v.img, P::max_cell_size(16));
+  EXPECT_EQ(b.points.size(), m.points.size());
+  EXPECT_EQ(b.triangles.size(), m.triangles.size());
+  ASSERT_EQ(b.interface_segments.size(), m.interface_segments.size() + 1);
+  EXPECT_NE(b.segment_materials.back()[1], LDC::outside_label);
+  const LDC::Triangle_mesh_2 c = LDC::improve_triangle_mesh_2(m);
+  EXPECT_EQ(b.points, c.points);
+  EXPECT_EQ(b.triangles, c.triangles);
+}
+
 TEST(Improvement_2, RandomImagesStayValidNeverWorseAndDeterministic)
 {
   // Uniform and adaptive (tolerance 0.5 and topology only), background meshed and not.

@@ -13,6 +13,7 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <unordered_map>
 #include <utility>
 #include <vector>
@@ -32,7 +33,9 @@ namespace Labeled_dual_contouring {
 /// short interface segment between fixed junction points), or move one of its material-interior
 /// vertices onto a new point of an interface or rectangle segment opposite it in its star (the
 /// triangle there goes, the one across the segment is split; a wedge whose free vertex no
-/// neighbour can take): flips and smoothing alone could not lift those (bench/README.md, "2D:
+/// neighbour can take), that move followed by smoothing of the vertices around it where the
+/// move alone does not raise the worst triangle (undone unless the worst around them rises):
+/// flips and smoothing alone could not lift those (bench/README.md, "2D:
 /// edge splits and contractions", "2D: free vertices onto sides and interfaces"). A mesh the
 /// first rounds bring above the threshold keeps its vertices and triangles; otherwise the points
 /// are renumbered without the removed vertices, in the order of the rest (new vertices last),
@@ -143,7 +146,10 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
   // whose free vertex no neighbour can take, because the vertices along the interfaces are too
   // far, gets one on an interface near the junction instead. A search of the point along the
   // segment; on a rectangle side its coordinate there stays exact (p + f (q - p) with q - p = 0).
-  auto snapped = [&](std::uint32_t t, int round) {
+  // With `lookahead`, where no such move alone is taken: the best one, then two sweeps of
+  // smoothing over the vertices around it, kept if the worst triangle of their stars is above
+  // what it was, else undone (a copy of the state; only for the few triangles nothing else lifts).
+  auto snapped = [&](std::uint32_t t, int round, bool lookahead) {
     std::uint32_t bo = Triangle_complex_2::none;
     int bi = -1;
     double bq = -1;
@@ -175,11 +181,44 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
             }
           if(!moved) step *= 0.5;
         }
-        if(q > b && q > bq) { bq = q; bo = o; bi = i; bx = at(f); }
+        if((lookahead || q > b) && q > bq) { bq = q; bo = o; bi = i; bx = at(f); }
       }
     }
     if(bo == Triangle_complex_2::none) return false;
     const std::uint32_t v = C.tris[bo][bi], p = C.tris[bo][(bi + 1) % 3], q = C.tris[bo][(bi + 2) % 3];
+    // With lookahead: the move, then smoothing of the vertices around, kept only if the worst
+    // triangle around them is then above what it was (else everything is as before).
+    std::vector<std::uint32_t> around;
+    double region_before = std::numeric_limits<double>::infinity();
+    auto region_worst = [&](std::uint32_t centre) {
+      double w = std::numeric_limits<double>::infinity();
+      for(std::uint32_t o : C.star[centre]) w = std::min(w, C.quality(o));
+      for(std::uint32_t a : around)
+        for(std::uint32_t o : C.star[a]) w = std::min(w, C.quality(o));
+      return w;
+    };
+    struct Saved
+    {
+      Triangle_complex_2 complex;
+      std::vector<Vertex_stratum_2> strata;
+      std::vector<std::array<std::uint32_t, 2>> segments, segment_materials;
+      std::unordered_map<std::uint64_t, std::uint32_t> segment_at;
+      std::vector<int> changed;
+      std::vector<char> removed;
+      Vertex_smoother_2::Saved smoother;
+    };
+    std::unique_ptr<Saved> saved;
+    if(lookahead) {
+      for(std::uint32_t o : C.star[v])
+        for(std::uint32_t w : C.tris[o])
+          if(w != v) around.push_back(w);
+      if(C.across[bo][bi] != Triangle_complex_2::none)
+        for(std::uint32_t w : C.tris[C.across[bo][bi]]) around.push_back(w);
+      std::sort(around.begin(), around.end());
+      around.erase(std::unique(around.begin(), around.end()), around.end());
+      region_before = region_worst(v);
+      saved.reset(new Saved{C, strata, segments, segment_materials, segment_at, changed, removed, smoother.save()});
+    }
     const bool boundary = C.across[bo][bi] == Triangle_complex_2::none;
     const std::uint32_t e = segment_at.at(edge_key(p, q));
     const std::uint32_t n = C.snap(bo, bi, bx);
@@ -210,6 +249,25 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     segment_at[edge_key(n, ends[1])] = std::uint32_t(segments.size());
     segments.push_back({n, ends[1]});
     segment_materials.push_back(segment_materials[e]);
+    if(lookahead) {
+      for(int pass = 0; pass < 2; ++pass) {
+        smoother.smooth(n);
+        for(std::uint32_t a : around) smoother.smooth(a);
+      }
+      if(!(region_worst(n) > region_before)) {
+        C = std::move(saved->complex);
+        strata = std::move(saved->strata);
+        segments = std::move(saved->segments);
+        segment_materials = std::move(saved->segment_materials);
+        segment_at = std::move(saved->segment_at);
+        changed = std::move(saved->changed);
+        removed = std::move(saved->removed);
+        smoother.restore(std::move(saved->smoother));
+        return false;
+      }
+      for(std::uint32_t a : around)
+        for(std::uint32_t o : C.star[a]) mark(o, round);
+    }
     for(std::uint32_t o : C.star[n]) mark(o, round);
     return true;
   };
@@ -259,7 +317,7 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
           ++changes;
           for(std::uint32_t t : C.star[v]) mark(t, round);
         }
-      if(refine && !C.is_dead(b.t) && C.quality(b.t) < threshold && (contracted(b.t, round) || split(b.t, round) || snapped(b.t, round))) ++changes;
+      if(refine && !C.is_dead(b.t) && C.quality(b.t) < threshold && (contracted(b.t, round) || split(b.t, round) || snapped(b.t, round, false) || snapped(b.t, round, true))) ++changes;
     }
     return changes;
   };

@@ -44,6 +44,22 @@ public:
 
   std::size_t moves = 0;
 
+  /// What a trial the caller may take back changes: the reference positions, the budget's
+  /// charges and the count of moves.
+  struct Saved
+  {
+    std::vector<Point_2> ref;
+    Material_budget budget;
+    std::size_t moves;
+  };
+  Saved save() const { return {m_ref, m_budget, moves}; }
+  void restore(Saved s)
+  {
+    m_ref = std::move(s.ref);
+    m_budget = std::move(s.budget);
+    moves = s.moves;
+  }
+
   /// The vertex just appended to the complex is its own unimproved position.
   void add_vertex() { m_ref.push_back(m_c.points.back()); }
 
