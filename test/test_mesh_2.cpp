@@ -1421,3 +1421,48 @@ TEST(RobustPredicates_2, FlipRefusesWhatTheExactPredicateRejects)
   EXPECT_GT(mismatches, 0u) << "no configuration where the double orientation is wrong";
   EXPECT_GT(refused_mismatches, 0u) << "no flip the double test would have accepted wrongly";
 }
+
+// The same for a move of a free vertex r onto a point x of the segment qp opposite it: its other
+// triangle (r, p, w) becomes (x, p, w), with w within rounding error of the line through x and p.
+// The move must be refused where the exact predicate finds (x, p, w) not counterclockwise, also
+// where the double determinant does.
+TEST(RobustPredicates_2, MoveOntoASegmentRefusesWhatTheExactPredicateRejects)
+{
+  using LDC::internal::Triangle_complex_2;
+  typedef LDC::Triangle_mesh_2::Point_2 Point_2;
+  auto naive = [](const Point_2& a, const Point_2& b, const Point_2& c) {
+    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+  };
+  std::uint64_t seed = 2027;
+  auto uniform = [&seed] {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) * (1.0 / 9007199254740992.0);
+  };
+  std::size_t trials = 0, accepted = 0, refused_mismatches = 0;
+  for(int t = 0; t < 4000; ++t) {
+    const Point_2 q(0.1 + 1e-3 * uniform(), 0.3 + 1e-3 * uniform()), p(1.7 + 1e-3 * uniform(), 0.9 + 1e-3 * uniform());
+    const Point_2 r(0.9, -1.5);
+    const double f = 0.3 + 0.4 * uniform();
+    const Point_2 x(q.x() + f * (p.x() - q.x()), q.y() + f * (p.y() - q.y()));
+    // w beyond p on the line x p, then moved by a few units in the last place.
+    const double k = 1.2 + 0.6 * uniform();
+    const Point_2 w(x.x() + k * (p.x() - x.x()) + (uniform() - 0.5) * 4e-15, x.y() + k * (p.y() - x.y()) + (uniform() - 0.5) * 4e-15);
+    LDC::Triangle_mesh_2 m;
+    m.points = {r, p, q, w};
+    m.triangles = {{0, 1, 2}, {0, 3, 1}};
+    m.triangle_materials = {1, 1};
+    if(CGAL::orientation(r, p, q) != CGAL::LEFT_TURN || CGAL::orientation(r, w, p) != CGAL::LEFT_TURN) continue;
+    ++trials;
+    Triangle_complex_2 C(m);
+    // Vertex 0 (r) of triangle 0 is opposite pq; its other triangle (r, w, p) becomes (x, w, p).
+    const bool exact = CGAL::orientation(x, w, p) == CGAL::LEFT_TURN;
+    const bool by_double = naive(x, w, p) > 0;
+    const bool legal = C.snap_quality(0, 0, x) >= 0;
+    if(!exact) EXPECT_FALSE(legal) << t;
+    accepted += legal;
+    refused_mismatches += !exact && by_double && !legal;
+  }
+  EXPECT_GT(trials, 3000u);
+  EXPECT_GT(accepted, 0u);
+  EXPECT_GT(refused_mismatches, 0u) << "no move the double test would have accepted wrongly";
+}
