@@ -1369,6 +1369,25 @@ TEST(Improvement_2, RandomImagesStayValidNeverWorseAndDeterministic)
   EXPECT_GT(improved, 20u);
 }
 
+namespace {
+// The double determinant the exact predicate guards against, and a seeded uniform draw in [0, 1)
+// (an LCG, the same sequence everywhere), for the near-degenerate configurations below.
+double naive_orientation_2(const LDC::Triangle_mesh_2::Point_2& a, const LDC::Triangle_mesh_2::Point_2& b,
+                           const LDC::Triangle_mesh_2::Point_2& c)
+{
+  return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
+}
+struct Uniform_lcg
+{
+  std::uint64_t seed;
+  double operator()()
+  {
+    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
+    return double(seed >> 11) * (1.0 / 9007199254740992.0);
+  }
+};
+} // namespace
+
 // The 2D counterpart of RobustPredicates.FlipRefusesWhatTheExactPredicateRejects (3D): a flip of
 // pq in the quadrilateral r p s q where s lies within rounding error of the line through r and p,
 // so the new triangle (r, p, s) is nearly flat. A flip the exact predicate rejects must be refused,
@@ -1378,14 +1397,8 @@ TEST(RobustPredicates_2, FlipRefusesWhatTheExactPredicateRejects)
 {
   using LDC::internal::Triangle_complex_2;
   typedef LDC::Triangle_mesh_2::Point_2 Point_2;
-  auto naive = [](const Point_2& a, const Point_2& b, const Point_2& c) {
-    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-  };
-  std::uint64_t seed = 2026;
-  auto uniform = [&seed] {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return double(seed >> 11) * (1.0 / 9007199254740992.0);
-  };
+  const auto naive = naive_orientation_2;
+  Uniform_lcg uniform{2026};
   std::size_t trials = 0, accepted = 0, mismatches = 0, refused_mismatches = 0;
   for(int t = 0; t < 4000; ++t) {
     const Point_2 r(0.1 + 1e-3 * uniform(), 0.3 + 1e-3 * uniform()), p(1.7 + 1e-3 * uniform(), 0.9 + 1e-3 * uniform());
@@ -1430,14 +1443,8 @@ TEST(RobustPredicates_2, MoveOntoASegmentRefusesWhatTheExactPredicateRejects)
 {
   using LDC::internal::Triangle_complex_2;
   typedef LDC::Triangle_mesh_2::Point_2 Point_2;
-  auto naive = [](const Point_2& a, const Point_2& b, const Point_2& c) {
-    return (b.x() - a.x()) * (c.y() - a.y()) - (b.y() - a.y()) * (c.x() - a.x());
-  };
-  std::uint64_t seed = 2027;
-  auto uniform = [&seed] {
-    seed = seed * 6364136223846793005ull + 1442695040888963407ull;
-    return double(seed >> 11) * (1.0 / 9007199254740992.0);
-  };
+  const auto naive = naive_orientation_2;
+  Uniform_lcg uniform{2027};
   std::size_t trials = 0, accepted = 0, refused_mismatches = 0;
   for(int t = 0; t < 4000; ++t) {
     const Point_2 q(0.1 + 1e-3 * uniform(), 0.3 + 1e-3 * uniform()), p(1.7 + 1e-3 * uniform(), 0.9 + 1e-3 * uniform());

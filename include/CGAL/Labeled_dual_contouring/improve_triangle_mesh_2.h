@@ -137,9 +137,8 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
   // Interface segments (the rectangle's too) as they are split, and the one on each edge.
   std::vector<std::array<std::uint32_t, 2>> segments = mesh.interface_segments;
   std::vector<std::array<std::uint32_t, 2>> segment_materials = mesh.segment_materials;
-  auto edge_key = [](std::uint64_t a, std::uint64_t b) { return a < b ? (a << 32) | b : (b << 32) | a; };
   std::unordered_map<std::uint64_t, std::uint32_t> segment_at;
-  for(std::uint32_t e = 0; e < segments.size(); ++e) segment_at[edge_key(segments[e][0], segments[e][1])] = e;
+  for(std::uint32_t e = 0; e < segments.size(); ++e) segment_at[Triangle_complex_2::edge_key(segments[e][0], segments[e][1])] = e;
   // The best move of a free vertex v of t onto a new point of an interface or rectangle segment
   // opposite it in its star (the triangle there goes, the one across is split), if the worst
   // triangle left is above the worst of v's star and of that one: a wedge at a fixed junction
@@ -156,13 +155,15 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     Triangle_complex_2::Point_2 bx;
     for(std::uint32_t v : C.tris[t]) {
       if(strata[v].kind != Move_kind_2::free) continue;
+      // With lookahead the comparison is with the region's worst after smoothing, below.
       double before = std::numeric_limits<double>::infinity();
-      for(std::uint32_t o : C.star[v]) before = std::min(before, C.quality(o));
+      if(!lookahead)
+        for(std::uint32_t o : C.star[v]) before = std::min(before, C.quality(o));
       for(std::uint32_t o : C.star[v]) {
         const int i = int(std::find(C.tris[o].begin(), C.tris[o].end(), v) - C.tris[o].begin());
-        if(C.flippable(o, i) || segment_at.count(edge_key(C.tris[o][(i + 1) % 3], C.tris[o][(i + 2) % 3])) == 0) continue;
+        if(C.flippable(o, i) || segment_at.count(Triangle_complex_2::edge_key(C.tris[o][(i + 1) % 3], C.tris[o][(i + 2) % 3])) == 0) continue;
         const std::uint32_t u = C.across[o][i];
-        const double b = u == Triangle_complex_2::none ? before : std::min(before, C.quality(u));
+        const double b = lookahead || u == Triangle_complex_2::none ? before : std::min(before, C.quality(u));
         const auto& P = C.points[C.tris[o][(i + 1) % 3]];
         const auto& Q = C.points[C.tris[o][(i + 2) % 3]];
         auto at = [&](double f) { return Triangle_complex_2::Point_2(P.x() + f * (Q.x() - P.x()), P.y() + f * (Q.y() - P.y())); };
@@ -220,7 +221,7 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
       saved.reset(new Saved{C, strata, segments, segment_materials, segment_at, changed, removed, smoother.save()});
     }
     const bool boundary = C.across[bo][bi] == Triangle_complex_2::none;
-    const std::uint32_t e = segment_at.at(edge_key(p, q));
+    const std::uint32_t e = segment_at.at(Triangle_complex_2::edge_key(p, q));
     const std::uint32_t n = C.snap(bo, bi, bx);
     smoother.add_vertex();
     Vertex_stratum_2 st;
@@ -243,10 +244,10 @@ inline Triangle_mesh_2 improve_triangle_mesh_2(const Triangle_mesh_2& mesh,
     changed.push_back(round + 1);
     removed.push_back(0);
     const std::array<std::uint32_t, 2> ends = segments[e];
-    segment_at.erase(edge_key(p, q));
+    segment_at.erase(Triangle_complex_2::edge_key(p, q));
     segments[e] = {ends[0], n};
-    segment_at[edge_key(ends[0], n)] = e;
-    segment_at[edge_key(n, ends[1])] = std::uint32_t(segments.size());
+    segment_at[Triangle_complex_2::edge_key(ends[0], n)] = e;
+    segment_at[Triangle_complex_2::edge_key(n, ends[1])] = std::uint32_t(segments.size());
     segments.push_back({n, ends[1]});
     segment_materials.push_back(segment_materials[e]);
     if(lookahead) {

@@ -91,13 +91,17 @@ inline double improvement_quality_from_parts_3(double d, double j, double s = 1,
   return edge_ratio ? std::min(q, improvement_shape_floor + improvement_edge_ratio_weight * s) : q;
 }
 
-/// The Joe-Liu parameter (the bits of Mesh_statistics_3) and the shortest over the longest edge.
+/// The Joe-Liu parameter (the bits of Mesh_statistics_3) and, with `edge_ratio`, the shortest over
+/// the longest edge (else 1: the quality's hot loops skip the root where it does not count).
 template <class P>
-void improvement_shape_parts_3(const P& p0, const P& p1, const P& p2, const P& p3, double& j, double& s)
+void improvement_shape_parts_3(const P& p0, const P& p1, const P& p2, const P& p3, double& j, double& s,
+                               bool edge_ratio = true)
 {
   const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
   const Tet_lengths_3 t(v);
   j = t.joe_liu();
+  s = 1;
+  if(!edge_ratio) return;
   const auto e = std::minmax_element(t.l2, t.l2 + 6);
   s = std::sqrt(*e.first / *e.second);
 }
@@ -112,7 +116,7 @@ double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3,
   // The shape only where it can count.
   if(d < improvement_shape_floor) return d;
   double j, s;
-  improvement_shape_parts_3(p0, p1, p2, p3, j, s);
+  improvement_shape_parts_3(p0, p1, p2, p3, j, s, edge_ratio);
   return improvement_quality_from_parts_3(d, j, s, edge_ratio);
 }
 

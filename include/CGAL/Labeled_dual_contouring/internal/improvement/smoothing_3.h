@@ -351,7 +351,8 @@ private:
     double j = std::numeric_limits<double>::infinity(), s = 1;
     for(Cell_handle c : m_finite) {
       double jc, sc;
-      improvement_shape_parts_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), jc, sc);
+      improvement_shape_parts_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), jc, sc,
+                                m_c.measure.edge_ratio);
       j = std::min(j, jc);
       s = std::min(s, sc);
     }

@@ -39,6 +39,9 @@ struct Triangle_complex_2
   std::vector<std::array<std::uint32_t, 3>> across; // triangle across the edge opposite vertex i, or none
   std::vector<std::vector<std::uint32_t>> star;     // triangles around each vertex
 
+  /// The key of the undirected edge ab.
+  static std::uint64_t edge_key(std::uint64_t a, std::uint64_t b) { return a < b ? (a << 32) | b : (b << 32) | a; }
+
   explicit Triangle_complex_2(const Triangle_mesh_2& m)
     : points(m.points), tris(m.triangles), material(m.triangle_materials), across(m.triangles.size()), star(m.points.size())
   {
@@ -47,9 +50,7 @@ struct Triangle_complex_2
     h.reserve(3 * tris.size());
     for(std::uint32_t t = 0; t < tris.size(); ++t)
       for(int i = 0; i < 3; ++i) {
-        std::uint64_t a = tris[t][(i + 1) % 3], b = tris[t][(i + 2) % 3];
-        if(a > b) std::swap(a, b);
-        h.push_back({(a << 32) | b, t, i});
+        h.push_back({edge_key(tris[t][(i + 1) % 3], tris[t][(i + 2) % 3]), t, i});
         across[t][i] = none;
       }
     std::sort(h.begin(), h.end(), [](const Half& x, const Half& y) { return x.key != y.key ? x.key < y.key : x.t < y.t; });
