@@ -116,8 +116,8 @@ void mesh_one(const Image& image, const Setting& s, bool validate, bool hausdorf
     const LDC::Tetrahedral_mesh_3 uni = LDC::labeled_dual_contouring_3(image, LDC::parameters::adaptive(false));
     const auto& sp = image.spacing();
     const double vox = std::min(std::min(double(sp[0]), double(sp[1])), double(sp[2]));
-    r.put("hausdorff_to_uniform", ldc_bench::interface_distance(mesh, uni) / vox);
-    r.put("hausdorff_from_uniform", ldc_bench::interface_distance(uni, mesh) / vox);
+    r.put("hausdorff_to_uniform", ldc_bench::interface_distance(mesh, uni, 0.25 * vox) / vox);
+    r.put("hausdorff_from_uniform", ldc_bench::interface_distance(uni, mesh, 0.25 * vox) / vox);
   }
   if(validate) {
     auto vp = LDC::parameters::adaptive(s.adaptive);

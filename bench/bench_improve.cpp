@@ -95,6 +95,74 @@ bool box_planar(const Mesh& m)
   return true;
 }
 
+// The paper's two connectivity rules (Zhang & Qian 2012, section 6): a tetrahedron should have at
+// most one edge on a junction curve (an edge around which three or more interface or box faces
+// meet), and no material-interior vertex should have only four tetrahedra. Counted on the TDS of
+// the mesh, whose infinite cells carry the box's label, so curves on the box faces count too.
+struct Connectivity_figures
+{
+  std::size_t junction_edges = 0, two_junction_edge_tets = 0, two_on_one_curve = 0, valence_4 = 0;
+  double worst_two_junction_edge_quality = 180;
+};
+
+Connectivity_figures connectivity_figures(const Mesh& m)
+{
+  using namespace LDC::internal;
+  Connectivity_figures f;
+  Improvement_complex_3 C;
+  build_improvement_complex_3(m, C);
+  std::vector<std::uint64_t> junction;
+  for(auto e = C.tds.edges_begin(); e != C.tds.edges_end(); ++e) {
+    const auto a = e->first->vertex(e->second), b = e->first->vertex(e->third);
+    if(a == C.infinite || b == C.infinite) continue;
+    int changes = 0;
+    auto cc = C.tds.incident_cells(*e), done = cc;
+    do {
+      auto next = cc;
+      ++next;
+      changes += cc->info() != next->info();
+      cc = next;
+    } while(cc != done);
+    if(changes >= 3) {
+      const std::uint64_t i = a->info(), j = b->info();
+      junction.push_back(std::min(i, j) << 32 | std::max(i, j));
+    }
+  }
+  std::sort(junction.begin(), junction.end());
+  f.junction_edges = junction.size();
+  auto is_junction = [&](std::uint64_t i, std::uint64_t j) {
+    return std::binary_search(junction.begin(), junction.end(), std::min(i, j) << 32 | std::max(i, j));
+  };
+  const auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
+  for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
+    const auto& T = m.tetrahedra[t];
+    int n = 0, shared[4] = {0, 0, 0, 0};
+    for(int i = 0; i < 4; ++i)
+      for(int j = i + 1; j < 4; ++j)
+        if(is_junction(T[i], T[j])) { ++n; ++shared[i]; ++shared[j]; }
+    if(n < 2) continue;
+    ++f.two_junction_edge_tets;
+    // Two junction edges at a curve vertex of it (consecutive edges of one curve): the case the
+    // paper means, a large angle between them. Elsewhere they are edges of two curves through a
+    // junction point, or of curves on two faces of the tetrahedron.
+    for(int i = 0; i < 4; ++i)
+      if(shared[i] >= 2 && strata[T[i]].kind == Move_kind_3::curve) { ++f.two_on_one_curve; break; }
+    f.worst_two_junction_edge_quality = std::min(
+        f.worst_two_junction_edge_quality, LDC::tetrahedron_quality(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]).min_dihedral);
+  }
+  for(std::size_t v = 0; v < strata.size(); ++v)
+    if(strata[v].group == 4 && C.tds.degree(C.vertices[v]) == 4) ++f.valence_4;
+  return f;
+}
+
+void print_connectivity(const char* what, const Connectivity_figures& f)
+{
+  std::printf("  %-9s junction edges %zu, tets with two or more of them %zu (%zu with two at a curve vertex; worst min dihedral %.2f), "
+              "material-interior vertices of valence 4: %zu\n",
+              what, f.junction_edges, f.two_junction_edge_tets, f.two_on_one_curve,
+              f.two_junction_edge_tets ? f.worst_two_junction_edge_quality : 0.0, f.valence_4);
+}
+
 void print(const char* what, const Figures& f, double secs, const std::string& verdict)
 {
   std::printf("  %-9s tets %8zu  min dihedral worst %6.2f mean %5.2f  max dihedral worst %6.2f mean %6.2f  Joe-Liu %.3f"
@@ -131,6 +199,10 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
   };
   print("before", figures(m), mesh_s, verdict(m, true));
   print("improved", figures(im), imp_s, verdict(im, false));
+  print_connectivity("before", connectivity_figures(m));
+  print_connectivity("improved", connectivity_figures(im));
+  const auto& sp = oracle.spacing();
+  const double vox = std::min(std::min(double(sp[0]), double(sp[1])), double(sp[2]));
   const auto v0 = volumes(m), v1 = volumes(im);
   double worst = 0;
   for(const auto& e : v0) {
@@ -138,12 +210,12 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
     const double a = it == v1.end() ? 0 : it->second;
     worst = std::max(worst, std::abs(a - e.second) / e.second);
   }
-  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals, %zu edge splits, %zu collapses (%zu on interfaces, %zu on the box), %zu tents removed, %zu interface flips; time %.2fx meshing\n",
-              st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.edge_collapses, st.interface_collapses, st.box_collapses, st.tent_removals, st.interface_flips, imp_s / mesh_s);
+  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals, %zu edge splits, %zu collapses (%zu on interfaces, %zu on the box), %zu tents removed, %zu interface flips, tetrahedra with two edges on one curve %zu -> %zu; time %.2fx meshing\n",
+              st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.edge_collapses, st.interface_collapses, st.box_collapses, st.tent_removals, st.interface_flips, st.two_curve_edge_tetrahedra, st.two_curve_edge_tetrahedra_left, imp_s / mesh_s);
   std::printf("  groups (vertices/movable):");
   for(int g = 1; g <= 7; ++g) std::printf(" %d: %zu/%zu", g, st.group_vertices[g], st.group_movable[g]);
   std::printf("\n  worst material volume change %.4f%%, interface displacement %.4f voxel, box faces planar: %s\n",
-              100 * worst, ldc_bench::interface_distance(im, m), box_planar(im) ? "yes" : "NO");
+              100 * worst, ldc_bench::interface_distance(im, m, 0.25 * vox) / vox, box_planar(im) ? "yes" : "NO");
   if(std::getenv("LDC_BENCH_WORST")) {
     // The worst tetrahedra left and the groups of their vertices.
     using namespace LDC::internal;

@@ -19,9 +19,14 @@
 namespace ldc_bench {
 
 // Largest distance from an interface triangle of `from` to the interface triangles of `to`
-// (one-sided Hausdorff distance, sampled at the vertices and centroids of `from`'s triangles).
+// (one-sided Hausdorff distance), sampled on each triangle of `from` at the points of a barycentric
+// grid of at most `step` between neighbours (corners included; at most 32 intervals per side).
+// The distance to a set of triangles is 1-Lipschitz, so the true figure is at most the sampled
+// one plus step / sqrt(3). Sampling the corners and centroids alone, as the first version did,
+// missed the inside of large faces on curved interfaces (0.40 reported where 0.79 was reached,
+// bench/README "Interface distance inside the faces").
 inline double interface_distance(const CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3& from,
-                                 const CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3& to)
+                                 const CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3& to, double step)
 {
   typedef CGAL::Labeled_dual_contouring::Tetrahedral_mesh_3::Kernel K;
   typedef std::vector<K::Triangle_3>::const_iterator It;
@@ -36,7 +41,14 @@ inline double interface_distance(const CGAL::Labeled_dual_contouring::Tetrahedra
   double d = 0;
   for(const auto& t : from.interface_triangles) {
     const auto &a = from.points[t[0]], &b = from.points[t[1]], &c = from.points[t[2]];
-    for(const auto& p : {a, b, c, CGAL::centroid(a, b, c)}) d = std::max(d, std::sqrt(tree.squared_distance(p)));
+    const double longest = std::sqrt(std::max(CGAL::squared_distance(a, b), std::max(CGAL::squared_distance(b, c), CGAL::squared_distance(c, a))));
+    const int n = std::max(1, std::min(32, int(std::ceil(longest / step))));
+    for(int i = 0; i <= n; ++i)
+      for(int j = 0; i + j <= n; ++j) {
+        const double u = double(i) / n, v = double(j) / n, w = double(n - i - j) / n;
+        const K::Point_3 p(u * a.x() + v * b.x() + w * c.x(), u * a.y() + v * b.y() + w * c.y(), u * a.z() + v * b.z() + w * c.z());
+        d = std::max(d, std::sqrt(tree.squared_distance(p)));
+      }
   }
   return d;
 }

@@ -7,12 +7,17 @@
 
 #include "robust_predicates_3.h"
 
+#include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
 #include <CGAL/Labeled_dual_contouring/Implicit_labeling_oracle_3.h>
 #include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Voronoi_polycrystal_3.h>
 #include <CGAL/Labeled_dual_contouring/improve_tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/labeled_dual_contouring_3.h>
 #include <CGAL/Labeled_dual_contouring/validate_tetrahedral_mesh_3.h>
+
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/AABB_triangle_primitive.h>
 
 #include <gtest/gtest.h>
 
@@ -27,6 +32,7 @@
 #include <numeric>
 #include <random>
 #include <set>
+#include <variant>
 #include <vector>
 
 namespace {
@@ -451,10 +457,11 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
   // interface flip exchanges two for two. A contraction of a sheet vertex removes its vertex and
   // two triangles, of a curve vertex its vertex and one triangle per patch along the curve edge
   // (three, or four where a material meets the edge twice), of a box-face vertex its vertex and
-  // two box triangles. No interface vertex is new.
+  // two box triangles. A split of a sheet edge (for the rule of one edge per junction curve)
+  // adds its vertex and cuts the edge's two triangles in two; no other interface vertex is new.
   EXPECT_GT(st.tent_removals + st.interface_flips, 0u);
   EXPECT_GT(st.interface_collapses, 0u);
-  const std::size_t removed = m.interface_triangles.size() - im.interface_triangles.size();
+  const std::size_t removed = m.interface_triangles.size() + 2 * st.interface_splits - im.interface_triangles.size();
   EXPECT_GE(removed, 2 * st.tent_removals + 2 * st.interface_collapses + 2 * st.box_collapses);
   EXPECT_LE(removed, 2 * st.tent_removals + 4 * st.interface_collapses + 2 * st.box_collapses);
   auto interface_vertices = [](const Mesh& x) {
@@ -462,8 +469,9 @@ TEST(Improvement, RaisesWorstElementsKeepsMaterialsInterfacesAndBox)
     for(const auto& t : x.interface_triangles) s.insert(t.begin(), t.end());
     return s.size();
   };
-  EXPECT_LE(interface_vertices(im) + st.interface_collapses + st.box_collapses, interface_vertices(m));
-  EXPECT_GE(interface_vertices(im) + st.interface_collapses + st.box_collapses + st.tent_removals, interface_vertices(m));
+  EXPECT_LE(interface_vertices(im) + st.interface_collapses + st.box_collapses, interface_vertices(m) + st.interface_splits);
+  EXPECT_GE(interface_vertices(im) + st.interface_collapses + st.box_collapses + st.tent_removals,
+            interface_vertices(m) + st.interface_splits);
   // Contractions remove vertices, splits add them; no point is left unused.
   EXPECT_GT(st.edge_collapses, 0u);
   EXPECT_EQ(im.points.size() + st.edge_collapses, m.points.size() + st.edge_splits);
@@ -1207,6 +1215,120 @@ TEST(Improvement, InterfaceDistanceBoundsTheFacesOfMovedInterfaceVertices)
     if(distance > 0) EXPECT_EQ(farther, 0u);
     else EXPECT_GT(farther, 0u);
   }
+}
+
+// The improved interfaces, sampled inside their faces (a barycentric grid of 0.2 voxel), lie
+// within issue 9's half voxel of the unimproved ones under the mesher's interface distance (0.4
+// voxel). The operations judged only the faces' centres before: faces of 5-10 voxels on
+// quadDomainCube's curved surface against the background then bulged 0.86 voxel off it inside,
+// and mickey's 0.71 (bench/README, "Interface distance inside the faces").
+TEST(Improvement, ImprovedInterfacesStayWithinHalfAVoxelInsideTheirFaces)
+{
+  typedef LDC::Tetrahedral_mesh_3::Kernel K;
+  typedef std::vector<K::Triangle_3>::const_iterator It;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, CGAL::AABB_triangle_primitive<K, It>>> Tree;
+  for(const char* f : {"/test/data/cgal_quad_domain_cube/quadDomainCube.inr", "/test/data/cleaver_mickey/mickey.nrrd"}) {
+    std::visit([&](const auto& image) {
+      const auto& sp = image.spacing();
+      const double vox = std::min(std::min(double(sp[0]), double(sp[1])), double(sp[2]));
+      const Mesh m = LDC::labeled_dual_contouring_3(image);
+      const Mesh im = LDC::improve_tetrahedral_mesh_3(m, params::improvement_interface_distance(0.4 * vox));
+      std::vector<K::Triangle_3> tris;
+      for(const auto& t : m.interface_triangles) tris.emplace_back(m.points[t[0]], m.points[t[1]], m.points[t[2]]);
+      Tree tree(tris.begin(), tris.end());
+      tree.accelerate_distance_queries();
+      double worst = 0;
+      std::size_t moved = 0;
+      for(const auto& t : im.interface_triangles) {
+        const auto &a = im.points[t[0]], &b = im.points[t[1]], &c = im.points[t[2]];
+        const double longest = std::sqrt(std::max(CGAL::squared_distance(a, b), std::max(CGAL::squared_distance(b, c), CGAL::squared_distance(c, a))));
+        const int n = std::max(1, int(std::ceil(longest / (0.2 * vox))));
+        for(int i = 0; i <= n; ++i)
+          for(int j = 0; i + j <= n; ++j) {
+            const double u = double(i) / n, v = double(j) / n, w = double(n - i - j) / n;
+            const K::Point_3 p(u * a.x() + v * b.x() + w * c.x(), u * a.y() + v * b.y() + w * c.y(), u * a.z() + v * b.z() + w * c.z());
+            const double d = std::sqrt(tree.squared_distance(p)) / vox;
+            worst = std::max(worst, d);
+            moved += d > 0.05;
+          }
+      }
+      EXPECT_LE(worst, 0.5) << f;
+      EXPECT_GT(moved, 100u) << f; // the interfaces did move
+      EXPECT_EQ(count_not_positive_epeck(im), 0u) << f;
+      EXPECT_EQ(neutral_failures(im, image), 0u) << f;
+    }, LDC::IO::read_label_image(std::string(LDC_SOURCE_DIR) + f));
+  }
+}
+
+// The paper's rule of one junction-curve edge per tetrahedron (curve_edges_3.h): a curve vertex
+// with both its curve neighbours in a tetrahedron breaks it; two curve edges through a junction
+// point (two curves) do not; once a curve vertex is contracted onto a neighbour, its two
+// neighbours are neighbours.
+TEST(Improvement, TwoEdgesOnOneJunctionCurve)
+{
+  using namespace LDC::internal;
+  // The curve 0 - 1 - 2 - 3 between junction points 0 and 3; another curve 0 - 7 - 8 leaves 0;
+  // vertices 4 to 6 lie on sheets.
+  std::vector<Vertex_stratum_3> S(9);
+  for(auto& s : S) { s.group = 5; s.kind = Move_kind_3::surface; }
+  for(std::uint32_t p : {0u, 3u}) { S[p].group = 7; S[p].kind = Move_kind_3::point; }
+  auto curve = [&](std::uint32_t v, std::uint32_t a, std::uint32_t b) {
+    S[v].group = 6;
+    S[v].kind = Move_kind_3::curve;
+    S[v].curve_neighbors[0] = a;
+    S[v].curve_neighbors[1] = b;
+  };
+  curve(1, 0, 2);
+  curve(2, 1, 3);
+  curve(7, 0, 8);
+  curve(8, 7, 6);
+  auto two = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d, const Curve_contraction_3& k) {
+    const std::uint32_t ids[4] = {a, b, c, d};
+    return improvement_two_curve_edges_3(S, ids, k);
+  };
+  const Curve_contraction_3 none;
+  EXPECT_TRUE(two(0, 1, 2, 4, none));
+  EXPECT_TRUE(two(4, 2, 1, 3, none));
+  EXPECT_TRUE(two(0, 1, 2, Improvement_complex_3::infinite_id, none));
+  EXPECT_FALSE(two(0, 1, 4, 5, none));  // one curve edge
+  EXPECT_FALSE(two(1, 0, 7, 4, none));  // two curves through the junction point 0
+  EXPECT_FALSE(two(0, 1, 3, 4, none));
+  // Contract 2 onto 1: the curve becomes 0 - 1 - 3.
+  Curve_contraction_3 k;
+  k.v = 2;
+  k.u = 1;
+  k.w = 3;
+  EXPECT_TRUE(two(0, 1, 3, 4, k));
+  EXPECT_FALSE(two(1, 3, 4, 5, k));
+  EXPECT_FALSE(two(0, 1, 4, 5, k));
+}
+
+// The improvement's rounds make tetrahedra with two edges on one junction curve (the extraction
+// makes none); the pass after them separates a quarter or more of them (a third here, 60% on the
+// larger polycrystals) with the quality figures still those the rounds reach on this input, and
+// the count it reports is what the strata of the output give.
+TEST(Improvement, TetrahedraWithTwoEdgesOnOneCurveAreSeparated)
+{
+  using namespace LDC::internal;
+  const auto img = LDC::voronoi_polycrystal_3({24, 24, 24}, 6, 1);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  auto count = [](const Mesh& x) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(x, C);
+    return two_curve_edge_tetrahedra_3(C, compute_vertex_strata_3(C, improvement_box_3(C))).size();
+  };
+  EXPECT_EQ(count(m), 0u);
+  LDC::Improvement_statistics_3 st;
+  const Mesh im = LDC::improve_tetrahedral_mesh_3(m, params::improvement_interface_distance(0.4).improvement_statistics(&st));
+  EXPECT_GT(st.two_curve_edge_tetrahedra, 20u);
+  EXPECT_LE(4 * st.two_curve_edge_tetrahedra_left, 3 * st.two_curve_edge_tetrahedra);
+  EXPECT_EQ(count(im), st.two_curve_edge_tetrahedra_left);
+  LDC::Mesh_statistics_3 q;
+  LDC::compute_mesh_quality_3(im, q);
+  EXPECT_GE(q.min_dihedral.min, 20.0);
+  EXPECT_LE(q.edge_ratio.max, 6.0);
+  EXPECT_EQ(count_not_positive_epeck(im), 0u);
+  EXPECT_EQ(neutral_failures(im, img), 0u);
 }
 
 // Junction points and curve vertices: without an interface distance the smoother leaves junction

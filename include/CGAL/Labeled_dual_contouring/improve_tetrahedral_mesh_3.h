@@ -11,6 +11,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/relabel_cells_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/separate_curve_edges_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
@@ -34,11 +35,15 @@ struct Improvement_statistics_3
   std::size_t vertex_moves = 0;
   std::size_t flips_2_3 = 0, flips_3_2 = 0, edge_removals = 0;
   std::size_t edge_splits = 0; ///< vertices inserted
+  std::size_t interface_splits = 0; ///< of them, on an interface sheet (cutting two of its triangles in two)
   std::size_t edge_collapses = 0; ///< vertices contracted onto a neighbour
   std::size_t interface_collapses = 0; ///< of them, on an interface sheet or junction curve
   std::size_t box_collapses = 0;       ///< of them, on a box face (in its plane)
   std::size_t tent_removals = 0;   ///< valence-3 interface vertices taken off their interface
   std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
+  /// Tetrahedra with two edges on one junction curve after the rounds, and after the pass that
+  /// removes them where no quality is lost (the paper's rule of one such edge per tetrahedron).
+  std::size_t two_curve_edge_tetrahedra = 0, two_curve_edge_tetrahedra_left = 0;
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
   std::array<std::size_t, 8> group_vertices{}, group_movable{};
   /// The improvement's measure (of its first rounds): min(min dihedral, 0.6 (180 - max dihedral))
@@ -78,16 +83,20 @@ double mesher_interface_distance_3(const Spacing& h)
 /// vertices and junction points within D of them), box vertices exactly on their planes; a
 /// tetrahedron changes material only across an interface it is folded over, where each of the two
 /// materials meets it in one disc; an interface vertex is contracted only where the new interface
-/// faces' centres lie within a quarter of the contracted edge of the input's interfaces (with D:
-/// at least D/2, at most D). So the returned mesh has the materials and the topology of the input, and its
-/// interfaces (a subset of the input's interface vertices) near the input's. Points are
+/// faces lie within a quarter of the contracted edge of the input's interfaces (with D:
+/// at least D/2, at most D). After the rounds, a pass removes, where no quality is lost, the
+/// tetrahedra with two edges on one junction curve (the paper's rule of at most one), by a flip,
+/// the contraction of the curve vertex along the curve, or the split of the chord between its two
+/// curve neighbours (which may add a vertex on an interface sheet, in the plane of its faces).
+/// So the returned mesh has the materials and the topology of the input, and its
+/// interfaces (the input's interface vertices but contracted ones, and those sheet splits) near the input's. Points are
 /// renumbered without the contracted vertices, in the order of the rest (vertices inserted by
 /// splits come last).
 ///
 /// Named parameters: `improvement_rounds` (default 6, then as many needle rounds), `improvement_threshold` (tetrahedra of a
 /// lower quality are worked on; default 20 degrees), `improvement_volume_tolerance` (no material's
 /// volume changes by more than this fraction of it; default 0.004), `improvement_interface_distance`
-/// (the centre of an interface face a move changes stays this close to the input's interfaces,
+/// (an interface face a move changes, sampled at its centre and on a grid of about this size, stays this close to the input's interfaces,
 /// or no farther than it was, and curve vertices and junction points may move this far from the
 /// input's junction curves and points; default 0: no bound on the faces, curves and junction
 /// points as in the input), `improvement_statistics`.
@@ -258,12 +267,17 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   C.measure.edge_ratio = true;
   std::fill(changed.begin(), changed.end(), 0);
   run_rounds(rounds, 2 * rounds);
+  // At most one edge per junction curve in a tetrahedron, where that costs no quality.
+  const Curve_edge_separation_3 separation = separate_curve_edges_3(C, strata, flipper, collapser, splitter, threshold);
+  stats.two_curve_edge_tetrahedra = separation.found;
+  stats.two_curve_edge_tetrahedra_left = separation.left;
   C.measure.edge_ratio = false;
 
   stats.flips_2_3 = flipper.counts.flips_2_3;
   stats.flips_3_2 = flipper.counts.flips_3_2;
   stats.edge_removals = flipper.counts.edge_removals;
   stats.edge_splits = splitter.splits;
+  stats.interface_splits = splitter.sheet_splits;
   stats.edge_collapses = collapser.collapses;
   stats.interface_collapses = collapser.interface_collapses;
   stats.box_collapses = collapser.box_collapses;

@@ -24,10 +24,11 @@
 // On an interface the sheet (or curve) through v is replaced by the fan from u, so three more
 // conditions hold: the link condition of every material, patch and curve through v
 // (link_condition_3.h), which keeps each one's topology; v within a quarter of |uv| of the new
-// fan (and curve segment), and the centre of each new interface face within a quarter of |uv| of
+// fan (and curve segment), and each new interface face (sampled, smoothing_3.h) within a quarter of |uv| of
 // the unimproved interface (so that contractions one after the other do not drift); and the
 // volume budget.
 
+#include <CGAL/Labeled_dual_contouring/internal/improvement/curve_edges_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/flips_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/link_condition_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
@@ -67,6 +68,10 @@ public:
       m_distance2(interface_distance > 0 ? interface_distance * interface_distance : std::numeric_limits<double>::infinity())
   {}
 
+  /// Refuse contractions that leave a tetrahedron with two edges on one junction curve
+  /// (curve_edges_3.h); off by default.
+  bool one_curve_edge_rule = false;
+
   std::size_t collapses = 0;            ///< all contractions
   std::size_t interface_collapses = 0;  ///< of them, of sheet and curve vertices
   std::size_t box_collapses = 0;        ///< of them, of box-face vertices
@@ -95,11 +100,13 @@ public:
   }
 
   /// Whether the contraction of v onto u is legal (and, with `require_improvement`, raises the
-  /// worst quality of v's star); the worst new quality in `quality`.
-  bool evaluate(Vertex_handle v, Vertex_handle u, double& quality, bool require_improvement = true) const
+  /// worst quality of v's star); the worst new quality in `quality`, the star's in `star_worst`.
+  bool evaluate(Vertex_handle v, Vertex_handle u, double& quality, bool require_improvement = true,
+                double* star_worst = nullptr) const
   {
     double before;
     if(!collect_star(v, before)) return false;
+    if(star_worst) *star_worst = before;
     return evaluate_star(v, u, before, require_improvement, quality);
   }
 
@@ -256,7 +263,7 @@ private:
     const Vertex_stratum_3& s = m_s[v->info()];
     // The new interface faces: those of v's cells without u, with u for v, against the label
     // beyond (a cell of the edge uv gives way to its outer neighbour). v must be near them, and
-    // their centres near the unimproved interface of the same pair around their vertices (so
+    // their points near the unimproved interface of the same pair around their vertices (so
     // that contractions one after the other do not drift).
     const Point_3& pv = v->point();
     // A quarter of |uv|; with an interface distance D, at least D/2 (short curve edges are what
@@ -282,9 +289,10 @@ private:
             ids[++n] = x->info();
           }
         d = std::min(d, CGAL::squared_distance(pv, Improvement_kernel::Triangle_3(t[0], t[1], t[2])));
-        const Point_3 g = CGAL::centroid(t[0], t[1], t[2]);
-        if(m_r && !(reference_squared_distance_3(*m_r, {g.x(), g.y(), g.z()}, ids, 4, std::min(c->info(), beyond),
-                                                 std::max(c->info(), beyond)) <= bound))
+        auto vec = [](const Point_3& x) { return Improvement_vector_3{x.x(), x.y(), x.z()}; };
+        if(m_r && !(triangle_reference_squared_distance_3(*m_r, vec(t[0]), vec(t[1]), vec(t[2]), ids, 4,
+                                                          std::min(c->info(), beyond), std::max(c->info(), beyond),
+                                                          std::sqrt(bound), bound) <= bound))
           return false;
       }
     }
@@ -326,9 +334,41 @@ private:
     }
     for(const auto& t : m_tets)
       if(!improvement_positive_3(t[0], t[1], t[2], t[3])) return false;
+    if(one_curve_edge_rule && two_curve_edges_after(v, u)) return false;
     if(on_interface && !interface_contraction_allowed(v, u)) return false;
     quality = after;
     return true;
+  }
+
+  // Would contracting v onto u leave a tetrahedron with two edges on one junction curve
+  // (curve_edges_3.h)? The cone's tetrahedra, and, for a curve vertex v, those around u and around
+  // its other neighbour w, which become neighbours on the curve.
+  bool two_curve_edges_after(Vertex_handle v, Vertex_handle u) const
+  {
+    const Vertex_stratum_3& sv = m_s[v->info()];
+    Curve_contraction_3 k;
+    if(sv.kind == Move_kind_3::curve) {
+      k.v = v->info();
+      k.u = u->info();
+      k.w = sv.curve_neighbors[0] == k.u ? sv.curve_neighbors[1] : sv.curve_neighbors[0];
+    }
+    auto breaks = [&](Cell_handle s, Vertex_handle from, Vertex_handle to) {
+      std::uint32_t ids[4];
+      for(int i = 0; i < 4; ++i) ids[i] = (s->vertex(i) == from ? to : s->vertex(i))->info();
+      return improvement_two_curve_edges_3(m_s, ids, k);
+    };
+    for(Cell_handle s : m_star)
+      if(!s->has_vertex(u) && breaks(s, v, u)) return true;
+    if(k.v == Curve_contraction_3::none) return false;
+    for(const std::uint32_t x : {k.u, k.w}) {
+      const Vertex_handle xh = m_c.vertices[x];
+      if(xh == Vertex_handle()) continue;
+      m_around.clear();
+      m_c.tds.incident_cells(xh, std::back_inserter(m_around));
+      for(Cell_handle s : m_around)
+        if(!s->has_vertex(v) && breaks(s, v, u)) return true;
+    }
+    return false;
   }
 
   Improvement_complex_3& m_c;
@@ -337,7 +377,7 @@ private:
   const Improvement_reference_3* m_r;
   int m_max_star;
   double m_distance2;
-  mutable std::vector<Cell_handle> m_star, m_star_u;
+  mutable std::vector<Cell_handle> m_star, m_star_u, m_around;
   mutable std::vector<std::uint32_t> m_labels, m_edge_labels;
   mutable std::vector<std::array<Point_3, 4>> m_tets;
   mutable Link_condition_3 m_link;

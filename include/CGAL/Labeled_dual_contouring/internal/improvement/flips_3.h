@@ -12,8 +12,10 @@
 // Every cell an operation touches has the label of the others and is finite, so no operation
 // crosses an interface, the box or the background, changes a label or moves an interface face.
 // An operation is applied only if every new tetrahedron is positive under the exact
-// `CGAL::orientation` and the worst new quality is strictly above the worst removed one.
+// `CGAL::orientation`, the worst new quality is strictly above the worst removed one and, given the
+// vertex strata, no new tetrahedron has two edges on one junction curve (curve_edges_3.h).
 
+#include <CGAL/Labeled_dual_contouring/internal/improvement/curve_edges_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
 
@@ -43,9 +45,19 @@ public:
 
   explicit Cell_flipper_3(Improvement_complex_3& C, int max_ring = 7) : m_c(C), m_max_ring(max_ring) {}
 
+  /// With `strata`, no new tetrahedron may have two edges on one junction curve
+  /// (curve_edges_3.h); null (the default): no such rule.
+  void set_one_curve_edge_rule(const std::vector<Vertex_stratum_3>* strata) { m_strata = strata; }
+
   Flip_counts_3 counts;
 
   double quality(const Tet& t) const { return m_c.measure(t[0]->point(), t[1]->point(), t[2]->point(), t[3]->point()); }
+  bool two_curve_edges(const Tet& t) const
+  {
+    if(!m_strata) return false;
+    const std::uint32_t ids[4] = {t[0]->info(), t[1]->info(), t[2]->info(), t[3]->info()};
+    return improvement_two_curve_edges_3(*m_strata, ids);
+  }
   double quality(Cell_handle c) const { return m_c.quality(c); }
   static bool positive(const Tet& t)
   {
@@ -88,7 +100,7 @@ public:
     out.cells = {c, n};
     if(require_improvement && !(out.after > out.before)) return false;
     for(const Tet& t : out.tets)
-      if(!positive(t)) return false;
+      if(!positive(t) || two_curve_edges(t)) return false;
     return !m_c.tds.is_edge(c->vertex(i), w);
   }
 
@@ -146,7 +158,10 @@ public:
         double bq = -inf;
         int bk = -1;
         for(std::size_t k = p + 1; k < q; ++k) {
-          const double t = std::min(quality(Tet{a, poly[p], poly[k], poly[q]}), quality(Tet{b, poly[q], poly[k], poly[p]}));
+          // A pair breaking the junction-curve rule scores below any legal one.
+          const Tet ta{a, poly[p], poly[k], poly[q]}, tb{b, poly[q], poly[k], poly[p]};
+          const double t = two_curve_edges(ta) || two_curve_edges(tb) ? -std::numeric_limits<double>::max()
+                                                                       : std::min(quality(ta), quality(tb));
           const double v = std::min(t, std::min(best[p * n + k], best[k * n + q]));
           if(v > bq) { bq = v; bk = int(k); }
         }
@@ -170,7 +185,7 @@ public:
       todo.push_back({k, pq.second});
     }
     for(const Tet& t : out.tets)
-      if(!positive(t)) return false;
+      if(!positive(t) || two_curve_edges(t)) return false;
     return true;
   }
 
@@ -280,6 +295,7 @@ private:
   }
 
   Improvement_complex_3& m_c;
+  const std::vector<Vertex_stratum_3>* m_strata = nullptr;
   int m_max_ring;
   std::vector<Cell_handle> m_last;
   std::vector<Vertex_handle> m_last_vertices;

@@ -40,6 +40,7 @@ public:
   {}
 
   std::size_t splits = 0;
+  std::size_t sheet_splits = 0; ///< of them, by `split_at_midpoint` on an interface sheet
 
   /// Splits the best edge of c, if one raises the worst quality around it. True if split.
   bool improve(Cell_handle c)
@@ -56,25 +57,103 @@ public:
       }
     if(bi < 0) return false;
     const std::uint32_t label = c->info();
-    const Vertex_handle v = m_c.tds.insert_in_edge(c, bi, bj);
-    v->set_point(bp);
-    v->info() = std::uint32_t(m_c.vertices.size());
-    m_c.vertices.push_back(v);
-    m_c.pinched.push_back(0);
-    std::vector<Cell_handle> star;
-    m_c.tds.incident_cells(v, std::back_inserter(star));
-    for(Cell_handle s : star) s->info() = label;
     Vertex_stratum_3 st;
     st.group = 4;
     st.kind = Move_kind_3::free;
-    m_s.push_back(st);
-    m_r.points.push_back({bp.x(), bp.y(), bp.z()});
-    m_r.begin.push_back(m_r.begin.back());
-    ++splits;
+    const Vertex_handle v = insert(c, bi, bj, bp, st);
+    std::vector<Cell_handle> star;
+    m_c.tds.incident_cells(v, std::back_inserter(star));
+    for(Cell_handle s : star) s->info() = label;
+    return true;
+  }
+
+  /// Splits edge (i, j) of c at its midpoint if the edge lies inside one material or on one
+  /// interface sheet (its cells finite, of one label, or of two with two interface faces around
+  /// it), every new tetrahedron is positive and the worst new quality is at least `floor`. On a
+  /// sheet the new vertex is a sheet vertex: the interface faces through the edge are cut in two
+  /// in their plane (up to the rounding of the midpoint), so no interface moves and no volume
+  /// changes. For the rule of one edge per junction curve (separate_curve_edges_3.h).
+  bool split_at_midpoint(Cell_handle c, int i, int j, double floor)
+  {
+    const Vertex_handle a = c->vertex(i), b = c->vertex(j);
+    if(m_c.is_infinite(c) || m_c.pinched[a->info()] || m_c.pinched[b->info()]) return false;
+    m_ring.clear();
+    std::uint32_t labels[2] = {c->info(), c->info()};
+    int changes = 0;
+    auto cc = m_c.tds.incident_cells(c, i, j), done = cc;
+    do {
+      Cell_handle r = cc;
+      if(m_c.is_infinite(r) || int(m_ring.size()) >= m_max_ring) return false;
+      m_ring.push_back(r);
+      ++cc;
+      const std::uint32_t l = r->info(), n = Cell_handle(cc)->info();
+      if(l != labels[0]) {
+        if(labels[1] != labels[0] && l != labels[1]) return false;
+        labels[1] = l;
+      }
+      changes += l != n;
+    } while(cc != done);
+    if(changes != 0 && changes != 2) return false;
+    const Point_3 p = CGAL::midpoint(a->point(), b->point());
+    double q = std::numeric_limits<double>::infinity();
+    for(Cell_handle r : m_ring)
+      for(Vertex_handle e : {a, b}) {
+        std::array<Point_3, 4> t;
+        for(int k = 0; k < 4; ++k) t[k] = r->vertex(k) == e ? p : r->vertex(k)->point();
+        if(!improvement_positive_3(t[0], t[1], t[2], t[3])) return false;
+        q = std::min(q, m_c.measure(t[0], t[1], t[2], t[3]));
+      }
+    if(!(q >= floor)) return false;
+    // insert_in_edge replaces the ring by the cone from v over its boundary: each new cell takes
+    // the label of the ring cell it came from, the one holding its two vertices other than a, b, v.
+    struct Side { Vertex_handle x, y; std::uint32_t label; };
+    std::vector<Side> sides;
+    for(Cell_handle r : m_ring) {
+      Side sd{Vertex_handle(), Vertex_handle(), r->info()};
+      for(int k = 0; k < 4; ++k) {
+        const Vertex_handle x = r->vertex(k);
+        if(x == a || x == b) continue;
+        (sd.x == Vertex_handle() ? sd.x : sd.y) = x;
+      }
+      sides.push_back(sd);
+    }
+    Vertex_stratum_3 st;
+    if(labels[0] == labels[1]) {
+      st.group = 4;
+      st.kind = Move_kind_3::free;
+    } else {
+      st.group = 5;
+      st.kind = Move_kind_3::surface;
+      st.pair[0] = std::min(labels[0], labels[1]);
+      st.pair[1] = std::max(labels[0], labels[1]);
+      ++sheet_splits;
+    }
+    const Vertex_handle v = insert(c, i, j, p, st);
+    std::vector<Cell_handle> star;
+    m_c.tds.incident_cells(v, std::back_inserter(star));
+    for(Cell_handle s : star)
+      for(const Side& sd : sides)
+        if(s->has_vertex(sd.x) && s->has_vertex(sd.y)) { s->info() = sd.label; break; }
     return true;
   }
 
 private:
+  // The TDS's split of edge (i, j) of c by a new vertex at p of stratum `st` (its cells' labels
+  // are the caller's to set); the new vertex has no reference triangles.
+  Vertex_handle insert(Cell_handle c, int i, int j, const Point_3& p, const Vertex_stratum_3& st)
+  {
+    const Vertex_handle v = m_c.tds.insert_in_edge(c, i, j);
+    v->set_point(p);
+    v->info() = std::uint32_t(m_c.vertices.size());
+    m_c.vertices.push_back(v);
+    m_c.pinched.push_back(0);
+    m_s.push_back(st);
+    m_r.points.push_back({p.x(), p.y(), p.z()});
+    m_r.begin.push_back(m_r.begin.back());
+    ++splits;
+    return v;
+  }
+
   // Quality of the split of edge (i, j) of c at the best position found; false if illegal or no gain.
   bool evaluate(Cell_handle c, int i, int j, Point_3& p, double& quality) const
   {

@@ -24,7 +24,7 @@
 // set of materials around it, except vw (then inside B) and the tent's apex, so the other
 // vertices' strata stay right. The volume T carries from A to B is charged to the volume budget; the
 // interface moves by at most T's height over the new interface faces, and, with an interface
-// distance D, not at all where a new interface face's centre would lie farther than D from the
+// distance D, not at all where a new interface face (sampled, smoothing_3.h) would lie farther than D from the
 // unimproved interface (tents and interface flips were what kept the Voronoi polycrystals'
 // interfaces 0.54-0.58 voxel from the unimproved ones under D = 0.4; bench/README).
 
@@ -59,7 +59,7 @@ public:
     Vertex_stratum_3 stratum;
   };
 
-  /// `R` (may be null) and `interface_distance` (if > 0): the new interface faces' centres must
+  /// `R` (may be null) and `interface_distance` (if > 0): the new interface faces (sampled) must
   /// lie within that distance of the unimproved interface of their pair.
   Cell_relabeler_3(Improvement_complex_3& C, std::vector<Vertex_stratum_3>& S, Material_volume_budget_3* budget,
                    const Improvement_reference_3* R = nullptr, double interface_distance = 0)
@@ -144,13 +144,13 @@ public:
   }
 
 private:
-  // Whether c's faces `faces[0..n)`, between a and b once c has joined b, have their centres within
+  // Whether c's faces `faces[0..n)`, between a and b once c has joined b, lie within
   // the interface distance of the unimproved interface of (a, b) around their vertices.
   bool near_reference(Cell_handle c, const int* faces, int n, std::uint32_t a, std::uint32_t b) const
   {
     if(!m_r || !(m_distance > 0)) return true;
     for(int k = 0; k < n; ++k) {
-      const double d2 = face_reference_squared_distance_3(*m_r, c, faces[k], a, b);
+      const double d2 = face_reference_squared_distance_3(*m_r, c, faces[k], a, b, m_distance, m_distance * m_distance);
       // No reference triangle of the pair around the face (vertices inserted since): not judged.
       if(d2 < std::numeric_limits<double>::infinity() && d2 > m_distance * m_distance) return false;
     }

@@ -131,22 +131,71 @@ inline double reference_squared_distance_3(const Improvement_reference_3& R, con
   return d2;
 }
 
-/// The squared distance from the centre of face `i` of `c` to the unimproved interface of the pair
-/// (a, b) around the face's vertices (see above; infinite if none has a reference triangle).
+/// The largest squared distance from points of triangle (p, q, r) to the unimproved interface of
+/// the pair (a, b) around the reference vertices `ids[0..n)` (see above; infinite if none has a
+/// reference triangle): its centre and the points of a barycentric grid of about `step` (2 to 24
+/// intervals per side; the edge midpoints at least), corners excluded. A triangle whose corners
+/// lie on a curved interface leaves it most between them: with the centre alone, faces made by
+/// contractions and moves were 0.7-0.9 voxel off the unimproved interfaces inside them under an
+/// interface distance of 0.4 (bench/README, "Interface distance inside the faces").
+inline double triangle_reference_squared_distance_3(const Improvement_reference_3& R, const Improvement_vector_3& p,
+                                                    const Improvement_vector_3& q, const Improvement_vector_3& r,
+                                                    const std::uint32_t* ids, int n, std::uint32_t a, std::uint32_t b,
+                                                    double step, double enough = std::numeric_limits<double>::infinity())
+{
+  // The pair's reference triangles around the vertices, once each (past 128, the rest are left
+  // out, which can only make the distance larger).
+  std::uint32_t tris[128];
+  int nt = 0;
+  for(int k = 0; k < n; ++k) {
+    const std::uint32_t x = ids[k];
+    if(x + 1 >= R.begin.size()) continue;
+    for(std::size_t i = R.begin[x]; i < R.begin[x + 1] && nt < 128; ++i) {
+      const std::uint32_t f = R.incident[i];
+      if(R.pairs[f][0] != a || R.pairs[f][1] != b || std::find(tris, tris + nt, f) != tris + nt) continue;
+      tris[nt++] = f;
+    }
+  }
+  if(nt == 0) return std::numeric_limits<double>::infinity();
+  // The squared distance from x to them, or some value <= floor once one is that near.
+  auto distance2 = [&](const Improvement_vector_3& x, double floor) {
+    double d2 = std::numeric_limits<double>::infinity();
+    for(int i = 0; i < nt && d2 > floor; ++i) {
+      const auto& U = R.triangles[tris[i]];
+      const auto e = iv_sub(closest_on_triangle_3(x, R.points[U[0]], R.points[U[1]], R.points[U[2]]), x);
+      d2 = std::min(d2, iv_dot(e, e));
+    }
+    return d2;
+  };
+  const double longest = std::sqrt(std::max(iv_dot(iv_sub(p, q), iv_sub(p, q)),
+                                            std::max(iv_dot(iv_sub(q, r), iv_sub(q, r)), iv_dot(iv_sub(r, p), iv_sub(r, p)))));
+  const int m = step > 0 ? std::min(24, std::max(2, int(std::ceil(longest / step)))) : 2;
+  double d2 = distance2(iv_mul(iv_add(iv_add(p, q), r), 1.0 / 3), -1);
+  for(int i = 0; i <= m && !(d2 > enough); ++i)
+    for(int j = 0; i + j <= m && !(d2 > enough); ++j) {
+      const int k = m - i - j;
+      if(i == m || j == m || k == m) continue;
+      d2 = std::max(d2, distance2(iv_mul(iv_add(iv_add(iv_mul(p, i), iv_mul(q, j)), iv_mul(r, k)), 1.0 / m), d2));
+    }
+  return d2;
+}
+
+/// The same for face `i` of `c`, around its vertices.
 template <class Cell_handle>
 double face_reference_squared_distance_3(const Improvement_reference_3& R, Cell_handle c, int i, std::uint32_t a,
-                                         std::uint32_t b)
+                                         std::uint32_t b, double step,
+                                         double enough = std::numeric_limits<double>::infinity())
 {
   std::uint32_t ids[3];
-  Improvement_vector_3 g = {0, 0, 0};
+  Improvement_vector_3 P[3];
   int k = 0;
   for(int j = 0; j < 4; ++j)
     if(j != i) {
       const auto& p = c->vertex(j)->point();
-      ids[k++] = c->vertex(j)->info();
-      g = iv_add(g, Improvement_vector_3{p.x(), p.y(), p.z()});
+      ids[k] = c->vertex(j)->info();
+      P[k++] = Improvement_vector_3{p.x(), p.y(), p.z()};
     }
-  return reference_squared_distance_3(R, iv_mul(g, 1.0 / 3), ids, 3, std::min(a, b), std::max(a, b));
+  return triangle_reference_squared_distance_3(R, P[0], P[1], P[2], ids, 3, std::min(a, b), std::max(a, b), step, enough);
 }
 
 class Vertex_smoother_3
@@ -157,7 +206,7 @@ public:
   typedef Improvement_kernel::Point_3 Point_3;
 
   /// `budget` (may be null: no limit) is charged with every accepted move's volume changes. An
-  /// interface vertex's move is refused if it takes the centre of one of its interface faces
+  /// interface vertex's move is refused if it takes one of its interface faces (sampled as above)
   /// farther than `interface_distance` (if > 0) from the unimproved interface, and farther than
   /// before the move; that distance also frees curve vertices and junction points (see above).
   Vertex_smoother_3(Improvement_complex_3& C, const std::vector<Vertex_stratum_3>& S, const Improvement_reference_3& R,
@@ -192,10 +241,15 @@ public:
         m_budget ? m_budget->star_volumes(m_finite) : Material_volume_budget_3::Volumes();
     // Most vertices lie inside one material: no volume to charge, none to recompute per trial.
     Material_volume_budget_3* const budget = m_budget && m_budget->charged(before, m_star) ? m_budget : nullptr;
-    // Chords: the smoother keeps v on the unimproved interface, but not its faces' centres.
+    // Chords: the smoother keeps v on the unimproved interface, but not its faces.
     const bool chorded = m_distance > 0 && (s.kind == Move_kind_3::surface || s.kind == Move_kind_3::curve ||
                                             s.kind == Move_kind_3::point);
-    const double chord_bound = chorded ? std::max(m_distance, interface_deviation(vh, m_finite)) : 0;
+    // The star's deviation matters only above m_distance: measured fully only then.
+    double chord_bound = 0;
+    if(chorded) {
+      chord_bound = interface_deviation(vh, m_finite, m_distance);
+      chord_bound = chord_bound > m_distance ? interface_deviation(vh, m_finite) : m_distance;
+    }
     for(int it = 0; it < max_iterations; ++it) {
       const Improvement_vector_3 x = vec(vh->point());
       // Directions: gradient of the worst, summed unit gradients of the near-worst, centroid.
@@ -248,7 +302,7 @@ public:
             ok = improvement_positive_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
           }
           if(ok && budget && !budget->allows(before, budget->star_volumes(m_finite))) ok = false;
-          if(ok && chorded && interface_deviation(vh, m_finite) > chord_bound) ok = false;
+          if(ok && chorded && interface_deviation(vh, m_finite, chord_bound) > chord_bound) ok = false;
           if(ok && q > best) {
             best = q;
             moved = true;
@@ -282,7 +336,8 @@ public:
     return true;
   }
 
-  /// The largest distance from the centre of an interface face at v (between two finite cells) to
+  /// The largest distance from an interface face at v (between two finite cells, or against the
+  /// background; sampled as above) to
   /// the unimproved interface of its pair around the face's vertices.
   double interface_deviation(std::uint32_t v)
   {
@@ -298,19 +353,23 @@ public:
 
 private:
   // The same over `finite`, vh's finite cells (the smoother's m_finite during a move).
-  double interface_deviation(Vertex_handle vh, const std::vector<Cell_handle>& finite) const
+  double interface_deviation(Vertex_handle vh, const std::vector<Cell_handle>& finite,
+                             double enough = std::numeric_limits<double>::infinity()) const
   {
     double worst = 0;
+    const double enough2 = enough * enough;
     for(Cell_handle c : finite) {
       const int iv = c->index(vh);
       for(int i = 0; i < 4; ++i) {
         if(i == iv) continue;
         const Cell_handle n = c->neighbor(i);
         const std::uint32_t a = c->info(), b = n->info();
-        // Each face between two materials once; the box and the background stay as they are.
-        if(!(a < b) || m_c.is_infinite(n)) continue;
-        const double d2 = face_reference_squared_distance_3(m_r, c, i, a, b);
+        // Each face between two materials once, and each against the unmeshed background (an
+        // infinite cell of label 0, seen from c only); the box stays in its planes.
+        if(a == b || (m_c.is_infinite(n) ? b == outside_label : !(a < b))) continue;
+        const double d2 = face_reference_squared_distance_3(m_r, c, i, a, b, m_distance, enough2);
         if(d2 < std::numeric_limits<double>::infinity()) worst = std::max(worst, std::sqrt(d2));
+        if(worst > enough) return worst;
       }
     }
     return worst;
