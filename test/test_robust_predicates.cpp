@@ -1331,6 +1331,35 @@ TEST(Improvement, TetrahedraWithTwoEdgesOnOneCurveAreSeparated)
   EXPECT_EQ(neutral_failures(im, img), 0u);
 }
 
+// A vertex inside one material with four tetrahedra (the centre of a 1-4 split of a regular
+// tetrahedron) is removed after the rounds (the paper's valence-4 removal): one tetrahedron is
+// left, the regular one. With one of the four of another material the vertex is on an interface
+// and stays, as do the two materials.
+TEST(Improvement, ValenceFourVerticesInsideAMaterialAreRemoved)
+{
+  const double r = std::sqrt(2.0);
+  const std::vector<Point_3> P = {{1, 0, -1 / r}, {-1, 0, -1 / r}, {0, 1, 1 / r}, {0, -1, 1 / r}, {0.05, 0.02, -0.03}};
+  const std::vector<std::array<std::uint32_t, 4>> T = {{0, 1, 2, 4}, {0, 1, 3, 4}, {0, 2, 3, 4}, {1, 2, 3, 4}};
+  for(const std::uint32_t other : {1u, 2u}) {
+    const Mesh m = hand_mesh(P, T, {1, 1, 1, other});
+    LDC::Improvement_statistics_3 st;
+    const Mesh im = LDC::improve_tetrahedral_mesh_3(m, params::improvement_rounds(0).improvement_statistics(&st));
+    if(other == 1) {
+      EXPECT_EQ(st.valence_4_vertices, 1u);
+      EXPECT_EQ(st.valence_4_removals, 1u);
+      ASSERT_EQ(im.tetrahedra.size(), 1u);
+      EXPECT_EQ(im.points.size(), 4u);
+      EXPECT_GT(worst_min_dihedral(im), 70.5);
+    } else {
+      EXPECT_EQ(st.valence_4_vertices, 0u);
+      EXPECT_EQ(im.tetrahedra.size(), 4u);
+      EXPECT_EQ(std::set<std::uint32_t>(im.tetrahedron_materials.begin(), im.tetrahedron_materials.end()),
+                (std::set<std::uint32_t>{1, 2}));
+    }
+    EXPECT_EQ(count_not_positive_epeck(im), 0u);
+  }
+}
+
 // Junction points and curve vertices: without an interface distance the smoother leaves junction
 // points where they are and curve vertices on the unimproved polylines; with a distance D they move,
 // each within D of its junction point or polyline, box vertices keeping their planes exactly, every

@@ -10,6 +10,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/improvement/quality_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/smoothing_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/tds_conversion_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/valence_4_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/relabel_cells_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/separate_curve_edges_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
@@ -44,6 +45,9 @@ struct Improvement_statistics_3
   /// Tetrahedra with two edges on one junction curve after the rounds, and after the pass that
   /// removes them where no quality is lost (the paper's rule of one such edge per tetrahedron).
   std::size_t two_curve_edge_tetrahedra = 0, two_curve_edge_tetrahedra_left = 0;
+  /// Material-interior vertices with four tetrahedra after the rounds, and how many of them were
+  /// removed (the 4-1 flip) where no quality is lost.
+  std::size_t valence_4_vertices = 0, valence_4_removals = 0;
   /// Vertices per group of Zhang & Qian section 6 (index 1..7), and how many of them may move.
   std::array<std::size_t, 8> group_vertices{}, group_movable{};
   /// The improvement's measure (of its first rounds): min(min dihedral, 0.6 (180 - max dihedral))
@@ -88,7 +92,8 @@ double mesher_interface_distance_3(const Spacing& h)
 /// tetrahedra with two edges on one junction curve (the paper's rule of at most one), by a flip,
 /// the contraction of the curve vertex along the curve, or the split of the chord between its two
 /// curve neighbours (which may add a vertex on an interface sheet, in the plane of its faces).
-/// So the returned mesh has the materials and the topology of the input, and its
+/// Then material-interior vertices of four tetrahedra are removed (the 4-1 flip) where the
+/// tetrahedron left is of no lower quality. So the returned mesh has the materials and the topology of the input, and its
 /// interfaces (the input's interface vertices but contracted ones, and those sheet splits) near the input's. Points are
 /// renumbered without the contracted vertices, in the order of the rest (vertices inserted by
 /// splits come last).
@@ -271,6 +276,10 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   const Curve_edge_separation_3 separation = separate_curve_edges_3(C, strata, flipper, collapser, splitter, threshold);
   stats.two_curve_edge_tetrahedra = separation.found;
   stats.two_curve_edge_tetrahedra_left = separation.left;
+  // Material-interior vertices of four tetrahedra (the paper removes them first).
+  const Valence_4_removal_3 valence_4 = remove_valence_4_vertices_3(C, strata, collapser, threshold);
+  stats.valence_4_vertices = valence_4.found;
+  stats.valence_4_removals = valence_4.removed;
   C.measure.edge_ratio = false;
 
   stats.flips_2_3 = flipper.counts.flips_2_3;
