@@ -41,8 +41,9 @@ inline void improve_usage(std::ostream& out)
          "                      at most 18 + (20/3) Joe-Liu, so Joe-Liu under 0.3 counts as under 20,\n"
          "                      and in as many needle rounds after the others at most 18 + 12 /\n"
          "                      edge ratio, so edge ratio over 6 counts as under 20 too)\n"
-         "  --interface-distance D  keep the centres of the interface faces a move changes within\n"
-         "                      D (mesh units) of the input's interfaces, and let junction curves\n"
+         "  --interface-distance D  keep the interface faces a move changes (sampled at their\n"
+         "                      centres and on a grid of about D) within D (mesh units) of the\n"
+         "                      input's interfaces, and let junction curves\n"
          "                      and points move up to D (default: no bound, junctions kept; the\n"
          "                      mesher's --improve uses 0.4 voxel)\n"
          "  --quiet             no report\n";
@@ -127,9 +128,11 @@ inline int cmd_improve(int argc, char** argv)
     std::printf("joe_liu: worst %.4f -> %.4f; edge ratio: worst %.3f -> %.3f\n", before.joe_liu.min, after.joe_liu.min,
                 before.edge_ratio.max, after.edge_ratio.max);
     std::printf("%zu rounds, %zu vertex moves, %zu 2-3 flips, %zu 3-2 flips, %zu edge removals, %zu edge splits, "
-                "%zu edge contractions (%zu on interfaces, %zu on the box), %zu tents removed, %zu interface flips, %.2f s\n",
+                "%zu edge contractions (%zu on interfaces, %zu on the box), %zu tents removed, %zu interface flips, "
+                "%zu -> %zu tetrahedra with two edges on one junction curve, %zu of %zu valence-4 vertices removed, %.2f s\n",
                 st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.edge_collapses,
-                st.interface_collapses, st.box_collapses, st.tent_removals, st.interface_flips, st.seconds);
+                st.interface_collapses, st.box_collapses, st.tent_removals, st.interface_flips, st.two_curve_edge_tetrahedra,
+                st.two_curve_edge_tetrahedra_left, st.valence_4_removals, st.valence_4_vertices, st.seconds);
   }
   return 0;
 }

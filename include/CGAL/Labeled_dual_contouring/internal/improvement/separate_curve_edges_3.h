@@ -5,16 +5,20 @@
 
 // The paper's rule of at most one junction-curve edge per tetrahedron (curve_edges_3.h), as a
 // pass after the improvement's rounds. Refusing every operation that breaks the rule cost up to
-// 2.5 degrees of worst dihedral angle (bench/README, "One edge per junction curve"), since the
-// rounds then lose the flips and contractions that fix their worst tetrahedra; the tetrahedra
-// that break it are of good angles (20 degrees or more on every input measured). So the rounds
-// may make them, and this pass then removes each one it can without lowering the quality around
-// it: the best flip or edge removal of one of its faces or edges, or the contraction of its curve
-// vertex onto one of its two curve neighbours, such that no new tetrahedron breaks the rule and
-// the worst new quality is at least the worst of the cells it replaces (the measure is read
-// lexicographically: first fewer tetrahedra breaking the rule, then quality). Every legality test
-// of the operations (exact orientation, labels, link condition, interface distance, volume
-// budget) is theirs.
+// 2.5 degrees of worst dihedral angle (bench/README, "One edge per junction curve, valence-4
+// vertices"), since the rounds then lose the flips and contractions that fix their worst
+// tetrahedra; the tetrahedra that break it are of good angles (20 degrees or more on every input
+// measured). So the rounds may make them, and this pass then removes each one it can without
+// lowering the quality around it: the best flip or edge removal of one of its faces or edges,
+// else the contraction of its curve vertex onto one of its two curve neighbours, with no new
+// tetrahedron breaking the rule or under the smaller of the threshold and the worst of the cells
+// replaced (the measure read lexicographically: first fewer tetrahedra breaking the rule, then
+// quality up to the threshold); else the split of the chord between the two curve neighbours at
+// its midpoint, inside a material or on an interface sheet (whose two faces through the chord
+// are cut in their plane), each half holding one of the curve edges, with no new tetrahedron
+// under the threshold. Flips and contractions alone removed 7% on the bundled example; most
+// contractions would invert a tetrahedron. Every legality test of the operations (exact
+// orientation, labels, link condition, interface distance, volume budget) is theirs.
 
 #include <CGAL/Labeled_dual_contouring/internal/improvement/collapse_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/curve_edges_3.h>
@@ -54,8 +58,8 @@ inline std::vector<std::array<std::uint32_t, 4>> two_curve_edge_tetrahedra_3(con
 }
 
 /// Runs the pass (at most `sweeps` times over what is left); `flipper` and `collapser` keep the
-/// rule from then on. An operation must leave no new tetrahedron under the smaller of `floor` and
-/// the worst quality of the cells it replaces.
+/// rule from then on. A flip or contraction must leave no new tetrahedron under the smaller of
+/// `floor` and the worst quality of the cells it replaces, a chord split none under `floor`.
 inline Curve_edge_separation_3 separate_curve_edges_3(Improvement_complex_3& C, std::vector<Vertex_stratum_3>& S,
                                                       Cell_flipper_3& flipper, Edge_collapser_3& collapser,
                                                       Edge_splitter_3& splitter, double floor, int sweeps = 3)
