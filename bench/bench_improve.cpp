@@ -136,20 +136,19 @@ Connectivity_figures connectivity_figures(const Mesh& m)
   const auto strata = compute_vertex_strata_3(C, improvement_box_3(C));
   for(std::size_t t = 0; t < m.tetrahedra.size(); ++t) {
     const auto& T = m.tetrahedra[t];
-    int n = 0, shared[4] = {0, 0, 0, 0};
+    int n = 0;
     for(int i = 0; i < 4; ++i)
       for(int j = i + 1; j < 4; ++j)
-        if(is_junction(T[i], T[j])) { ++n; ++shared[i]; ++shared[j]; }
+        n += is_junction(T[i], T[j]);
     if(n < 2) continue;
     ++f.two_junction_edge_tets;
-    // Two junction edges at a curve vertex of it (consecutive edges of one curve): the case the
-    // paper means, a large angle between them. Elsewhere they are edges of two curves through a
-    // junction point, or of curves on two faces of the tetrahedron.
-    for(int i = 0; i < 4; ++i)
-      if(shared[i] >= 2 && strata[T[i]].kind == Move_kind_3::curve) { ++f.two_on_one_curve; break; }
     f.worst_two_junction_edge_quality = std::min(
         f.worst_two_junction_edge_quality, LDC::tetrahedron_quality(m.points[T[0]], m.points[T[1]], m.points[T[2]], m.points[T[3]]).min_dihedral);
   }
+  // Two junction edges at a curve vertex (consecutive edges of one curve): the case the paper
+  // means, a large angle between them; the other tetrahedra above hold edges of two curves
+  // through a junction point, or of curves on two faces.
+  f.two_on_one_curve = two_curve_edge_tetrahedra_3(C, strata).size();
   for(std::size_t v = 0; v < strata.size(); ++v)
     if(strata[v].group == 4 && C.tds.degree(C.vertices[v]) == 4) ++f.valence_4;
   return f;

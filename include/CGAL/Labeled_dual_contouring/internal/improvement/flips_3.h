@@ -189,17 +189,29 @@ public:
     return true;
   }
 
-  /// The best legal operation on c among its 4 faces and 6 edges; applies it. True if applied.
-  bool improve(Cell_handle c)
+  /// The best legal operation on c among its 4 faces and 6 edges (with `require_improvement`,
+  /// among those raising the worst quality) that `wanted(after, before)` accepts, in `best`;
+  /// false if none.
+  template <class Wanted>
+  bool best_operation(Cell_handle c, bool require_improvement, const Wanted& wanted, Candidate& best) const
   {
+    best = Candidate();
     if(m_c.is_infinite(c)) return false;
-    Candidate best, cand;
+    Candidate cand;
     for(int i = 0; i < 4; ++i)
-      if(evaluate_face(c, i, cand) && cand.after > best.after) best = cand;
+      if(evaluate_face(c, i, cand, require_improvement) && wanted(cand.after, cand.before) && cand.after > best.after) best = cand;
     for(int i = 0; i < 4; ++i)
       for(int j = i + 1; j < 4; ++j)
-        if(evaluate_edge(c, i, j, cand) && cand.after > best.after) best = cand;
-    if(best.kind == 0) return false;
+        if(evaluate_edge(c, i, j, cand, require_improvement) && wanted(cand.after, cand.before) && cand.after > best.after)
+          best = cand;
+    return best.kind != 0;
+  }
+
+  /// The best legal operation on c that raises the worst quality; applies it. True if applied.
+  bool improve(Cell_handle c)
+  {
+    Candidate best;
+    if(!best_operation(c, true, [](double, double) { return true; }, best)) return false;
     apply(c, best);
     return true;
   }

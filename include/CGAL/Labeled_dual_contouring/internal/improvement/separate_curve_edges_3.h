@@ -40,7 +40,6 @@ namespace internal {
 struct Curve_edge_separation_3
 {
   std::size_t found = 0;     ///< tetrahedra breaking the rule before the pass
-  std::size_t separated = 0; ///< operations applied
   std::size_t left = 0;      ///< tetrahedra breaking it after
 };
 
@@ -94,14 +93,8 @@ inline Curve_edge_separation_3 separate_curve_edges_3(Improvement_complex_3& C, 
       auto wanted = [floor](double after, double before) { return after >= std::min(before, floor); };
       // A flip or edge removal (of the face between the two curve edges, if it is inside c's
       // material, or of the chord, if it is).
-      Cell_flipper_3::Candidate best, cand;
-      for(int i = 0; i < 4; ++i)
-        if(flipper.evaluate_face(c, i, cand, false) && wanted(cand.after, cand.before) && cand.after > best.after) best = cand;
-      for(int i = 0; i < 4; ++i)
-        for(int j = i + 1; j < 4; ++j)
-          if(flipper.evaluate_edge(c, i, j, cand, false) && wanted(cand.after, cand.before) && cand.after > best.after)
-            best = cand;
-      if(best.kind != 0) {
+      Cell_flipper_3::Candidate best;
+      if(flipper.best_operation(c, false, wanted, best)) {
         flipper.apply(c, best);
         ++applied;
         continue;
@@ -125,7 +118,6 @@ inline Curve_edge_separation_3 separate_curve_edges_3(Improvement_complex_3& C, 
       const int iu = c->index(C.vertices[sv.curve_neighbors[0]]), iw = c->index(C.vertices[sv.curve_neighbors[1]]);
       if(splitter.split_at_midpoint(c, iu, iw, floor)) ++applied;
     }
-    r.separated += applied;
     todo = two_curve_edge_tetrahedra_3(C, S);
     if(applied == 0) break;
   }

@@ -111,29 +111,9 @@ inline Improvement_vector_3 closest_on_segment_3(const Improvement_vector_3& p, 
   return iv_add(a, iv_mul(ab, t));
 }
 
-/// The smallest squared distance from p to a triangle of the pair (a, b) of `R` incident to one
-/// of the reference vertices `ids[0..n)` (vertices inserted since have none); infinite if none.
-inline double reference_squared_distance_3(const Improvement_reference_3& R, const Improvement_vector_3& p,
-                                           const std::uint32_t* ids, int n, std::uint32_t a, std::uint32_t b)
-{
-  double d2 = std::numeric_limits<double>::infinity();
-  for(int k = 0; k < n; ++k) {
-    const std::uint32_t x = ids[k];
-    if(x + 1 >= R.begin.size()) continue;
-    for(std::size_t r = R.begin[x]; r < R.begin[x + 1]; ++r) {
-      const std::uint32_t f = R.incident[r];
-      if(R.pairs[f][0] != a || R.pairs[f][1] != b) continue;
-      const auto& U = R.triangles[f];
-      const auto e = iv_sub(closest_on_triangle_3(p, R.points[U[0]], R.points[U[1]], R.points[U[2]]), p);
-      d2 = std::min(d2, iv_dot(e, e));
-    }
-  }
-  return d2;
-}
-
 /// The largest squared distance from points of triangle (p, q, r) to the unimproved interface of
-/// the pair (a, b) around the reference vertices `ids[0..n)` (see above; infinite if none has a
-/// reference triangle): its centre and the points of a barycentric grid of about `step` (2 to 24
+/// the pair (a, b) around the reference vertices `ids[0..n)` (the triangles of that pair of `R`
+/// incident to one of them; vertices inserted since have none; infinite if none): its centre and the points of a barycentric grid of about `step` (2 to 24
 /// intervals per side; the edge midpoints at least), corners excluded. A triangle whose corners
 /// lie on a curved interface leaves it most between them: with the centre alone, faces made by
 /// contractions and moves were 0.7-0.9 voxel off the unimproved interfaces inside them under an
