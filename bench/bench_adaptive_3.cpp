@@ -103,6 +103,8 @@ void mesh_one(const Image& image, const Setting& s, bool validate, bool hausdorf
   std::string why;
   for(const auto& c : st.adaptive_counts)
     if(c.first.rfind("level_", 0) != 0 && c.first.rfind("cells_", 0) != 0) why += " " + c.first + " " + std::to_string(c.second);
+  why += " volume_passes " + std::to_string(st.volume_passes) + " volume_refined_materials " +
+         std::to_string(st.volume_refined_labels.size());
   r.put("why", why);
   // Where the meshing time goes, stage by stage (as `ldcmesh mesh --json` reports it).
   std::string stages;

@@ -341,7 +341,8 @@ py::dict report_2_dict(const LDC::Triangle_mesh_2_report& r)
 
 Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, const std::vector<double>& origin,
               std::size_t cell_size, bool mesh_background, bool use_qef, double svd_threshold, bool parallel,
-              int smoothing_iterations, bool adaptive, double tolerance, std::size_t max_cell_size, bool improve)
+              int smoothing_iterations, bool adaptive, double tolerance, std::size_t max_cell_size, bool improve,
+              double volume_tolerance)
 {
   const py::array a = label_array(labels, 3);
   const auto sp = triple<3>(spacing, "spacing");
@@ -350,10 +351,11 @@ Mesh_3 mesh_3(const py::object& labels, const std::vector<double>& spacing, cons
   if(smoothing_iterations < 0) throw py::value_error("smoothing_iterations must not be negative");
   if(!(tolerance > 0)) throw py::value_error("tolerance must be positive (voxels)");
   if(!adaptive && max_cell_size != 0) throw py::value_error("max_cell_size does not apply to adaptive=False");
+  if(!(volume_tolerance >= 0 && volume_tolerance < 1)) throw py::value_error("volume_tolerance must be in [0, 1)");
   auto np = LDC::parameters::cell_size(cell_size).mesh_background(mesh_background).use_qef(use_qef)
               .svd_threshold(svd_threshold).parallel(parallel).smoothing_iterations(smoothing_iterations)
               .improve_quality(improve).adaptive(adaptive);
-  if(adaptive) np.approximation_error(tolerance).max_cell_size(max_cell_size);
+  if(adaptive) np.approximation_error(tolerance).max_cell_size(max_cell_size).volume_tolerance(volume_tolerance);
   LDC::Mesh_statistics_3 st;
   np.statistics(&st);
   LDC::Tetrahedral_mesh_3 m = visit_labels_3(a, sp, org, [&](const auto& image) {
@@ -521,9 +523,12 @@ PYBIND11_MODULE(labeled_dual_contouring, m)
         py::arg("mesh_background") = false, py::arg("use_qef") = true, py::arg("svd_threshold") = 0.1,
         py::arg("parallel") = true, py::arg("smoothing_iterations") = 0, py::arg("adaptive") = true,
         py::arg("tolerance") = 0.5, py::arg("max_cell_size") = 0, py::arg("improve") = false,
+        py::arg("volume_tolerance") = 0.01,
         "Tetrahedral mesh of labels[z, y, x] (any non-negative integer array; label 0 is background unless\n"
         "mesh_background). spacing and origin are (x, y, z). adaptive (default True): the topology-safe\n"
-        "adaptive octree (tolerance in voxels, max_cell_size 0 = no limit); False: one cell per voxel,\n"
+        "adaptive octree (tolerance in voxels, max_cell_size 0 = no limit; a material of 1000 voxels or\n"
+        "more off its voxel volume by more than volume_tolerance of it is meshed again with its\n"
+        "interface cells at the finest level, 0 = no check); False: one cell per voxel,\n"
         "about 12 tetrahedra per voxel; improve: quality improvement\n"
         "(improve_tetrahedral_mesh_3). The GIL is released while meshing.");
 

@@ -35,6 +35,8 @@ struct Adaptive_options_3
   bool on = true, tolerance_given = false, uniform_given = false, adaptive_given = false;
   double tolerance = 0.5;
   std::size_t max_cell_size = 0;
+  double volume_tolerance = 0.01;
+  bool volume_tolerance_given = false;
 };
 
 template <class Value>
@@ -53,6 +55,14 @@ bool parse_adaptive_option_3(const std::string& arg, const Value& value, Adaptiv
     o.tolerance_given = true;
   }
   else if(arg == "--max-cell-size") o.max_cell_size = parse_positive_size(arg, value());
+  else if(arg == "--volume-tolerance") {
+    const std::string v = value();
+    char* end = nullptr;
+    o.volume_tolerance = std::strtod(v.c_str(), &end);
+    if(v.empty() || *end != '\0' || !(o.volume_tolerance >= 0 && o.volume_tolerance < 1))
+      throw Usage_error("bad --volume-tolerance '" + v + "' (a fraction in [0, 1), 0 for no check)");
+    o.volume_tolerance_given = true;
+  }
   else return false;
   return true;
 }
@@ -60,17 +70,18 @@ bool parse_adaptive_option_3(const std::string& arg, const Value& value, Adaptiv
 inline void apply_adaptive_options_3(const Adaptive_options_3& o,
                                      CGAL::Labeled_dual_contouring::parameters::Named_parameters& np)
 {
-  if(!o.on && (o.tolerance_given || o.max_cell_size)) throw Usage_error("--tolerance and --max-cell-size do not apply to --uniform");
+  if(!o.on && (o.tolerance_given || o.max_cell_size || o.volume_tolerance_given))
+    throw Usage_error("--tolerance, --max-cell-size and --volume-tolerance do not apply to --uniform");
   np.adaptive(o.on);
   if(!o.on) return;
-  np.approximation_error(o.tolerance).max_cell_size(o.max_cell_size);
+  np.approximation_error(o.tolerance).max_cell_size(o.max_cell_size).volume_tolerance(o.volume_tolerance);
 }
 
 inline void mesh_3_usage(std::ostream& out)
 {
   out << "usage: ldcmesh mesh IMAGE -o OUT.{mesh,vtu,msh,inp,xdmf} [-o more] [--surface OUT.{off,ply}]\n"
          "                    [--cell-size N] [--mesh-background] [--no-qef] [--smooth N]\n"
-         "                    [--tolerance E] [--max-cell-size N] [--uniform]\n"
+         "                    [--tolerance E] [--max-cell-size N] [--volume-tolerance F] [--uniform]\n"
          "                    [--improve | --no-improve] [--max-memory SIZE] [--json] [--quiet] [--no-check] [--keep-invalid]\n"
          "                    [--report OUT.html]\n"
          "Tetrahedral mesh of a 3D label image: one region per label, conforming across interfaces,\n"
@@ -100,6 +111,10 @@ inline void mesh_3_usage(std::ostream& out)
          "                      interface inside it (default 0.5); cells of the adaptive octree (the\n"
          "                      default) merge only where no material's topology changes\n"
          "  --max-cell-size N   largest cell edge in voxels (default: no limit)\n"
+         "  --volume-tolerance F\n"
+         "                      a material of 1000 voxels or more whose mesh volume is off its voxel\n"
+         "                      volume by more than F of it is meshed again with its interface cells\n"
+         "                      at the finest level (default 0.01; 0: no check)\n"
          "  --uniform           one cell per voxel instead of the adaptive octree (about 12 tets per\n"
          "                      voxel against 1; default off)\n"
          "  --adaptive          the adaptive octree, which is the default\n"

@@ -852,6 +852,54 @@ TEST(Mesh_3, AdaptiveGrainVolumesWithinOnePercent)
   }
 }
 
+// Materials whose adaptive mesh volume is more than volume_tolerance off their voxel volume are
+// meshed again with their interface cells at the finest level (algorithm.md section 8,
+// "Material volumes"). On the IN100 crop without the check, six grains of 1000 voxels or more
+// are 1.06-3.48% off (the worst, label 1407, a sheet about a voxel thick); with it none is over
+// 1%, and the mesh is still judged against the finest reference.
+TEST(Mesh_3, AdaptiveMaterialsOffTheirVolumeAreMeshedAgain)
+{
+  const auto image = LDC::IO::read_label_image(std::string(LDC_SOURCE_DIR) +
+                                               "/test/data/in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd");
+  std::visit([&](const auto& im) {
+    const double vv = double(im.spacing()[0]) * double(im.spacing()[1]) * double(im.spacing()[2]);
+    auto off_labels = [&](const LDC::Mesh_statistics_3& st, double tol) {
+      std::vector<std::uint32_t> off;
+      for(const auto& mat : st.materials)
+        if(mat.voxel_volume >= 1000 * vv && std::fabs(mat.mesh_volume - mat.voxel_volume) > tol * mat.voxel_volume)
+          off.push_back(mat.label);
+      return off;
+    };
+    LDC::Mesh_statistics_3 unchecked, checked;
+    const Mesh u = LDC::labeled_dual_contouring_3(im, params::volume_tolerance(0).statistics(&unchecked));
+    const Mesh m = LDC::labeled_dual_contouring_3(im, params::statistics(&checked));
+    const std::vector<std::uint32_t> off = off_labels(unchecked, 0.01);
+    EXPECT_GE(off.size(), 3u);
+    EXPECT_TRUE(std::find(off.begin(), off.end(), 1407u) != off.end());
+    EXPECT_FALSE(off_labels(unchecked, 0.03).empty());
+    EXPECT_EQ(unchecked.volume_passes, 0u);
+    EXPECT_TRUE(unchecked.volume_refined_labels.empty());
+
+    EXPECT_TRUE(off_labels(checked, 0.01).empty());
+    EXPECT_GE(checked.volume_passes, 1u);
+    for(std::uint32_t l : off)
+      EXPECT_TRUE(std::binary_search(checked.volume_refined_labels.begin(), checked.volume_refined_labels.end(), l)) << l;
+    // The finer interfaces cost tets, a fraction of what the uniform mesh has.
+    EXPECT_GT(m.tetrahedra.size(), u.tetrahedra.size());
+    EXPECT_LT(m.tetrahedra.size(), u.tetrahedra.size() * 5 / 4);
+    // Every stage once in the report, the passes' times added up.
+    std::set<std::string> names;
+    for(const auto& x : checked.stage_seconds) EXPECT_TRUE(names.insert(x.first).second) << x.first;
+    EXPECT_EQ(names.count("volume_check"), 1u);
+#ifdef LDC_TEST_HAS_VALIDATOR
+    // 2.6 M tets: the validator alone (check_mesh's face map would take most of a minute).
+    const auto report = LDC::validate_tetrahedral_mesh_3(m, im, params::adaptive(true).lattice_checks(true));
+    EXPECT_TRUE(report.ok()) << report.text();
+    EXPECT_TRUE(report.reference_computed);
+#endif
+  }, image);
+}
+
 // 2:1 balance, except that a leaf of one material may have neighbours two levels finer
 // (algorithm.md section 8, "Balance"): its minimizer is its centre, which the repair never moves.
 // Checked on the octree itself: no interface leaf has a neighbour more than one level finer, no

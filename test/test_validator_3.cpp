@@ -1004,6 +1004,14 @@ TEST(Ldcmesh_mesh, ValidatesBeforeWriting)
   EXPECT_NE(out.find("--adaptive and --uniform exclude each other"), std::string::npos) << out;
   EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/b.mesh --json --quiet", &out), 0) << out;
   EXPECT_NE(out.find("\"validation\": {\"valid\": true"), std::string::npos) << out;
+  EXPECT_NE(out.find("\"volume_passes\": 0"), std::string::npos) << out;
+  // --volume-tolerance: a fraction; refused when not one, and with --uniform.
+  EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/v.mesh --volume-tolerance 0 --quiet", &out), 0) << out;
+  for(const char* bad : {" --volume-tolerance -0.1", " --volume-tolerance 1", " --volume-tolerance x", " --uniform --volume-tolerance 0.02"}) {
+    EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/w.mesh" + bad, &out), 2) << bad << ": " << out;
+    EXPECT_NE(out.find("--volume-tolerance"), std::string::npos) << bad << ": " << out;
+    EXPECT_FALSE(std::ifstream(dir + "/w.mesh").good()) << bad;
+  }
   EXPECT_EQ(run(exe + " mesh " + dir + "/img.inr -o " + dir + "/c.mesh --json --no-check", &out), 0) << out;
   EXPECT_EQ(out.find("\"validation\""), std::string::npos) << out;
   // An invalid mesh (a tet flipped on purpose) is not written, exit status 3; --keep-invalid writes it.

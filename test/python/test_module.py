@@ -224,6 +224,20 @@ class AdaptiveAndImprove(unittest.TestCase):
         self.assertEqual(topo(ra), topo(ru))
         with self.assertRaises(ValueError):
             ldc.mesh(labels, adaptive=False, max_cell_size=4)  # max_cell_size is for the adaptive octree
+        # The shell (label 2, 3392 voxels) loses 1.65% of its volume at its coarse corners; by
+        # default it is meshed again with its interface cells at the finest level, to within 1%.
+        off = lambda m, l: next(abs(x["mesh_volume"] / x["voxel_volume"] - 1)
+                                for x in m.statistics["materials"] if x["label"] == l)
+        n = ldc.mesh(labels, volume_tolerance=0)
+        self.assertGreater(off(n, 2), 0.01)
+        self.assertEqual(n.statistics["volume_refined_labels"], [])
+        self.assertLess(off(a, 2), 0.01)
+        self.assertEqual(a.statistics["volume_refined_labels"], [2])
+        self.assertEqual(a.statistics["volume_passes"], 1)
+        self.assertLess(len(n.tetrahedra), len(a.tetrahedra))
+        self.assertEqual(topo(ldc.check(n, labels)), topo(ru))
+        with self.assertRaisesRegex(ValueError, r"volume_tolerance must be in \[0, 1\)"):
+            ldc.mesh(labels, volume_tolerance=-0.5)
 
     def test_improve_raises_the_worst_angle(self):
         labels = asymmetric_image()

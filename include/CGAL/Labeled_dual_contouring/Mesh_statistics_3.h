@@ -78,6 +78,11 @@ struct Mesh_statistics_3
   std::size_t minimizers_reset = 0;     ///< moved towards their safe position by the orientation repair
   std::size_t coarse_minimizers_reset = 0; ///< of those, minimizers of leaves above one cell
   std::size_t repair_rounds = 0;
+  /// Adaptive octree: materials meshed again with their cells at the finest level because their
+  /// mesh volume was off their voxel volume by more than `volume_tolerance`, and the passes that
+  /// took (parameters::volume_tolerance).
+  std::vector<std::uint32_t> volume_refined_labels;
+  std::size_t volume_passes = 0;
   /// The mesher's prediction of its peak memory (bytes; the mesh and one write of it included),
   /// made before the large allocations; what `parameters::max_memory` is compared with.
   std::size_t estimated_peak_bytes = 0;
@@ -520,6 +525,12 @@ inline void write_statistics_text(std::ostream& out, const Mesh_statistics_3& s)
   out << "minimizers reset by the orientation repair: " << s.minimizers_reset;
   if(s.coarse_leaves) out << ", " << s.coarse_minimizers_reset << " of them of coarse leaves";
   out << " (" << s.repair_rounds << " rounds)\n";
+  if(!s.volume_refined_labels.empty()) {
+    out << "materials meshed again at the finest level for their volume (" << s.volume_passes
+        << (s.volume_passes == 1 ? " more pass):" : " more passes):");
+    for(std::uint32_t l : s.volume_refined_labels) out << " " << l;
+    out << "\n";
+  }
   out << "mesh: " << s.vertices << " vertices, " << s.tetrahedra << " tetrahedra, " << s.interface_triangles
       << " interface triangles (" << s.boundary_triangles << " on the box)\n";
   out << "time:";
@@ -549,7 +560,10 @@ inline void write_statistics_json(std::ostream& out, const Mesh_statistics_3& s)
       << s.split_pad_cells << ",\n  \"pieces\": " << s.pieces << ",\n  \"coarse_leaves\": " << s.coarse_leaves
       << ",\n  \"max_leaf_level\": " << s.max_leaf_level << ",\n  \"minimizers_reset\": " << s.minimizers_reset
       << ",\n  \"coarse_minimizers_reset\": " << s.coarse_minimizers_reset
-      << ",\n  \"repair_rounds\": " << s.repair_rounds
+      << ",\n  \"repair_rounds\": " << s.repair_rounds << ",\n  \"volume_passes\": " << s.volume_passes
+      << ",\n  \"volume_refined_labels\": [";
+  for(std::size_t i = 0; i < s.volume_refined_labels.size(); ++i) out << (i ? ", " : "") << s.volume_refined_labels[i];
+  out << "]"
       << ",\n  \"estimated_peak_bytes\": " << s.estimated_peak_bytes << ",\n  \"vertices\": " << s.vertices
       << ",\n  \"tetrahedra\": " << s.tetrahedra << ",\n  \"interface_triangles\": " << s.interface_triangles
       << ",\n  \"boundary_triangles\": " << s.boundary_triangles << ",\n  \"stage_seconds\": {";

@@ -10,6 +10,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/adaptive_octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/extraction_walk_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/material_volumes_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/memory_estimate_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/meshing_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/minimizers_3.h>
@@ -75,6 +76,43 @@ void place_grid_points_3(Tetrahedral_mesh_3& mesh, std::size_t nv, const Octree_
   });
 }
 
+// Where the minimizers and centres of a leaf mesh are (smooth_within_cells_3 moves those).
+struct Leaf_mesh_ranges_3
+{
+  std::size_t piece_base = 0, node_base = 0;
+};
+
+// The mesh of the leaves (sections 4-8): vertex ids, the extraction's count pass numbering the
+// edge nodes, minimizers at their QEF positions, tets and triangles by edges, then the repair
+// that makes every tet positive.
+template <class Oracle>
+Leaf_mesh_ranges_3 mesh_leaves_3(const Octree_3& tree, const Hybrid_complex_3& hyb,
+                                 const Minimizers_3<Oracle>& mins, const Adaptive_octree_3<Oracle>& adapt,
+                                 Tetrahedral_mesh_3& mesh, Meshing_counts_3& counts, Stage_clock_3& clock,
+                                 const Layer_loop_3& loop, const parameters::Named_parameters& np)
+{
+  const bool bg = np.mesh_background_;
+  Stage_progress_3 ids_progress(np, "vertex ids", tree.ext_cells(2) + 3 * tree.ext_points(2) - 2);
+  const Stepping_loop_3<Layer_loop_3> ids_loop{loop, ids_progress};
+  const Vertex_ids_3 ids = number_vertices_3(tree, hyb, adapt, counts.pieces, bg, ids_loop);
+  const Mixed_level_edges_3<Oracle> mixed(tree, adapt, mins, bg);
+  const Extraction_walk_3<Oracle> walk(tree, hyb, mins, mixed, ids, adapt.active(), bg);
+  const Layer_offsets_3 layers = walk.count(ids_loop);
+  counts.estimated_peak_bytes = check_peak_memory_3(tree, counts.pieces, ids, layers, np);
+  place_grid_points_3(mesh, layers.nodes.back(), tree, ids, ids_loop, ids_progress);
+  ids_progress.finish();
+  clock.lap("vertex_ids");
+
+  Minimizer_placement_3<Oracle> placement(tree, adapt, mins, ids);
+  placement.place_all(mesh, np.use_qef_, loop, np);
+  clock.lap("minimizers");
+  walk.extract(layers, mesh, loop, np);
+  counts.extraction_seconds = clock.lap("extraction");
+  counts.repair = repair_orientation_3(mesh, placement, np.use_qef_, loop, np);
+  clock.lap("repair");
+  return {ids.piece_base, layers.node_base};
+}
+
 } // namespace internal
 
 /// \ingroup PkgLabeledDualContouringRef
@@ -85,7 +123,10 @@ void place_grid_points_3(Tetrahedral_mesh_3& mesh, std::size_t nv, const Octree_
 /// Every tetrahedron is positively oriented under exact `CGAL::orientation`.
 ///
 /// Named parameters: `adaptive` (default true: the topology-safe adaptive octree, with
-/// `approximation_error` in voxels and `max_cell_size`; false: one cell per voxel),
+/// `approximation_error` in voxels and `max_cell_size`; false: one cell per voxel; a material of
+/// at least `volume_check_voxels` (default 1000) voxels whose mesh volume is off its voxel volume
+/// by more than `volume_tolerance` (default 0.01 of it; 0: no check) is meshed again with its
+/// cells at the finest level, up to three times),
 /// `cell_size` (finest leaf edge in voxels; above 1 small grains can be lost), `mesh_background`,
 /// `use_qef`, `svd_threshold`, `parallel`, `progress`, `statistics`,
 /// `smoothing_iterations` (optional vertex smoothing, Zhang & Qian section 6; 0 = off),
@@ -116,36 +157,35 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // Adaptive octree (section 8): topology-safe leaves above one cell, one piece each.
   const Minimizers_3<Oracle> mins(oracle, tree, np.svd_threshold_);
   Adaptive_octree_3<Oracle> adapt(oracle, tree, mins);
-  if(np.adaptive_) adapt.build(np, loop);
-  counts.pieces = number_pieces_3(tree, adapt);
-  clock.lap("octree");
-
-  // Vertex ids, then the extraction's count pass numbers the edge nodes (section 5).
-  Stage_progress_3 ids_progress(np, "vertex ids", tree.ext_cells(2) + 3 * tree.ext_points(2) - 2);
-  const Stepping_loop_3<Layer_loop_3> ids_loop{loop, ids_progress};
-  const Vertex_ids_3 ids = number_vertices_3(tree, hyb, adapt, counts.pieces, bg, ids_loop);
-  const Mixed_level_edges_3<Oracle> mixed(tree, adapt, mins, bg);
-  const Extraction_walk_3<Oracle> walk(tree, hyb, mins, mixed, ids, adapt.active(), bg);
-  const Layer_offsets_3 layers = walk.count(ids_loop);
-  counts.estimated_peak_bytes = check_peak_memory_3(tree, counts.pieces, ids, layers, np);
+  // Leaves, then their mesh; materials out of volume_tolerance are meshed again with their
+  // interface cells at the finest level, in at most volume_passes_3 passes more (each protects
+  // more cells than the one before; material_volumes_3.h).
+  const bool check_volumes = np.adaptive_ && np.volume_tolerance_ > 0 && tree.cell_size() == 1;
+  Voxel_counts_3 voxels;
   Tetrahedral_mesh_3 mesh;
-  place_grid_points_3(mesh, layers.nodes.back(), tree, ids, ids_loop, ids_progress);
-  ids_progress.finish();
-  clock.lap("vertex_ids");
-
-  // Minimizers at their QEF positions (section 4), tets and triangles by edges, then the repair
-  // that makes every tet positive.
-  Minimizer_placement_3<Oracle> placement(tree, adapt, mins, ids);
-  placement.place_all(mesh, np.use_qef_, loop, np);
-  clock.lap("minimizers");
-  walk.extract(layers, mesh, loop, np);
-  counts.extraction_seconds = clock.lap("extraction");
-  counts.repair = repair_orientation_3(mesh, placement, np.use_qef_, loop, np);
-  clock.lap("repair");
+  std::size_t piece_base = 0, node_base = 0; // the minimizers and centres, for smoothing
+  for(;;) {
+    if(np.adaptive_) adapt.build(np, loop);
+    counts.pieces = number_pieces_3(tree, adapt);
+    clock.lap("octree");
+    mesh = Tetrahedral_mesh_3();
+    const Leaf_mesh_ranges_3 r = mesh_leaves_3(tree, hyb, mins, adapt, mesh, counts, clock, loop, np);
+    piece_base = r.piece_base;
+    node_base = r.node_base;
+    if(!check_volumes || counts.volume_passes == volume_passes_3) break;
+    if(voxels.empty()) voxels = voxel_counts_3(oracle, loop);
+    const auto& sp = oracle.spacing();
+    std::vector<std::uint32_t> far;
+    const std::vector<std::uint32_t> off = materials_off_volume_3(
+        mesh, voxels, sp[0] * sp[1] * sp[2], np.volume_tolerance_, np.volume_check_voxels_, bg, far);
+    clock.lap("volume_check");
+    if(!adapt.protect_labels(off, far)) break; // none off, or all of them as fine as protection makes them
+    ++counts.volume_passes;
+  }
 
   // Optional smoothing (section 6, geometric flow) and quality improvement (section 9).
   if(np.smoothing_iterations_ > 0) {
-    smooth_within_cells_3(mesh, tree, ids.piece_base, layers.node_base, np.smoothing_iterations_);
+    smooth_within_cells_3(mesh, tree, piece_base, node_base, np.smoothing_iterations_);
     clock.lap("smoothing");
   }
   if(np.improve_quality_) {
@@ -156,7 +196,8 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     mesh = improve_tetrahedral_mesh_3(mesh, inp);
     clock.lap("improvement");
   }
-  if(np.statistics_3_) fill_meshing_statistics_3(*np.statistics_3_, oracle, mesh, tree, adapt, counts, clock, loop, np);
+  if(np.statistics_3_)
+    fill_meshing_statistics_3(*np.statistics_3_, oracle, mesh, tree, adapt, counts, clock, loop, np, check_volumes ? &voxels : nullptr);
   return mesh;
 }
 

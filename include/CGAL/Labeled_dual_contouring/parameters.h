@@ -55,6 +55,12 @@ struct Named_parameters
   /// distance, in voxels (pixels) of the finest spacing, from a merged leaf's minimizer to the
   /// interface planes (lines; Hermite data) inside it.
   double approximation_error_ = 0.5;
+  /// 3D, adaptive: a meshed material of at least `volume_check_voxels` voxels whose mesh volume
+  /// differs from its voxel volume by more than this fraction of it is meshed again with its
+  /// cells, and their neighbours, at the finest level, as often as that adds a material
+  /// (algorithm.md section 8, "Material volumes"). 0: no check. Default 0.01.
+  double volume_tolerance_ = 0.01;
+  std::size_t volume_check_voxels_ = 1000;
   /// Refuse (throw `Memory_limit_error`) when the predicted peak of the memory the mesher
   /// allocates, the returned mesh and one write of it included, exceeds this many bytes.
   /// 0 (default): no limit.
@@ -107,6 +113,8 @@ struct Named_parameters
   Named_parameters& smoothing_iterations(int v) { smoothing_iterations_ = v; return *this; }
   Named_parameters& adaptive(bool v) { adaptive_ = v; return *this; }
   Named_parameters& approximation_error(double v) { approximation_error_ = v; return *this; }
+  Named_parameters& volume_tolerance(double v) { volume_tolerance_ = v; return *this; }
+  Named_parameters& volume_check_voxels(std::size_t v) { volume_check_voxels_ = v; return *this; }
   Named_parameters& max_memory(std::size_t bytes) { max_memory_ = bytes; return *this; }
   Named_parameters& statistics(Mesh_statistics_3* s) { statistics_3_ = s; return *this; }
   Named_parameters& statistics(Mesh_statistics_2* s) { statistics_2_ = s; return *this; }
@@ -124,6 +132,8 @@ inline Named_parameters max_cell_size(std::size_t v) { return Named_parameters()
 inline Named_parameters smoothing_iterations(int v) { return Named_parameters().smoothing_iterations(v); }
 inline Named_parameters adaptive(bool v) { return Named_parameters().adaptive(v); }
 inline Named_parameters approximation_error(double v) { return Named_parameters().approximation_error(v); }
+inline Named_parameters volume_tolerance(double v) { return Named_parameters().volume_tolerance(v); }
+inline Named_parameters volume_check_voxels(std::size_t v) { return Named_parameters().volume_check_voxels(v); }
 inline Named_parameters max_memory(std::size_t bytes) { return Named_parameters().max_memory(bytes); }
 inline Named_parameters statistics(Mesh_statistics_3* s) { return Named_parameters().statistics(s); }
 inline Named_parameters statistics(Mesh_statistics_2* s) { return Named_parameters().statistics(s); }

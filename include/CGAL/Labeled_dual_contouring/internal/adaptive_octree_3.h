@@ -161,6 +161,26 @@ public:
           np.mesh_background_, loop);
   }
 
+  // Labels whose interface cells the next build keeps at the finest level (algorithm.md section
+  // 8, "Material volumes"): every vertex of their interfaces is then a finest minimizer, as in
+  // the uniform mesh. A label given again gets the 26 neighbours of those cells too (the repair
+  // moves of the coarse leaves next to a thin grain are what is left otherwise), and so is a label
+  // in `far` (a subset of `labels`) at once. Sorted, without repeats; returns whether anything was
+  // added.
+  bool protect_labels(const std::vector<std::uint32_t>& labels, const std::vector<std::uint32_t>& far = {})
+  {
+    std::vector<std::uint32_t> seen, again, u, d;
+    std::set_intersection(protected_.begin(), protected_.end(), labels.begin(), labels.end(), std::back_inserter(seen));
+    std::set_union(seen.begin(), seen.end(), far.begin(), far.end(), std::back_inserter(again));
+    std::set_union(protected_.begin(), protected_.end(), labels.begin(), labels.end(), std::back_inserter(u));
+    std::set_union(dilated_.begin(), dilated_.end(), again.begin(), again.end(), std::back_inserter(d));
+    const bool grew = u.size() > protected_.size() || d.size() > dilated_.size();
+    protected_.swap(u);
+    dilated_.swap(d);
+    return grew;
+  }
+  const std::vector<std::uint32_t>& protected_labels() const { return protected_; }
+
   // Split image cells with a coarse leaf among their 26 neighbours (build(), merge rule (a)).
   std::size_t split_next_to_coarse() const
   {
@@ -184,6 +204,11 @@ public:
     balanced_once_ = false;
     split_log_.clear();
     merged_top_ = 0;
+    // A build after protect_labels() starts over: its counts are its own.
+    coarse_leaves_ = refused_topology_ = 0;
+    std::fill(std::begin(count_), std::end(count_), std::size_t(0));
+    level_counts_.clear();
+    max_level_ = 0;
     std::array<std::size_t, 3>& M = M_; // image cells per axis
     for(int a = 0; a < 3; ++a) M[a] = t_.grid_points(a) >= 2 ? t_.grid_points(a) - 1 : 0;
     if(M[0] == 0 || M[1] == 0 || M[2] == 0) { level_.clear(); return; }
@@ -215,6 +240,7 @@ public:
               for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i)
                 if((i != I) + (j != J) + (k != K) < 3) prot[t_.cell_index(i, j, k)] = 1;
         }
+    protect_label_cells(prot);
     const Vec_3 ref = qef_ref();
     // The QEF sums of the previous and this level's blocks that merged with a crossing in them,
     // per layer of blocks, where mins_ has their minimizers (Level_minimizers). Most blocks hold
@@ -352,6 +378,36 @@ public:
         max_level_ = std::max(max_level_, int(level_[c]));
       }
     mark_corners();
+  }
+
+  // Marks the cells with a corner of a protected label and a corner of another in `prot`, and
+  // their 26 neighbours where that label was protected twice.
+  void protect_label_cells(std::vector<std::uint8_t>& prot) const
+  {
+    if(protected_.empty()) return;
+    const std::size_t ncx = t_.ext_cells(0), ncy = t_.ext_cells(1), ncz = t_.ext_cells(2);
+    auto in = [](const std::vector<std::uint32_t>& v, std::uint32_t l) { return std::binary_search(v.begin(), v.end(), l); };
+    for(std::size_t K = 0; K < ncz; ++K)
+      for(std::size_t J = 0; J < ncy; ++J)
+        for(std::size_t I = 0; I < ncx; ++I) {
+          // Only cells on the label's interfaces: its volume is that of the region they bound.
+          bool hit = false, dilate = false, other = false;
+          const std::uint32_t l0 = t_.label(I, J, K);
+          for(int c = 0; c < 8; ++c) {
+            const std::uint32_t l = t_.label(I + (c & 1), J + ((c >> 1) & 1), K + ((c >> 2) & 1));
+            if(in(protected_, l)) {
+              hit = true;
+              dilate |= in(dilated_, l);
+            }
+            other |= l != l0;
+          }
+          if(!hit || !other) continue;
+          prot[t_.cell_index(I, J, K)] = 1;
+          if(!dilate) continue;
+          for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
+            for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
+              for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i) prot[t_.cell_index(i, j, k)] = 1;
+        }
   }
 
   // Origin cell of the leaf holding cell (I,J,K).
@@ -1237,6 +1293,7 @@ private:
   Rings_3 rings_;
   std::vector<std::array<std::size_t, 5>> level_counts_;
   int max_level_ = 0;
+  std::vector<std::uint32_t> protected_, dilated_; // protect_labels()
 };
 
 // Minimal edges of the grid-edge kind where leaves of several levels meet (algorithm.md

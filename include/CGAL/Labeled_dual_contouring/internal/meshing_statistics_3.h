@@ -10,6 +10,7 @@
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/adaptive_octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/hybrid_cells_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/material_volumes_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/orientation_repair_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
@@ -33,6 +34,7 @@ struct Meshing_counts_3
   Repair_counts_3 repair;
   std::size_t estimated_peak_bytes = 0;
   double extraction_seconds = 0;
+  std::size_t volume_passes = 0; // meshing passes after the first (material_volumes_3.h)
 };
 
 // Fills `s`; its own time is the clock's running stage, recorded as "statistics".
@@ -40,7 +42,7 @@ template <class Oracle>
 void fill_meshing_statistics_3(Mesh_statistics_3& s, const Oracle& oracle, const Tetrahedral_mesh_3& mesh,
                                const Octree_3& tree, const Adaptive_octree_3<Oracle>& adapt, const Meshing_counts_3& n,
                                const Stage_clock_3& clock, const Layer_loop_3& loop,
-                               const parameters::Named_parameters& np)
+                               const parameters::Named_parameters& np, const Voxel_counts_3* voxels = nullptr)
 {
   s = Mesh_statistics_3();
   const auto& dims = oracle.dimensions();
@@ -65,35 +67,21 @@ void fill_meshing_statistics_3(Mesh_statistics_3& s, const Oracle& oracle, const
   s.stage_seconds = clock.times();
   const double ext = n.extraction_seconds;
   s.extraction_tets_per_second = ext > 0 ? double(mesh.tetrahedra.size()) / ext : 0;
-  // Voxel volume per label present (statistics only: one pass, cached lookups).
+  // Voxel volume per label present (counted already when the mesher checked the volumes).
   const auto& sp = oracle.spacing();
   const double vv = sp[0] * sp[1] * sp[2];
   // Progress: one step per voxel slice counted, one per chunk of the quality passes.
   Stage_progress_3 prog(np, "statistics", std::size_t(dims[2]) + 2 * quality_chunks_3(mesh.tetrahedra.size()));
-  // Counted per slice in parallel, merged in slice order.
-  std::vector<std::vector<std::pair<std::uint32_t, std::size_t>>> slice_counts(static_cast<std::size_t>(dims[2]));
-  Stepping_loop_3<Layer_loop_3>{loop, prog}(0, std::size_t(dims[2]), [&](std::size_t k) {
-    std::unordered_map<std::uint32_t, std::size_t> c;
-    std::uint32_t last = outside_label;
-    std::size_t* lastc = nullptr;
-    for(std::size_t j = 0; j < std::size_t(dims[1]); ++j)
-      for(std::size_t i = 0; i < std::size_t(dims[0]); ++i) {
-        const std::uint32_t l = std::uint32_t(oracle.label(i, j, k));
-        if(l != last || !lastc) { lastc = &c[l]; last = l; }
-        ++*lastc;
-      }
-    slice_counts[k].assign(c.begin(), c.end());
-  });
-  std::unordered_map<std::uint32_t, std::size_t> counts;
-  for(const auto& sc : slice_counts)
-    for(const auto& x : sc) counts[x.first] += x.second;
-  for(const auto& c : counts) {
+  const Voxel_counts_3 counted = voxels ? Voxel_counts_3() : voxel_counts_3(oracle, Stepping_loop_3<Layer_loop_3>{loop, prog});
+  for(const auto& c : voxels ? *voxels : counted) {
     if(!is_meshed_label_3(c.first, np.mesh_background_)) continue;
     Mesh_statistics_3::Material m;
     m.label = c.first;
     m.voxel_volume = double(c.second) * vv;
     s.materials.push_back(m);
   }
+  s.volume_refined_labels = adapt.protected_labels();
+  s.volume_passes = n.volume_passes;
   compute_mesh_quality_3(mesh, s, [&prog] { prog.step(); });
   s.stage_seconds.emplace_back("statistics", clock.running());
 }

@@ -108,12 +108,15 @@ private:
 class Stage_clock_3
 {
 public:
-  // Ends the running stage under `name`, starts the next one, and returns the stage's seconds.
+  // Ends the running stage under `name` (added to a stage of that name that ran before: the
+  // meshing passes of material_volumes_3.h), starts the next one, and returns the stage's seconds.
   double lap(const char* name)
   {
     const auto t = std::chrono::steady_clock::now();
     const double s = std::chrono::duration<double>(t - last_).count();
-    times_.emplace_back(name, s);
+    const auto it = std::find_if(times_.begin(), times_.end(), [name](const std::pair<std::string, double>& x) { return x.first == name; });
+    if(it == times_.end()) times_.emplace_back(name, s);
+    else it->second += s;
     last_ = t;
     return s;
   }
