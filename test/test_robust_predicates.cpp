@@ -579,6 +579,40 @@ TEST(Improvement, VolumeBudgetBoundsEveryMaterialsChange)
   EXPECT_EQ(neutral_failures(tight, img), 0u);
 }
 
+TEST(Improvement, TargetVolumesHoldEveryListedMaterial)
+{
+  // The budget unbounded, the volumes the materials should have given instead (what
+  // labeled_dual_contouring_3 passes: the voxel volumes): every listed material ends within
+  // volume_tolerance of its target or no farther than it started; one unlisted is free.
+  const auto img = LDC::voronoi_polycrystal_3({12, 12, 12}, 5, 1);
+  const Mesh m = LDC::labeled_dual_contouring_3(img);
+  const auto v0 = volumes(m);
+  ASSERT_GE(v0.size(), 3u);
+  std::vector<std::pair<std::uint32_t, double>> targets;
+  for(const auto& e : v0) targets.emplace_back(e.first, e.second);
+  std::sort(targets.begin(), targets.end());
+  targets[0].second *= 1.01; // 1% off at the start: may only come nearer
+  const std::uint32_t unlisted = targets.back().first;
+  targets.pop_back();
+  const auto loose = volumes(LDC::improve_tetrahedral_mesh_3(m, params::improvement_volume_tolerance(1.0)));
+  double loose_worst = 0;
+  for(const auto& t : targets) loose_worst = std::max(loose_worst, std::abs(loose.at(t.first) - v0.at(t.first)) / v0.at(t.first));
+  EXPECT_GT(loose_worst, 1e-4);
+  const Mesh held = LDC::improve_tetrahedral_mesh_3(
+      m, params::improvement_volume_tolerance(1.0).improvement_target_volumes(&targets).volume_tolerance(1e-4));
+  const auto v1 = volumes(held);
+  for(const auto& t : targets) {
+    const double before = std::abs(v0.at(t.first) - t.second), after = std::abs(v1.at(t.first) - t.second);
+    EXPECT_TRUE(after <= 1e-4 * t.second * (1 + 1e-9) || after <= before * (1 + 1e-12))
+        << t.first << ": " << v0.at(t.first) << " -> " << v1.at(t.first) << " for " << t.second;
+  }
+  EXPECT_LE(std::abs(v1.at(targets[0].first) - targets[0].second), std::abs(v0.at(targets[0].first) - targets[0].second));
+  EXPECT_TRUE(v1.count(unlisted));
+  EXPECT_GT(worst_min_dihedral(held), worst_min_dihedral(m) + 5);
+  EXPECT_EQ(count_not_positive_epeck(held), 0u);
+  EXPECT_EQ(neutral_failures(held, img), 0u);
+}
+
 TEST(Improvement, VolumeBudgetAlsoChargesMovesAgainstTheBackground)
 {
   // The outer sheet of the ball's shell lies against the unmeshed background: its vertices' stars

@@ -104,7 +104,9 @@ double mesher_interface_distance_3(const Spacing& h)
 /// (an interface face a move changes, sampled at its centre and on a grid of about this size, stays this close to the input's interfaces,
 /// or no farther than it was, and curve vertices and junction points may move this far from the
 /// input's junction curves and points; default 0: no bound on the faces, curves and junction
-/// points as in the input), `improvement_statistics`.
+/// points as in the input), `improvement_target_volumes` with `volume_tolerance` (the volumes the
+/// listed materials should have: no move takes one farther than that fraction of it from it, and
+/// farther than it was; labeled_dual_contouring_3() passes the voxel volumes), `improvement_statistics`.
 /// The result does not depend on `parallel` (the schedule is sequential, hence deterministic).
 /// `progress` hears of the stage "improvement" once it has run for a second.
 inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
@@ -138,6 +140,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
 
   Cell_flipper_3 flipper(C);
   Material_volume_budget_3 volume_budget(C, np.improvement_volume_tolerance_);
+  if(np.improvement_target_volumes_) volume_budget.set_targets(*np.improvement_target_volumes_, np.volume_tolerance_);
   Vertex_smoother_3 smoother(C, strata, reference, &volume_budget, np.improvement_interface_distance_);
   Edge_splitter_3 splitter(C, strata, reference);
   Edge_collapser_3 collapser(C, strata, &volume_budget, &reference, np.improvement_interface_distance_);

@@ -193,6 +193,10 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     parameters::Named_parameters inp = np;
     if(!(inp.improvement_interface_distance_ > 0))
       inp.improvement_interface_distance(internal::mesher_interface_distance_3(oracle.spacing()));
+    // And the materials the volume check looked at within its tolerance of their voxel volumes.
+    const std::vector<std::pair<std::uint32_t, double>> targets =
+        check_volumes ? checked_voxel_volumes_3(voxels, oracle.spacing(), np) : std::vector<std::pair<std::uint32_t, double>>();
+    if(check_volumes && !inp.improvement_target_volumes_) inp.improvement_target_volumes(&targets);
     mesh = improve_tetrahedral_mesh_3(mesh, inp);
     clock.lap("improvement");
   }

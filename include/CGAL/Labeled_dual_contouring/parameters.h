@@ -4,8 +4,11 @@
 #define CGAL_LABELED_DUAL_CONTOURING_PARAMETERS_H
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace CGAL {
 namespace Labeled_dual_contouring {
@@ -88,6 +91,12 @@ struct Named_parameters
   /// are, except when labeled_dual_contouring_3() runs the improvement, which takes 0.4 of the
   /// smallest spacing.
   double improvement_interface_distance_ = 0;
+  /// 3D: volumes the materials should have, as (label, volume) sorted by label (labelled image:
+  /// voxel count times voxel volume): a move is also refused where it takes such a material
+  /// farther than `volume_tolerance` of that volume from it, and farther than it was. Null
+  /// (default): none; labeled_dual_contouring_3() passes the voxel volumes of the materials its
+  /// volume check looks at, so that the improvement keeps what the check gave.
+  const std::vector<std::pair<std::uint32_t, double>>* improvement_target_volumes_ = nullptr;
   Improvement_statistics_3* improvement_statistics_ = nullptr;
   Named_parameters& improve_quality(bool v) { improve_quality_ = v; return *this; }
   Named_parameters& improvement_rounds(int v) { improvement_rounds_ = v; return *this; }
@@ -95,6 +104,11 @@ struct Named_parameters
   Named_parameters& improvement_volume_tolerance(double v) { improvement_volume_tolerance_ = v; return *this; }
   Named_parameters& improvement_interface_distance(double v) { improvement_interface_distance_ = v; return *this; }
   Named_parameters& improvement_statistics(Improvement_statistics_3* s) { improvement_statistics_ = s; return *this; }
+  Named_parameters& improvement_target_volumes(const std::vector<std::pair<std::uint32_t, double>>* v)
+  {
+    improvement_target_volumes_ = v;
+    return *this;
+  }
   // ---
   /// validate_tetrahedral_mesh_3() only: also run the checks that hold for this package's lattice
   /// meshes alone (locality, grains at grid points, interface orientation convention). Default:

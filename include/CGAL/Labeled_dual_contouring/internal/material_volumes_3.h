@@ -9,6 +9,7 @@
 
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
+#include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
 #include <cmath>
@@ -84,6 +85,19 @@ inline std::vector<std::uint32_t> materials_off_volume_3(const Tetrahedral_mesh_
     if(std::abs(got - want) > 2 * tolerance * want) far.push_back(v.first);
   }
   return off;
+}
+
+/// The voxel volumes of the materials the volume check looks at (meshed, at least
+/// `volume_check_voxels` voxels), sorted by label: the improvement's targets.
+template <class Spacing>
+std::vector<std::pair<std::uint32_t, double>> checked_voxel_volumes_3(const Voxel_counts_3& voxels, const Spacing& sp,
+                                                                      const parameters::Named_parameters& np)
+{
+  std::vector<std::pair<std::uint32_t, double>> out;
+  for(const auto& v : voxels)
+    if(v.second >= np.volume_check_voxels_ && is_meshed_label_3(v.first, np.mesh_background_))
+      out.emplace_back(v.first, double(v.second) * double(sp[0]) * double(sp[1]) * double(sp[2]));
+  return out;
 }
 
 } // namespace internal
