@@ -376,6 +376,16 @@ void for_each_chunk_3(std::size_t n, const F& f)
 
 // The parallel chunks of compute_mesh_quality_3() for nt tetrahedra; it makes two passes over them.
 inline std::size_t quality_chunks_3(std::size_t nt) { return std::max<std::size_t>(1, std::min<std::size_t>(64, nt / 8192)); }
+
+// Signed volume of tetrahedron t of `mesh`.
+inline double tetrahedron_volume_3(const Tetrahedral_mesh_3& mesh, std::size_t t)
+{
+  const auto& T = mesh.tetrahedra[t];
+  const auto &a = mesh.points[T[0]], &b = mesh.points[T[1]], &c = mesh.points[T[2]], &d = mesh.points[T[3]];
+  const Q_3 u = {b.x() - a.x(), b.y() - a.y(), b.z() - a.z()}, v = {c.x() - a.x(), c.y() - a.y(), c.z() - a.z()},
+            w = {d.x() - a.x(), d.y() - a.y(), d.z() - a.z()};
+  return q_dot_3(u, q_cross_3(v, w)) / 6.0;
+}
 } // namespace internal
 
 /// Fills the counts, per-material mesh volumes and quality measures of `s` from `mesh`
@@ -407,13 +417,6 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   std::vector<Chunk> ch(chunks, Chunk{Measure_accumulator_3(s.edge_ratio), Measure_accumulator_3(s.joe_liu),
                                       Measure_accumulator_3(s.min_dihedral), Measure_accumulator_3(s.max_dihedral),
                                       Measure_accumulator_3(s.triangle_aspect), Measure_accumulator_3(s.volume), 0, {}});
-  auto volume_of = [&](std::size_t t) {
-    const auto& T = mesh.tetrahedra[t];
-    const auto &a = mesh.points[T[0]], &b = mesh.points[T[1]], &c = mesh.points[T[2]], &d = mesh.points[T[3]];
-    const Q_3 u = {b.x() - a.x(), b.y() - a.y(), b.z() - a.z()}, v = {c.x() - a.x(), c.y() - a.y(), c.z() - a.z()},
-              w = {d.x() - a.x(), d.y() - a.y(), d.z() - a.z()};
-    return q_dot_3(u, q_cross_3(v, w)) / 6.0;
-  };
   for_each_chunk_3(chunks, [&](std::size_t k) {
     Chunk& c = ch[k];
 #ifdef CGAL_LDC_QUALITY_PAIRS
@@ -459,7 +462,7 @@ inline void compute_mesh_quality_3(const Tetrahedral_mesh_3& mesh, Mesh_statisti
   for(auto& c : ch) c.vol = Measure_accumulator_3(s.volume);
   for_each_chunk_3(chunks, [&](std::size_t k) {
     Measure_accumulator_3& vol = ch[k].vol;
-    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) vol.add(volume_of(t));
+    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) vol.add(internal::tetrahedron_volume_3(mesh, t));
     if(chunk_done) chunk_done();
   });
   std::unordered_map<std::uint32_t, std::size_t> index;

@@ -162,6 +162,7 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
   // more cells than the one before; material_volumes_3.h).
   const bool check_volumes = np.adaptive_ && np.volume_tolerance_ > 0 && tree.cell_size() == 1;
   Voxel_counts_3 voxels;
+  Material_volumes_3 targets; // the checked materials' voxel volumes
   Tetrahedral_mesh_3 mesh;
   std::size_t piece_base = 0, node_base = 0; // the minimizers and centres, for smoothing
   for(;;) {
@@ -173,13 +174,13 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     piece_base = r.piece_base;
     node_base = r.node_base;
     if(!check_volumes || counts.volume_passes == volume_passes_3) break;
-    if(voxels.empty()) voxels = voxel_counts_3(oracle, loop);
-    const auto& sp = oracle.spacing();
-    std::vector<std::uint32_t> far;
-    const std::vector<std::uint32_t> off = materials_off_volume_3(
-        mesh, voxels, sp[0] * sp[1] * sp[2], np.volume_tolerance_, np.volume_check_voxels_, bg, far);
+    if(voxels.empty()) {
+      voxels = voxel_counts_3(oracle, loop);
+      targets = checked_voxel_volumes_3(voxels, oracle.spacing(), np);
+    }
+    const Volume_check_3 check = materials_off_volume_3(mesh, targets, np.volume_tolerance_);
     clock.lap("volume_check");
-    if(!adapt.protect_labels(off, far)) break; // none off, or all of them as fine as protection makes them
+    if(!adapt.protect_labels(check.off, check.far)) break; // none off, or all as fine as protection makes them
     ++counts.volume_passes;
   }
 
@@ -194,8 +195,6 @@ Tetrahedral_mesh_3 labeled_dual_contouring_3(const Oracle& oracle,
     if(!(inp.improvement_interface_distance_ > 0))
       inp.improvement_interface_distance(internal::mesher_interface_distance_3(oracle.spacing()));
     // And the materials the volume check looked at within its tolerance of their voxel volumes.
-    const std::vector<std::pair<std::uint32_t, double>> targets =
-        check_volumes ? checked_voxel_volumes_3(voxels, oracle.spacing(), np) : std::vector<std::pair<std::uint32_t, double>>();
     if(check_volumes && !inp.improvement_target_volumes_) inp.improvement_target_volumes(&targets);
     mesh = improve_tetrahedral_mesh_3(mesh, inp);
     clock.lap("improvement");

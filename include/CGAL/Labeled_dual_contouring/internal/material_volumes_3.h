@@ -7,6 +7,7 @@
 // volumes"): the adaptive mesher meshes again, with their cells at the finest level, the
 // materials it took out of `volume_tolerance`.
 
+#include <CGAL/Labeled_dual_contouring/Mesh_statistics_3.h>
 #include <CGAL/Labeled_dual_contouring/Tetrahedral_mesh_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/octree_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
@@ -57,47 +58,63 @@ Voxel_counts_3 voxel_counts_3(const Oracle& oracle, const Loop& loop)
   return out;
 }
 
-/// Meshed labels of at least `min_voxels` voxels whose tetrahedra's volume differs from their
-/// voxel volume (`voxels` times `voxel_volume`) by more than `tolerance` of it, sorted; those
-/// more than twice that off also in `far`.
-inline std::vector<std::uint32_t> materials_off_volume_3(const Tetrahedral_mesh_3& mesh, const Voxel_counts_3& voxels,
-                                                         double voxel_volume, double tolerance,
-                                                         std::size_t min_voxels, bool mesh_background,
-                                                         std::vector<std::uint32_t>& far)
-{
-  far.clear();
-  std::unordered_map<std::uint32_t, double> volume;
-  for(std::size_t t = 0; t < mesh.tetrahedra.size(); ++t) {
-    const auto& T = mesh.tetrahedra[t];
-    const auto &p = mesh.points[T[0]], &q = mesh.points[T[1]], &r = mesh.points[T[2]], &s = mesh.points[T[3]];
-    const double ax = q.x() - p.x(), ay = q.y() - p.y(), az = q.z() - p.z();
-    const double bx = r.x() - p.x(), by = r.y() - p.y(), bz = r.z() - p.z();
-    const double cx = s.x() - p.x(), cy = s.y() - p.y(), cz = s.z() - p.z();
-    volume[mesh.tetrahedron_materials[t]] += (ax * (by * cz - bz * cy) - ay * (bx * cz - bz * cx) + az * (bx * cy - by * cx)) / 6;
-  }
-  std::vector<std::uint32_t> off;
-  for(const auto& v : voxels) {
-    if(v.second < min_voxels || !is_meshed_label_3(v.first, mesh_background)) continue;
-    const double want = double(v.second) * voxel_volume;
-    const auto it = volume.find(v.first);
-    const double got = it == volume.end() ? 0.0 : it->second;
-    if(std::abs(got - want) > tolerance * want) off.push_back(v.first);
-    if(std::abs(got - want) > 2 * tolerance * want) far.push_back(v.first);
-  }
-  return off;
-}
+typedef std::vector<std::pair<std::uint32_t, double>> Material_volumes_3; // sorted by label
 
 /// The voxel volumes of the materials the volume check looks at (meshed, at least
-/// `volume_check_voxels` voxels), sorted by label: the improvement's targets.
+/// `volume_check_voxels` voxels), sorted by label: what the check compares with, and the
+/// improvement's targets.
 template <class Spacing>
-std::vector<std::pair<std::uint32_t, double>> checked_voxel_volumes_3(const Voxel_counts_3& voxels, const Spacing& sp,
-                                                                      const parameters::Named_parameters& np)
+Material_volumes_3 checked_voxel_volumes_3(const Voxel_counts_3& voxels, const Spacing& sp,
+                                           const parameters::Named_parameters& np)
 {
-  std::vector<std::pair<std::uint32_t, double>> out;
+  Material_volumes_3 out;
   for(const auto& v : voxels)
     if(v.second >= np.volume_check_voxels_ && is_meshed_label_3(v.first, np.mesh_background_))
       out.emplace_back(v.first, double(v.second) * double(sp[0]) * double(sp[1]) * double(sp[2]));
   return out;
+}
+
+/// The volume of each material's tetrahedra, sorted by label; in the parallel chunks of the
+/// statistics, merged in chunk order (the sums do not depend on the schedule).
+inline Material_volumes_3 material_volumes_3(const Tetrahedral_mesh_3& mesh)
+{
+  const std::size_t nt = mesh.tetrahedra.size(), chunks = quality_chunks_3(nt);
+  std::vector<Material_volumes_3> runs(chunks); // runs of one material, as the tets come
+  for_each_chunk_3(chunks, [&](std::size_t k) {
+    for(std::size_t t = k * nt / chunks, e = (k + 1) * nt / chunks; t < e; ++t) {
+      const std::uint32_t m = mesh.tetrahedron_materials[t];
+      if(runs[k].empty() || runs[k].back().first != m) runs[k].emplace_back(m, 0.0);
+      runs[k].back().second += tetrahedron_volume_3(mesh, t);
+    }
+  });
+  std::unordered_map<std::uint32_t, double> sum;
+  for(const auto& r : runs)
+    for(const auto& x : r) sum[x.first] += x.second;
+  Material_volumes_3 out(sum.begin(), sum.end());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The materials of `targets` whose tetrahedra's volume differs from their target by more than
+/// `tolerance` of it (`off`), and by more than twice that (`far`, a subset of `off`), sorted.
+struct Volume_check_3
+{
+  std::vector<std::uint32_t> off, far;
+};
+
+inline Volume_check_3 materials_off_volume_3(const Tetrahedral_mesh_3& mesh, const Material_volumes_3& targets,
+                                            double tolerance)
+{
+  const Material_volumes_3 volumes = material_volumes_3(mesh);
+  Volume_check_3 r;
+  for(const auto& t : targets) {
+    const auto it = std::lower_bound(volumes.begin(), volumes.end(), std::make_pair(t.first, -HUGE_VAL));
+    const double got = it != volumes.end() && it->first == t.first ? it->second : 0.0;
+    const double off = std::abs(got - t.second);
+    if(off > tolerance * t.second) r.off.push_back(t.first);
+    if(off > 2 * tolerance * t.second) r.far.push_back(t.first);
+  }
+  return r;
 }
 
 } // namespace internal
