@@ -900,6 +900,64 @@ TEST(Mesh_3, AdaptiveMaterialsOffTheirVolumeAreMeshedAgain)
   }, image);
 }
 
+// A build after protect_labels() takes the last build's merge verdicts and split checks
+// (algorithm.md section 8, "Material volumes"): its leaves, minimizers and counts must be those
+// of a fresh octree given the same protection, pass after pass (the third with neighbours too).
+TEST(Mesh_3, AdaptiveBuildAgainEqualsBuildFromScratch)
+{
+  using namespace LDC::internal;
+  const auto image = LDC::IO::read_label_image(std::string(LDC_SOURCE_DIR) +
+                                               "/test/data/in100_ebsd_crop/smallin100_crop60x80x100_origids.nrrd");
+  std::visit([&](const auto& im) {
+    typedef std::decay_t<decltype(im)> Image;
+    const Layer_loop_3 loop(true);
+    Octree_3 tree(im, 1);
+    tree.load_labels(im, loop);
+    const Hybrid_complex_3 hyb(tree);
+    mark_split_cells_3(tree, hyb, loop);
+    const auto np = params::default_values();
+    const Minimizers_3<Image> mins(im, tree, np.svd_threshold_);
+    Adaptive_octree_3<Image> again(im, tree, mins);
+    again.build(np, loop);
+    EXPECT_FALSE(again.built_again());
+    // Some of the labels the volume check protects on this image, then all of them (those given
+    // again, and 2199 at once, with neighbours), then 1156 again, with neighbours.
+    const std::vector<std::vector<std::uint32_t>> passes = {{866, 916, 1407}, {866, 916, 1156, 1407, 1578, 2199}, {1156}};
+    const std::vector<std::vector<std::uint32_t>> far = {{}, {2199}, {}};
+    std::vector<std::uint8_t> before(tree.number_of_cells());
+    for(std::size_t c = 0; c < before.size(); ++c) before[c] = std::uint8_t(again.level(c));
+    for(std::size_t p = 0; p < passes.size(); ++p) {
+      ASSERT_TRUE(again.protect_labels(passes[p], far[p]));
+      again.build(np, loop);
+      EXPECT_TRUE(again.built_again());
+      Adaptive_octree_3<Image> fresh(im, tree, mins);
+      for(std::size_t q = 0; q <= p; ++q) fresh.protect_labels(passes[q], far[q]);
+      fresh.build(np, loop);
+      EXPECT_FALSE(fresh.built_again());
+      std::size_t differ = 0, coarse = 0, moved = 0, finer = 0;
+      for(std::size_t K = 0; K < tree.ext_cells(2); ++K)
+        for(std::size_t J = 0; J < tree.ext_cells(1); ++J)
+          for(std::size_t I = 0; I < tree.ext_cells(0); ++I) {
+            const std::size_t cid = tree.cell_index(I, J, K);
+            differ += again.level(cid) != fresh.level(cid);
+            finer += again.level(cid) < before[cid];
+            if(again.level(cid) == 0 || !again.is_origin(cid)) continue;
+            ++coarse;
+            const std::size_t C[3] = {I, J, K};
+            const Vec_3 x = again.coarse_piece(C, true), y = fresh.coarse_piece(C, true);
+            moved += x[0] != y[0] || x[1] != y[1] || x[2] != y[2];
+          }
+      EXPECT_EQ(differ, 0u) << "pass " << p;
+      EXPECT_EQ(moved, 0u) << "pass " << p;
+      EXPECT_GT(coarse, 1000u);
+      EXPECT_GT(finer, 0u) << "pass " << p << " protected nothing new";
+      EXPECT_EQ(again.coarse_leaves(), fresh.coarse_leaves());
+      EXPECT_TRUE(again.counts() == fresh.counts()) << "pass " << p;
+      for(std::size_t c = 0; c < before.size(); ++c) before[c] = std::uint8_t(again.level(c));
+    }
+  }, image);
+}
+
 // 2:1 balance, except that a leaf of one material may have neighbours two levels finer
 // (algorithm.md section 8, "Balance"): its minimizer is its centre, which the repair never moves.
 // Checked on the octree itself: no interface leaf has a neighbour more than one level finer, no

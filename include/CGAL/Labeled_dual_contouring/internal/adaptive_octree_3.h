@@ -180,6 +180,8 @@ public:
     return grew;
   }
   const std::vector<std::uint32_t>& protected_labels() const { return protected_; }
+  // Whether the last build took the merge verdicts and checks of the one before (build()).
+  bool built_again() const { return built_again_; }
 
   // Split image cells with a coarse leaf among their 26 neighbours (build(), merge rule (a)).
   std::size_t split_next_to_coarse() const
@@ -198,6 +200,16 @@ public:
     const std::size_t ncx = t_.ext_cells(0), ncy = t_.ext_cells(1), ncz = t_.ext_cells(2);
     const std::size_t ncell = t_.number_of_cells();
     thr_ = svd_threshold;
+    // A build again with the same settings (after protect_labels(), which only adds refusals)
+    // takes the merge tests and the split checks' verdicts from the previous one: algorithm.md
+    // section 8, "Material volumes".
+    const Build_settings settings{tolerance, max_cells, svd_threshold, balance, split_at_qef, mesh_background};
+    const bool again = !why_.empty() && settings == settings_ && level_.size() == ncell;
+    std::vector<std::uint8_t> before;
+    if(again) before.swap(level_);
+    else why_.clear();
+    settings_ = settings;
+    built_again_ = again;
     level_.assign(ncell, 0);
     checked_levels_.clear();
     clipped_levels_.clear();
@@ -221,26 +233,34 @@ public:
     // shares only a corner, and those may merge.
     std::vector<std::uint8_t> prot(ncell, 0);
     loose_split_.clear();
-    for(std::size_t K = 0; K < ncz; ++K)
+    // The split cells, found by layers in parallel (few: their neighbours are marked in order).
+    std::vector<std::vector<std::size_t>> split_in(ncz);
+    loop(0, ncz, [&](std::size_t K) {
       for(std::size_t J = 0; J < ncy; ++J)
         for(std::size_t I = 0; I < ncx; ++I) {
           const std::size_t cid = t_.cell_index(I, J, K);
-          if(t_.kind[cid] == Octree_3::single_piece) continue;
-          const std::size_t C[3] = {I, J, K};
-          bool loose = t_.kind[cid] == Octree_3::split_image;
-          for(int a = 0; a < 3 && loose; ++a)
-            loose = C[a] >= 1 && C[a] + 1 < t_.ext_cells(a) && !t_.cell_padded(a, C[a] - 1) && !t_.cell_padded(a, C[a] + 1);
-          if(loose) {
-            prot[cid] = 1;
-            loose_split_.push_back(cid);
-            continue;
-          }
-          for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
-            for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
-              for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i)
-                if((i != I) + (j != J) + (k != K) < 3) prot[t_.cell_index(i, j, k)] = 1;
+          if(t_.kind[cid] != Octree_3::single_piece) split_in[K].push_back(cid);
         }
-    protect_label_cells(prot);
+    });
+    for(const auto& layer : split_in)
+      for(const std::size_t cid : layer) {
+        std::size_t C[3];
+        t_.cell_coords(cid, C);
+        const std::size_t I = C[0], J = C[1], K = C[2];
+        bool loose = t_.kind[cid] == Octree_3::split_image;
+        for(int a = 0; a < 3 && loose; ++a)
+          loose = C[a] >= 1 && C[a] + 1 < t_.ext_cells(a) && !t_.cell_padded(a, C[a] - 1) && !t_.cell_padded(a, C[a] + 1);
+        if(loose) {
+          prot[cid] = 1;
+          loose_split_.push_back(cid);
+          continue;
+        }
+        for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
+          for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
+            for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i)
+              if((i != I) + (j != J) + (k != K) < 3) prot[t_.cell_index(i, j, k)] = 1;
+      }
+    protect_label_cells(prot, loop);
     const Vec_3 ref = qef_ref();
     // The QEF sums of the previous and this level's blocks that merged with a crossing in them,
     // per layer of blocks, where mins_ has their minimizers (Level_minimizers). Most blocks hold
@@ -248,8 +268,10 @@ public:
     // zeroing were 5% of a 256^3 run. Empty sums add nothing (their zeros leave every bit).
     std::vector<std::vector<Qef_sum_3>> prev, cur;
     std::array<std::size_t, 3> pnb{{0, 0, 0}};
-    mins_.assign(1, {});
-    nb_.assign(1, {{0, 0, 0}});
+    if(!again) {
+      mins_.assign(1, {});
+      nb_.assign(1, {{0, 0, 0}});
+    }
     const std::uint32_t* lab = t_.labels();
     for(int L = 1; L < 30; ++L) {
       const std::size_t h = std::size_t(1) << (L - 1), H = 2 * h;
@@ -260,11 +282,18 @@ public:
       std::array<std::size_t, 3> nb;
       for(int a = 0; a < 3; ++a) nb[a] = (M[a] + H - 1) / H;
       const std::size_t nblocks = nb[0] * nb[1] * nb[2];
-      cur.assign(nb[2], {});
+      // The previous build stopped before this level: no block of the one below merged then,
+      // and this build's merges are a subset of that build's.
+      if(again && std::size_t(L) > why_.size()) break;
       Level_minimizers mn;
-      mn.index.assign(nblocks, 0);
-      mn.layer.assign(nb[2], {});
       std::vector<std::uint8_t> ok(nblocks, 0);
+      if(!again) {
+        cur.assign(nb[2], {});
+        mn.index.assign(nblocks, 0);
+        mn.layer.assign(nb[2], {});
+        why_.emplace_back(nblocks, std::uint8_t(0));
+      }
+      std::uint8_t* why = why_[L - 1].data();
       std::vector<std::array<std::size_t, 5>> refused(nb[2], {{0, 0, 0, 0, 0}});
       loop(0, nb[2], [&](std::size_t bk) {
         for(std::size_t bj = 0; bj < nb[1]; ++bj)
@@ -287,7 +316,17 @@ public:
               if(level_[cid] != L - 1) children = 1;
               else if(L == 1 && prot[cid]) children = 2;
             }
-            if(children) { ++refused[bk][children - 1]; continue; }
+            if(children) {
+              ++refused[bk][children - 1];
+              why[B] = std::uint8_t(children);
+              continue;
+            }
+            // The previous build's test of the same block with the same children and data.
+            if(again) {
+              if(why[B]) ++refused[bk][why[B] - 1];
+              else ok[B] = 1;
+              continue;
+            }
             // The 27 points; along an axis with one child the midpoint is the low end, which
             // makes every test on it hold trivially (nothing is merged along that axis).
             std::size_t X[3][3];
@@ -301,7 +340,11 @@ public:
               for(int j = 0; j < 3; ++j)
                 for(int i = 0; i < 3; ++i) l27[i + 3 * j + 9 * k] = lab[t_.point_index(X[0][i], X[1][j], X[2][k])];
             const int ts = topology_safe(l27);
-            if(ts) { ++refused[bk][1 + ts]; continue; }
+            if(ts) {
+              ++refused[bk][1 + ts];
+              why[B] = std::uint8_t(2 + ts);
+              continue;
+            }
             Qef_sum_3 q;
             if(L == 1) {
               // The 27 points are the block's grid points: one label there, no crossing in it.
@@ -319,7 +362,11 @@ public:
             qef_box(O, E, lo, hi);
             double rms = 0;
             Vec_3 x = q.solve(svd_threshold, lo, hi, rms);
-            if(!(rms <= tolerance)) { ++refused[bk][4]; continue; }
+            if(!(rms <= tolerance)) {
+              ++refused[bk][4];
+              why[B] = 5;
+              continue;
+            }
             for(int a = 0; a < 3; ++a) x[a] += ref[a];
             ok[B] = 1;
             if(q.n > 0) { // else the minimizer is the block's centre (coarse_piece)
@@ -344,8 +391,10 @@ public:
             merged_top_ = L;
             set_block_level(1 + bi * H, 1 + bj * H, 1 + bk * H, H, L);
           }
-      mins_.push_back(std::move(mn));
-      nb_.push_back(nb);
+      if(!again) {
+        mins_.push_back(std::move(mn));
+        nb_.push_back(nb);
+      }
       if(!any) break;
       std::swap(prev, cur);
       pnb = nb;
@@ -359,6 +408,12 @@ public:
 #endif
     if(balance) balance_levels(M);
     project_pads();
+    // Every ring and large leaf of the previous build's leaves passed its checks at the end of
+    // that build: only those with a level changed since are looked at again.
+    if(again) {
+      checked_levels_ = before;
+      clipped_levels_.swap(before);
+    }
     // Clipped leaves are boxes: their rings are checked at safe positions, failing leaves split.
     // Then leaves whose minimizer the repair would move from its QEF position are split.
     for(;;) {
@@ -372,42 +427,64 @@ public:
     // The split checks' snapshots of the levels are a byte per cell: not kept past the build.
     std::vector<std::uint8_t>().swap(checked_levels_);
     std::vector<std::uint8_t>().swap(clipped_levels_);
-    for(std::size_t c = 0; c < ncell; ++c)
-      if(level_[c] > 0 && is_origin(c)) {
-        ++coarse_leaves_;
-        max_level_ = std::max(max_level_, int(level_[c]));
-      }
-    mark_corners();
+    std::vector<std::size_t> coarse_in(ncz, 0);
+    std::vector<int> top_in(ncz, 0);
+    loop(0, ncz, [&](std::size_t K) {
+      for(std::size_t c = t_.cell_index(0, 0, K), e = c + ncx * ncy; c < e; ++c)
+        if(level_[c] > 0 && is_origin(c)) {
+          ++coarse_in[K];
+          top_in[K] = std::max(top_in[K], int(level_[c]));
+        }
+    });
+    for(std::size_t K = 0; K < ncz; ++K) {
+      coarse_leaves_ += coarse_in[K];
+      max_level_ = std::max(max_level_, top_in[K]);
+    }
+    mark_corners(loop);
   }
 
   // Marks the cells with a corner of a protected label and a corner of another in `prot`, and
-  // their 26 neighbours where that label was protected twice.
-  void protect_label_cells(std::vector<std::uint8_t>& prot) const
+  // their 26 neighbours where that label was protected twice. Layers in parallel; the few cells
+  // whose neighbours are marked too afterwards, in order.
+  template <class Loop>
+  void protect_label_cells(std::vector<std::uint8_t>& prot, const Loop& loop) const
   {
     if(protected_.empty()) return;
     const std::size_t ncx = t_.ext_cells(0), ncy = t_.ext_cells(1), ncz = t_.ext_cells(2);
     auto in = [](const std::vector<std::uint32_t>& v, std::uint32_t l) { return std::binary_search(v.begin(), v.end(), l); };
-    for(std::size_t K = 0; K < ncz; ++K)
+    std::vector<std::vector<std::size_t>> dilate(ncz);
+    loop(0, ncz, [&](std::size_t K) {
       for(std::size_t J = 0; J < ncy; ++J)
         for(std::size_t I = 0; I < ncx; ++I) {
           // Only cells on the label's interfaces: its volume is that of the region they bound.
-          bool hit = false, dilate = false, other = false;
-          const std::uint32_t l0 = t_.label(I, J, K);
+          std::uint32_t l[8];
+          bool other = false;
           for(int c = 0; c < 8; ++c) {
-            const std::uint32_t l = t_.label(I + (c & 1), J + ((c >> 1) & 1), K + ((c >> 2) & 1));
-            if(in(protected_, l)) {
-              hit = true;
-              dilate |= in(dilated_, l);
-            }
-            other |= l != l0;
+            l[c] = t_.label(I + (c & 1), J + ((c >> 1) & 1), K + ((c >> 2) & 1));
+            other |= l[c] != l[0];
           }
-          if(!hit || !other) continue;
-          prot[t_.cell_index(I, J, K)] = 1;
-          if(!dilate) continue;
-          for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
-            for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
-              for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i) prot[t_.cell_index(i, j, k)] = 1;
+          if(!other) continue;
+          bool hit = false, dil = false;
+          for(int c = 0; c < 8; ++c)
+            if((c == 0 || l[c] != l[c - 1]) && in(protected_, l[c])) {
+              hit = true;
+              dil |= in(dilated_, l[c]);
+            }
+          if(!hit) continue;
+          const std::size_t cid = t_.cell_index(I, J, K);
+          prot[cid] = 1;
+          if(dil) dilate[K].push_back(cid);
         }
+    });
+    for(const auto& layer : dilate)
+      for(std::size_t cid : layer) {
+        std::size_t C[3];
+        t_.cell_coords(cid, C);
+        const std::size_t I = C[0], J = C[1], K = C[2];
+        for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K + 1, ncz - 1); ++k)
+          for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J + 1, ncy - 1); ++j)
+            for(std::size_t i = (I ? I - 1 : 0); i <= std::min(I + 1, ncx - 1); ++i) prot[t_.cell_index(i, j, k)] = 1;
+      }
   }
 
   // Origin cell of the leaf holding cell (I,J,K).
@@ -771,15 +848,59 @@ private:
     const int top = merged_top_; // splits since only lowered levels: still an upper bound
     std::size_t thr[3];
     for(int a = 0; a < 3; ++a) thr[a] = 1 + ((M_[a] >> top) << top);
+    // Even there most cells are in small leaves, far from the last partial block of theirs: the
+    // clipped cells of each row of cells (J, K), as a range [first, last] of I (first > last:
+    // none). A ring at point P holds cells among (I-1..I, J-1..J, K-1..K), so a row of points is
+    // looked at only over the range its four rows of cells give (scanning the whole slabs was half
+    // of the meshing of CGAL's liver, where they are 38% of the image).
+    // An image cell in a leaf of level L is clipped (clipped()) iff along some axis it lies in
+    // the last, partial block of 2^L cells: from first_clipped[L][a] to the last image cell.
+    std::vector<std::array<std::size_t, 3>> first_clipped(top + 1);
+    for(int L = 0; L <= top; ++L)
+      for(int a = 0; a < 3; ++a) first_clipped[L][a] = 1 + ((M_[a] >> L) << L);
+    std::vector<std::array<std::size_t, 2>> clip_range(nc[1] * nc[2], {{1, 0}});
+    loop(0, nc[2], [&](std::size_t K) {
+      for(std::size_t J = 0; J < nc[1]; ++J) {
+        std::array<std::size_t, 2>& r = clip_range[J + nc[1] * K];
+        const std::size_t c0 = t_.cell_index(0, J, K);
+        for(std::size_t I = (K < thr[2] && J < thr[1]) ? thr[0] : 0; I < nc[0]; ++I) {
+          const int L = level_[c0 + I];
+          if(L == 0) continue;
+          const std::array<std::size_t, 3>& f = first_clipped[L];
+          const bool clip = (I >= f[0] && I <= M_[0]) || (J >= f[1] && J <= M_[1]) || (K >= f[2] && K <= M_[2]);
+          CGAL_assertion(clip == clipped(std::array<std::size_t, 3>{{I, J, K}}.data()));
+          if(!clip) continue;
+          if(r[0] > r[1]) r[0] = I;
+          r[1] = I;
+        }
+      }
+    });
     loop(0, ne[2], [&](std::size_t K) {
       std::vector<std::size_t>& bad = bad_in[K];
       for(std::size_t J = 0; J < ne[1]; ++J) {
         if(!row_may_change(J, K)) continue; // every cell of its rings as last time
-        for(std::size_t I = (K < thr[2] && J < thr[1]) ? thr[0] : 0; I < ne[0]; ++I)
+        std::size_t first = ne[0], last = 0;
+        for(std::size_t k = (K ? K - 1 : 0); k <= std::min(K, nc[2] - 1); ++k)
+          for(std::size_t j = (J ? J - 1 : 0); j <= std::min(J, nc[1] - 1); ++j) {
+            const std::array<std::size_t, 2>& r = clip_range[j + nc[1] * k];
+            if(r[0] > r[1]) continue;
+            first = std::min(first, r[0]);
+            last = std::max(last, r[1] + 1);
+          }
+        for(std::size_t I = first; I <= last && I < ne[0]; ++I) {
+          const std::size_t P[3] = {I, J, K};
+          // Along which axes P is inside the coarse leaf of cell P (not on its low face): a
+          // segment from P with both other axes inside has its four cells in that one leaf.
+          bool inside[3] = {false, false, false};
+          if(I + 1 < ne[0] && J + 1 < ne[1] && K + 1 < ne[2] && level_[t_.cell_index(I, J, K)] > 0) {
+            std::size_t O[3];
+            origin(P, O);
+            for(int x = 0; x < 3; ++x) inside[x] = O[x] != P[x];
+          }
           for(int a = 0; a < 3; ++a) {
-            const std::size_t P[3] = {I, J, K};
             const int b = (a + 1) % 3, c = (a + 2) % 3;
             if(P[a] + 1 >= ne[a] || P[b] == 0 || P[c] == 0 || P[b] + 1 >= ne[b] || P[c] + 1 >= ne[c]) continue;
+            if(inside[b] && inside[c]) continue; // one leaf around it: no minimal edge
             std::size_t cells[4][3], lv[4];
             cells_around(P, a, cells);
             bool any = false, split = false;
@@ -823,6 +944,7 @@ private:
               bad.push_back(leaf(C[0], C[1], C[2]));
             }
           }
+        }
       }
     });
     clipped_levels_ = level_; // before the splits: the split leaves' rings are looked at next time
@@ -1246,25 +1368,37 @@ private:
         }
   }
 
-  void mark_corners()
+  // The leaf corners: the points where a leaf's vertex may be. Layers of cells in parallel, even
+  // ones then odd ones (a finest cell's corners are in its two point layers); the coarse leaves'
+  // corners, which may lie many layers up, afterwards in order.
+  template <class Loop>
+  void mark_corners(const Loop& loop)
   {
     corner_.assign(t_.number_of_ext_points(), 0);
     const std::size_t nc[3] = {t_.ext_cells(0), t_.ext_cells(1), t_.ext_cells(2)};
-    for(std::size_t K = 0; K < nc[2]; ++K)
-      for(std::size_t J = 0; J < nc[1]; ++J)
-        for(std::size_t I = 0; I < nc[0]; ++I) {
-          const std::size_t cid = t_.cell_index(I, J, K);
-          if(level_[cid] == 0) {
-            for(int c = 0; c < 8; ++c) corner_[t_.point_index(I + (c & 1), J + ((c >> 1) & 1), K + ((c >> 2) & 1))] = 1;
-            continue;
+    std::vector<std::vector<std::size_t>> origins(nc[2]);
+    for(std::size_t parity = 0; parity < 2; ++parity)
+      loop(0, (nc[2] + 1 - parity) / 2, [&](std::size_t h) {
+        const std::size_t K = 2 * h + parity;
+        for(std::size_t J = 0; J < nc[1]; ++J)
+          for(std::size_t I = 0; I < nc[0]; ++I) {
+            const std::size_t cid = t_.cell_index(I, J, K);
+            if(level_[cid] == 0) {
+              for(int c = 0; c < 8; ++c) corner_[t_.point_index(I + (c & 1), J + ((c >> 1) & 1), K + ((c >> 2) & 1))] = 1;
+              continue;
+            }
+            if(is_origin(cid)) origins[K].push_back(cid);
           }
-          if(!is_origin(cid)) continue;
-          const std::size_t C[3] = {I, J, K};
-          std::size_t lo[3], hi[3];
-          extent(C, lo, hi);
-          for(int c = 0; c < 8; ++c)
-            corner_[t_.point_index((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2])] = 1;
-        }
+      });
+    for(const auto& layer : origins)
+      for(const std::size_t cid : layer) {
+        std::size_t C[3];
+        t_.cell_coords(cid, C);
+        std::size_t lo[3], hi[3];
+        extent(C, lo, hi);
+        for(int c = 0; c < 8; ++c)
+          corner_[t_.point_index((c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2])] = 1;
+      }
   }
 
   const Oracle& o_;
@@ -1294,6 +1428,24 @@ private:
   std::vector<std::array<std::size_t, 5>> level_counts_;
   int max_level_ = 0;
   std::vector<std::uint32_t> protected_, dilated_; // protect_labels()
+  // What a build again may take from the last one: its settings, and per level and block why its
+  // merge was refused (0: merged, else 1 + the index of count_: child, protection, ambiguous,
+  // samples, tolerance).
+  struct Build_settings
+  {
+    double tolerance = 0;
+    std::size_t max_cells = 0;
+    double svd_threshold = 0;
+    bool balance = false, split_at_qef = false, mesh_background = false;
+    bool operator==(const Build_settings& o) const
+    {
+      return tolerance == o.tolerance && max_cells == o.max_cells && svd_threshold == o.svd_threshold &&
+             balance == o.balance && split_at_qef == o.split_at_qef && mesh_background == o.mesh_background;
+    }
+  };
+  Build_settings settings_;
+  std::vector<std::vector<std::uint8_t>> why_;
+  bool built_again_ = false;
 };
 
 // Minimal edges of the grid-edge kind where leaves of several levels meet (algorithm.md
