@@ -1348,12 +1348,16 @@ private:
 
   // A pad cell takes the level of the image cell behind it (clamping each padded axis into the
   // image), so its image face or segment is exactly the face or edge of that image leaf.
+  // The pad cells are the outer layer of the extended cells: a row with J or K padded is padded
+  // whole, the others at their two ends only (scanning every cell was 0.03 s a call, and the
+  // split checks call it a dozen times on CGAL's liver).
   void project_pads()
   {
     const std::size_t nc[3] = {t_.ext_cells(0), t_.ext_cells(1), t_.ext_cells(2)};
     for(std::size_t K = 0; K < nc[2]; ++K)
-      for(std::size_t J = 0; J < nc[1]; ++J)
-        for(std::size_t I = 0; I < nc[0]; ++I) {
+      for(std::size_t J = 0; J < nc[1]; ++J) {
+        const bool whole = t_.cell_padded(1, J) || t_.cell_padded(2, K);
+        for(std::size_t I = 0; I < nc[0]; I = (whole || I != 0) ? I + 1 : std::max<std::size_t>(1, nc[0] - 1)) {
           std::size_t C[3] = {I, J, K};
           bool pad = false;
           for(int a = 0; a < 3; ++a)
@@ -1366,6 +1370,7 @@ private:
           for(int a = 0; a < 3; ++a) image &= !t_.cell_padded(a, C[a]);
           level_[t_.cell_index(I, J, K)] = image ? level_[t_.cell_index(C[0], C[1], C[2])] : 0;
         }
+      }
   }
 
   // The leaf corners: the points where a leaf's vertex may be. Layers of cells in parallel, even
