@@ -900,6 +900,18 @@ TEST(Mesh_3, AdaptiveMaterialsOffTheirVolumeAreMeshedAgain)
   }, image);
 }
 
+namespace {
+// The labels and split cells of the finest octree, as labeled_dual_contouring_3() makes them
+// before the adaptive leaves.
+template <class Image>
+void load_finest_octree_3(LDC::internal::Octree_3& tree, const Image& im, const LDC::internal::Layer_loop_3& loop)
+{
+  tree.load_labels(im, loop);
+  const LDC::internal::Hybrid_complex_3 hyb(tree);
+  LDC::internal::mark_split_cells_3(tree, hyb, loop);
+}
+} // namespace
+
 // A build after protect_labels() takes the last build's merge verdicts and split checks
 // (algorithm.md section 8, "Material volumes"): its leaves, minimizers and counts must be those
 // of a fresh octree given the same protection, pass after pass (the third with neighbours too).
@@ -912,9 +924,7 @@ TEST(Mesh_3, AdaptiveBuildAgainEqualsBuildFromScratch)
     typedef std::decay_t<decltype(im)> Image;
     const Layer_loop_3 loop(true);
     Octree_3 tree(im, 1);
-    tree.load_labels(im, loop);
-    const Hybrid_complex_3 hyb(tree);
-    mark_split_cells_3(tree, hyb, loop);
+    load_finest_octree_3(tree, im, loop);
     const auto np = params::default_values();
     const Minimizers_3<Image> mins(im, tree, np.svd_threshold_);
     Adaptive_octree_3<Image> again(im, tree, mins);
@@ -970,9 +980,7 @@ TEST(Mesh_3, AdaptiveBalanceTwoLevelsOnlyNextToOneMaterialLeaves)
     typedef std::decay_t<decltype(im)> Image;
     const Layer_loop_3 loop(false);
     Octree_3 tree(im, 1);
-    tree.load_labels(im, loop);
-    const Hybrid_complex_3 hyb(tree);
-    mark_split_cells_3(tree, hyb, loop);
+    load_finest_octree_3(tree, im, loop);
     const Minimizers_3<Image> mins(im, tree, params::default_values().svd_threshold_);
     Adaptive_octree_3<Image> adapt(im, tree, mins);
     adapt.build(params::default_values(), loop);

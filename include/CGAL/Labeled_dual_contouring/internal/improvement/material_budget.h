@@ -8,7 +8,6 @@
 // once a material's net change would pass `tolerance` of its measure at the start. The geometry
 // (which cells, which measure) is the caller's: volume_budget_3.h, smoothing_2.h.
 
-#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <unordered_map>
@@ -27,14 +26,14 @@ public:
 
   explicit Material_budget(double tolerance) : m_tolerance(tolerance) {}
 
-  void add_to_total(std::uint32_t material, double measure) { m_material[material].first += measure; }
+  void add_to_total(std::uint32_t material, double measure) { m_material[material].start += measure; }
 
-  /// Measures the materials should have (sorted by material): a change is also refused where it
-  /// takes a listed material farther than `tolerance` of its target from it, and farther than it
-  /// was (the mesher's volume check, material_volumes_3.h, is not undone by the improvement).
+  /// Measures the materials should have: a change is also refused where it takes a listed
+  /// material farther than `tolerance` of its target from it, and farther than it was (the
+  /// mesher's volume check, material_volumes_3.h, is not undone by the improvement).
   void set_targets(const Measures& targets, double tolerance)
   {
-    m_targets = targets;
+    for(const auto& t : targets) m_material[t.first].target = t.second;
     m_target_tolerance = tolerance;
   }
 
@@ -43,27 +42,29 @@ public:
   bool allows(const Measures& before, const Measures& after) const
   {
     for(std::size_t i = 0; i < before.size(); ++i) {
-      const auto& m = m_material.at(before[i].first);
+      const Material& m = m_material.at(before[i].first);
       const double change = after[i].second - before[i].second;
-      if(std::abs(m.second + change) > m_tolerance * m.first) return false;
-      if(m_targets.empty()) continue;
-      const auto t = std::lower_bound(m_targets.begin(), m_targets.end(), std::make_pair(before[i].first, -HUGE_VAL));
-      if(t == m_targets.end() || t->first != before[i].first) continue;
-      const double now = std::abs(m.first + m.second - t->second), next = std::abs(m.first + m.second + change - t->second);
-      if(next > m_target_tolerance * t->second && next > now) return false;
+      if(std::abs(m.change + change) > m_tolerance * m.start) return false;
+      if(!(m.target >= 0)) continue;
+      const double now = std::abs(m.start + m.change - m.target), next = std::abs(m.start + m.change + change - m.target);
+      if(next > m_target_tolerance * m.target && next > now) return false;
     }
     return true;
   }
 
   void charge(const Measures& before, const Measures& after)
   {
-    for(std::size_t i = 0; i < before.size(); ++i) m_material[before[i].first].second += after[i].second - before[i].second;
+    for(std::size_t i = 0; i < before.size(); ++i) m_material[before[i].first].change += after[i].second - before[i].second;
   }
 
 private:
+  struct Material
+  {
+    double start = 0, change = 0; // measure at the start, net change
+    double target = -1;           // set_targets(); negative: none
+  };
   double m_tolerance;
-  std::unordered_map<std::uint32_t, std::pair<double, double>> m_material; // measure at the start, net change
-  Measures m_targets;
+  std::unordered_map<std::uint32_t, Material> m_material;
   double m_target_tolerance = 0;
 };
 
