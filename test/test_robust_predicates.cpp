@@ -147,13 +147,13 @@ std::map<std::uint32_t, double> volumes(const Mesh& m)
   return v;
 }
 
-auto ball_oracle()
+auto ball_oracle(std::size_t n = 11, double h = 1)
 {
   auto ball = [](const CGAL::Epick::Point_3& p) -> std::uint32_t {
     const double r2 = p.x() * p.x() + p.y() * p.y() + p.z() * p.z();
     return r2 < 1.5 * 1.5 ? 2 : (r2 < 3.3 * 3.3 ? 1 : 0);
   };
-  return LDC::make_implicit_labeling_oracle_3(ball, {11, 11, 11}, {1, 1, 1}, {-5, -5, -5});
+  return LDC::make_implicit_labeling_oracle_3(ball, {n, n, n}, {h, h, h}, {-5, -5, -5});
 }
 
 // The naive double determinant: what an orientation test without exact arithmetic computes.
@@ -190,6 +190,9 @@ TEST(Improvement, ComplexRoundTripKeepsTetsAndInterfaces)
     EXPECT_EQ(std::adjacent_find(keys.begin(), keys.end()), keys.end());
   }
 }
+
+// The regular tetrahedron the quality tests perturb.
+const Point_3 regular_tetrahedron[4] = {Point_3(1, 1, 1), Point_3(1, -1, -1), Point_3(-1, 1, -1), Point_3(-1, -1, 1)};
 
 // The smoother rejects most trial positions from cosines alone; that must never reject a
 // tetrahedron whose quality is above the floor, and must reject those clearly below it whose
@@ -239,7 +242,7 @@ TEST(Improvement, StarQualityIsTheWorstOfItsTetrahedra)
   using namespace LDC::internal;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
-  const Point_3 regular[4] = {Point_3(1, 1, 1), Point_3(1, -1, -1), Point_3(-1, 1, -1), Point_3(-1, -1, 1)};
+  const auto& regular = regular_tetrahedron;
   std::size_t by_shape = 0, by_angle = 0, by_edges = 0;
   for(int n = 0; n < 4000; ++n) {
     const bool edge_ratio = n % 4 >= 2;
@@ -313,6 +316,220 @@ TEST(Improvement, NeedlesOfGoodAnglesScoreBelowRegularTetrahedra)
     EXPECT_GE(q, improvement_shape_floor) << s;
     previous = q;
   }
+}
+
+// Above the shape floor the measure skips the Joe-Liu cube root where a test on cubes shows the
+// Joe-Liu term above the dihedral measure; the quality must be the full computation's, bit for
+// bit, also where the two terms are within rounding of each other.
+TEST(Improvement, JoeLiuShortcutGivesTheFullQuality)
+{
+  using namespace LDC::internal;
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const auto& regular = regular_tetrahedron;
+  std::size_t skipped = 0, computed = 0, close = 0;
+  for(int n = 0; n < 200000; ++n) {
+    const double jitter = 0.02 + 0.5 * (n % 7) / 6.0, stretch = 1 + 2.5 * (n % 11) / 10.0;
+    Point_3 p[4];
+    for(int i = 0; i < 4; ++i)
+      p[i] = Point_3(regular[i].x() + jitter * u(rng), regular[i].y() + jitter * u(rng),
+                     stretch * (regular[i].z() + jitter * u(rng)));
+    if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) std::swap(p[2], p[3]);
+    double cmin, cmax;
+    if(!improvement_dihedral_cosines_3(p[0], p[1], p[2], p[3], cmin, cmax)) continue;
+    const double d = improvement_quality_from_cosines_3(cmin, cmax);
+    if(d < improvement_shape_floor) continue;
+    for(bool edge_ratio : {false, true}) {
+      double j, s;
+      improvement_shape_parts_3(p[0], p[1], p[2], p[3], j, s, edge_ratio); // no d: no shortcut
+      EXPECT_EQ(improvement_quality_3(p[0], p[1], p[2], p[3], edge_ratio), improvement_quality_from_parts_3(d, j, s, edge_ratio));
+      const Q_3 v[4] = {{p[0].x(), p[0].y(), p[0].z()}, {p[1].x(), p[1].y(), p[1].z()}, {p[2].x(), p[2].y(), p[2].z()},
+                        {p[3].x(), p[3].y(), p[3].z()}};
+      const Tet_lengths_3 lengths(v);
+      const bool above = improvement_joe_liu_above_3(lengths, d);
+      (above ? skipped : computed) += 1;
+      // At dihedral measures around the Joe-Liu term (where the two nearly tie): what the
+      // shortcut claims holds, and it is refused only within its margin.
+      const double term = improvement_shape_floor + improvement_joe_liu_weight * j;
+      for(double r : {-1e-3, -1e-6, -1e-9, -1e-12, 0.0, 1e-12, 1e-9, 1e-6}) {
+        const double dr = term * (1 + r);
+        if(dr < improvement_shape_floor) continue;
+        const bool a = improvement_joe_liu_above_3(lengths, dr);
+        if(a) EXPECT_GT(term, dr) << "relative offset " << r;
+        if(r <= -1e-6) EXPECT_TRUE(a) << "relative offset " << r;
+        close += 1;
+      }
+    }
+  }
+  EXPECT_GT(skipped, 10000u);
+  EXPECT_GT(computed, 10000u);
+  EXPECT_GT(close, 100000u);
+}
+
+// Edge removal maximises the worst new tetrahedron over every triangulation of the ring; the
+// dynamic programme skips split points that cannot win. Its value and its tetrahedra must be those
+// of the plain programme (written out here, every split point evaluated), with and without the
+// improvement asked of it, on rings of 3 to 7 cells around an edge.
+TEST(Improvement, EdgeRemovalFindsTheBestRingTriangulation)
+{
+  using namespace LDC::internal;
+  typedef Improvement_complex_3::Vertex_handle Vertex_handle;
+  std::uint64_t seed = 99;
+  std::size_t compared = 0, improving = 0;
+  for(int t = 0; t < 3000; ++t) {
+    const int n = 3 + t % 5;
+    Mesh mesh;
+    mesh.points = {Point_3(0, 0, -1 + 0.3 * (uniform(seed) - 0.5)), Point_3(0, 0, 1 + 0.3 * (uniform(seed) - 0.5))};
+    for(int k = 0; k < n; ++k) {
+      const double angle = 2 * 3.14159265358979 * (k + 0.7 * (uniform(seed) - 0.5)) / n, r = 0.4 + 1.2 * uniform(seed);
+      mesh.points.push_back(Point_3(r * std::cos(angle), r * std::sin(angle), 0.8 * (uniform(seed) - 0.5)));
+    }
+    for(int k = 0; k < n; ++k) {
+      mesh.tetrahedra.push_back({0, 1, std::uint32_t(2 + k), std::uint32_t(2 + (k + 1) % n)});
+      mesh.tetrahedron_materials.push_back(1);
+    }
+    bool positive = true;
+    for(const auto& T : mesh.tetrahedra)
+      positive &= CGAL::orientation(mesh.points[T[0]], mesh.points[T[1]], mesh.points[T[2]], mesh.points[T[3]]) == CGAL::POSITIVE;
+    if(!positive) continue;
+    Improvement_complex_3 C;
+    build_improvement_complex_3(mesh, C);
+    Cell_flipper_3 flipper(C);
+    Improvement_complex_3::Cell_handle c;
+    int i0, i1, i2, i3;
+    ASSERT_TRUE(C.tds.is_cell(C.vertices[0], C.vertices[1], C.vertices[2], C.vertices[3], c, i0, i1, i2, i3));
+    // The plain programme over the ring in its own order (a triangulation's value does not depend
+    // on where the polygon starts), and the set of its tetrahedra.
+    const Vertex_handle a = C.vertices[0], b = C.vertices[1];
+    std::vector<Vertex_handle> poly;
+    for(int k = 0; k < n; ++k) poly.push_back(C.vertices[2 + k]);
+    const double inf = std::numeric_limits<double>::infinity();
+    std::vector<double> best(n * n, inf);
+    std::vector<int> arg(n * n, -1);
+    for(int len = 2; len < n; ++len)
+      for(int p = 0; p + len < n; ++p) {
+        const int q = p + len;
+        double bq = -inf;
+        for(int k = p + 1; k < q; ++k) {
+          const double v = std::min({flipper.quality(Cell_flipper_3::Tet{a, poly[p], poly[k], poly[q]}),
+                                     flipper.quality(Cell_flipper_3::Tet{b, poly[q], poly[k], poly[p]}), best[p * n + k],
+                                     best[k * n + q]});
+          if(v > bq) { bq = v; arg[p * n + q] = k; }
+        }
+        best[p * n + q] = bq;
+      }
+    std::set<std::array<std::uint32_t, 4>> plain;
+    std::vector<std::pair<int, int>> todo = {{0, n - 1}};
+    while(!todo.empty()) {
+      const auto pq = todo.back();
+      todo.pop_back();
+      if(pq.second - pq.first < 2) continue;
+      const int k = arg[pq.first * n + pq.second];
+      for(std::array<std::uint32_t, 4> T : {std::array<std::uint32_t, 4>{0, poly[pq.first]->info(), poly[k]->info(), poly[pq.second]->info()},
+                                            std::array<std::uint32_t, 4>{1, poly[pq.second]->info(), poly[k]->info(), poly[pq.first]->info()}}) {
+        std::sort(T.begin(), T.end());
+        plain.insert(T);
+      }
+      todo.push_back({pq.first, k});
+      todo.push_back({k, pq.second});
+    }
+    const int ia = c->index(a), ib = c->index(b);
+    for(bool require : {false, true}) {
+      Cell_flipper_3::Candidate cand;
+      const bool legal = flipper.evaluate_edge(c, ia, ib, cand, require);
+      double before = inf;
+      for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it)
+        if(!C.is_infinite(it)) before = std::min(before, C.quality(it));
+      EXPECT_EQ(cand.before, before);
+      if(require && !(best[n - 1] > before)) {
+        EXPECT_FALSE(legal);
+        continue;
+      }
+      ++compared;
+      improving += require;
+      EXPECT_EQ(cand.after, best[n - 1]) << "ring of " << n << (require ? ", improvement required" : "");
+      if(!legal) continue; // a new tetrahedron not positive, or a chord already an edge
+      std::set<std::array<std::uint32_t, 4>> got;
+      for(const auto& T : cand.tets) {
+        std::array<std::uint32_t, 4> x = {T[0]->info(), T[1]->info(), T[2]->info(), T[3]->info()};
+        std::sort(x.begin(), x.end());
+        got.insert(x);
+      }
+      EXPECT_EQ(got, plain) << "ring of " << n;
+    }
+  }
+  EXPECT_GT(compared, 2000u);
+  EXPECT_GT(improving, 300u);
+}
+
+// With a finite `enough`, the sampled distance of a face to the unimproved interface stops at the
+// first reference triangle within it and skips the grid of a face whose corners lie within it of
+// one reference triangle. Whether the distance exceeds `enough` must not change, nor its value
+// where it does.
+TEST(Improvement, InterfaceDistanceDecisionMatchesTheFullDistance)
+{
+  using namespace LDC::internal;
+  // A wavy sheet of the pair (1, 2) on a 12 x 12 grid of step 0.5.
+  Mesh ref;
+  const int g = 13;
+  auto height = [](double x, double y) { return 0.4 * std::sin(1.3 * x) * std::cos(0.9 * y); };
+  for(int j = 0; j < g; ++j)
+    for(int i = 0; i < g; ++i) ref.points.push_back(Point_3(0.5 * i, 0.5 * j, height(0.5 * i, 0.5 * j)));
+  for(int j = 0; j + 1 < g; ++j)
+    for(int i = 0; i + 1 < g; ++i) {
+      const std::uint32_t v = std::uint32_t(j * g + i);
+      ref.interface_triangles.push_back({v, v + 1, v + g + 1});
+      ref.interface_triangles.push_back({v, v + g + 1, v + g});
+      ref.triangle_materials.push_back({1, 2});
+      ref.triangle_materials.push_back({2, 1});
+    }
+  Improvement_reference_3 R;
+  R.build(ref);
+  std::uint64_t seed = 4242;
+  std::size_t above = 0, within = 0;
+  for(int t = 0; t < 20000; ++t) {
+    // A face with corners near the sheet (each given the nearest reference vertex's id), 0.3 to
+    // 3 long, lifted off it by up to 0.6.
+    Improvement_vector_3 P[3];
+    std::uint32_t ids[3];
+    const double x0 = 1 + 4 * uniform(seed), y0 = 1 + 4 * uniform(seed), size = 0.3 + 2.7 * uniform(seed);
+    const double lift = 0.6 * uniform(seed) * (t % 3 == 0 ? 1 : 0.2);
+    for(int k = 0; k < 3; ++k) {
+      const double x = x0 + size * (uniform(seed) - 0.5), y = y0 + size * (uniform(seed) - 0.5);
+      P[k] = {x, y, height(x, y) + lift * (uniform(seed) - 0.5)};
+      auto grid = [&](double z) { return std::min<long>(g - 1, std::max<long>(0, std::lround(z / 0.5))); };
+      ids[k] = std::uint32_t(grid(y) * g + grid(x));
+    }
+    const double full = triangle_reference_squared_distance_3(R, P[0], P[1], P[2], ids, 3, 1, 2, 0.4);
+    ASSERT_LT(full, std::numeric_limits<double>::infinity());
+    for(double e : {0.1, 0.2, 0.4}) {
+      const double decided = triangle_reference_squared_distance_3(R, P[0], P[1], P[2], ids, 3, 1, 2, 0.4, e * e);
+      // Above: some sampled point's distance, at most the largest.
+      EXPECT_EQ(full > e * e, decided > e * e) << "face " << t << ", enough " << e;
+      if(full > e * e) EXPECT_LE(decided, full);
+      (full > e * e ? above : within) += 1;
+    }
+  }
+  EXPECT_GT(above, 5000u);
+  EXPECT_GT(within, 5000u);
+
+  // A face of the 64^3 Voronoi's improvement (bench_improve voronoi:64:27) whose two moved corners
+  // the smoother held at the interface distance 0.4 of one reference triangle: they come out
+  // within it, points of the grid between them 5e-15 beyond it. A corner test without a margin
+  // took the face as within, where the grid does not.
+  Mesh one;
+  one.points = {Point_3(63.5, 45.5, 10), Point_3(63, 45.5, 12), Point_3(63.5, 45.5, 14)};
+  one.interface_triangles = {{0, 1, 2}};
+  one.triangle_materials = {{1, 2}};
+  Improvement_reference_3 O;
+  O.build(one);
+  const Improvement_vector_3 f0 = {63, 45.5, 12}, f1 = {63.5, 45.899999999999999, 13.875248141326365},
+                             f2 = {63.5, 45.899999999999999, 10.143491375267095};
+  const std::uint32_t fid[3] = {1, 7, 8}; // the moved corners are not reference vertices here
+  const double e2 = 0.16000000000000003;
+  const double full = triangle_reference_squared_distance_3(O, f0, f1, f2, fid, 3, 1, 2, 0.4);
+  EXPECT_GT(full, e2);
+  EXPECT_GT(triangle_reference_squared_distance_3(O, f0, f1, f2, fid, 3, 1, 2, 0.4, e2), e2);
 }
 
 // The statistics pass computes two tetrahedra per SSE2 register: each lane must carry the bits
@@ -646,6 +863,14 @@ TEST(Improvement, BackgroundAndDeterminism)
   EXPECT_EQ(a.points, b.points);
   EXPECT_EQ(a.tetrahedra, b.tetrahedra);
   EXPECT_EQ(a.interface_triangles, b.interface_triangles);
+  // A finer ball, uniform: more cells than two parallel chunks of the quality scans (8192 each).
+  const Mesh u = LDC::labeled_dual_contouring_3(ball_oracle(26, 0.4), params::adaptive(false));
+  ASSERT_GT(u.tetrahedra.size(), 2u * 8192u);
+  const Mesh ua = LDC::improve_tetrahedral_mesh_3(u, params::parallel(true));
+  const Mesh ub = LDC::improve_tetrahedral_mesh_3(u, params::parallel(false));
+  EXPECT_EQ(ua.points, ub.points);
+  EXPECT_EQ(ua.tetrahedra, ub.tetrahedra);
+  EXPECT_EQ(ua.interface_triangles, ub.interface_triangles);
 }
 
 namespace {

@@ -15,6 +15,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/improvement/separate_curve_edges_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/validator_parallel_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
 
 #include <algorithm>
@@ -107,7 +108,8 @@ double mesher_interface_distance_3(const Spacing& h)
 /// points as in the input), `improvement_target_volumes` with `volume_tolerance` (the volumes the
 /// listed materials should have: no move takes one farther than that fraction of it from it, and
 /// farther than it was; labeled_dual_contouring_3() passes the voxel volumes), `improvement_statistics`.
-/// The result does not depend on `parallel` (the schedule is sequential, hence deterministic).
+/// The result does not depend on `parallel`: the schedule is sequential, hence deterministic, and
+/// only the scans of every cell's quality run in parallel (when `parallel`, the default).
 /// `progress` hears of the stage "improvement" once it has run for a second.
 inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
                                                     const parameters::Named_parameters& np = parameters::default_values())
@@ -157,11 +159,28 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   };
   struct Bad { double q; std::array<std::uint32_t, 4> v; };
   std::vector<Bad> bad;
-  auto worst_quality = [&] {
-    double w = 180;
+  // The qualities of whole-mesh scans are computed in parallel chunks over a list of the cells,
+  // merged in chunk order (a minimum, or a list sorted afterwards by a total order), so nothing
+  // depends on the number of threads; the scans were 8% of the IN100 crop's improvement.
+  const std::size_t scan_chunk = 8192;
+  std::vector<Cell_handle> scan;
+  auto finite_cells = [&] {
+    scan.clear();
     for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it)
-      if(!C.is_infinite(it)) w = std::min(w, C.quality(Cell_handle(it)));
-    return w;
+      if(!C.is_infinite(it)) scan.push_back(it);
+  };
+  auto worst_quality = [&] {
+    finite_cells();
+    std::vector<double> w((scan.size() + scan_chunk - 1) / scan_chunk, 180.0);
+    for_chunks(
+        scan.size(), scan_chunk, np.parallel_,
+        [&](std::size_t b, std::size_t e, std::size_t chunk) {
+          for(std::size_t i = b; i < e; ++i) w[chunk] = std::min(w[chunk], C.quality(scan[i]));
+        },
+        [](std::size_t) {});
+    double worst = 180;
+    for(double x : w) worst = std::min(worst, x);
+    return worst;
   };
   stats.worst_quality_before = worst_quality();
   // Round of the last change around each vertex: a cell whose vertices saw no change since the
@@ -204,17 +223,28 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   auto run_rounds = [&](int first, int last) {
     for(round = first; round < last; ++round) {
       bad.clear();
+      scan.clear();
       for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
         if(C.is_infinite(it)) continue;
         if(round > first && changed[it->vertex(0)->info()] < round && changed[it->vertex(1)->info()] < round &&
            changed[it->vertex(2)->info()] < round && changed[it->vertex(3)->info()] < round)
           continue;
-        const double q = C.quality(Cell_handle(it));
-        if(!scheduled(Cell_handle(it), q)) continue;
-        Bad b{q, {it->vertex(0)->info(), it->vertex(1)->info(), it->vertex(2)->info(), it->vertex(3)->info()}};
-        std::sort(b.v.begin(), b.v.end());
-        bad.push_back(b);
+        scan.push_back(it);
       }
+      std::vector<std::vector<Bad>> found((scan.size() + scan_chunk - 1) / scan_chunk);
+      for_chunks(
+          scan.size(), scan_chunk, np.parallel_,
+          [&](std::size_t b, std::size_t e, std::size_t chunk) {
+            for(std::size_t i = b; i < e; ++i) {
+              const Cell_handle c = scan[i];
+              const double q = C.quality(c);
+              if(!scheduled(c, q)) continue;
+              Bad x{q, {c->vertex(0)->info(), c->vertex(1)->info(), c->vertex(2)->info(), c->vertex(3)->info()}};
+              std::sort(x.v.begin(), x.v.end());
+              found[chunk].push_back(x);
+            }
+          },
+          [&](std::size_t chunk) { bad.insert(bad.end(), found[chunk].begin(), found[chunk].end()); });
       if(bad.empty()) break;
       std::sort(bad.begin(), bad.end(), [](const Bad& a, const Bad& b) { return a.q != b.q ? a.q < b.q : a.v < b.v; });
       ++stats.rounds;

@@ -90,8 +90,14 @@ public:
       double before;
       if(!collect_star(c->vertex(i), before)) continue;
       for(int j = 0; j < 4; ++j) {
+        // Only a contraction better than the best so far can be taken: its cone is given up as
+        // soon as a tetrahedron is no better, before the exact and interface tests.
         double q;
-        if(j != i && evaluate_star(c->vertex(i), c->vertex(j), before, true, q) && q > best) { best = q; bv = i; bu = j; }
+        if(j != i && evaluate_star(c->vertex(i), c->vertex(j), before, true, q, std::max(before, best)) && q > best) {
+          best = q;
+          bv = i;
+          bu = j;
+        }
       }
     }
     if(bv < 0) return false;
@@ -312,9 +318,11 @@ private:
   }
 
   // The cone from u over m_star's cells without u: legal if all positive, wanted if its worst
-  // quality is above `before`, the star's.
-  bool evaluate_star(Vertex_handle v, Vertex_handle u, double before, bool require_improvement, double& quality) const
+  // quality is above `before`, the star's (and, given, above `floor` >= before).
+  bool evaluate_star(Vertex_handle v, Vertex_handle u, double before, bool require_improvement, double& quality,
+                     double floor = -std::numeric_limits<double>::infinity()) const
   {
+    floor = std::max(floor, before);
     const bool on_interface = m_labels.size() > 1;
     if(on_interface && !along_stratum(v, u)) return false;
     const Vertex_stratum_3& sv = m_s[v->info()];
@@ -329,7 +337,7 @@ private:
       std::array<Point_3, 4> t;
       for(int k = 0; k < 4; ++k) t[k] = s->vertex(k) == v ? u->point() : s->vertex(k)->point();
       after = std::min(after, m_c.measure(t[0], t[1], t[2], t[3]));
-      if(require_improvement && !(after > before)) return false;
+      if(require_improvement && !(after > floor)) return false;
       m_tets.push_back(t);
     }
     for(const auto& t : m_tets)

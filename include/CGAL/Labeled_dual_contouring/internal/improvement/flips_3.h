@@ -148,7 +148,11 @@ public:
     out.before = std::numeric_limits<double>::infinity();
     for(Cell_handle r : ring) out.before = std::min(out.before, quality(r));
     out.cells = ring;
-    // Shewchuk's programme over the sub-polygons poly[p..q].
+    // Shewchuk's programme over the sub-polygons poly[p..q]. A split point whose sub-polygons
+    // cannot beat the best so far (nor, when an improvement is required, the worst removed
+    // quality) needs no tetrahedron evaluated: its value could not be taken, and a sub-polygon of
+    // value at most `before` leaves every triangulation through it at most `before` too, so the
+    // triangulation returned is the same as with every split point evaluated.
     const double inf = std::numeric_limits<double>::infinity();
     std::vector<double> best(n * n, inf);
     std::vector<int> arg(n * n, -1);
@@ -158,11 +162,17 @@ public:
         double bq = -inf;
         int bk = -1;
         for(std::size_t k = p + 1; k < q; ++k) {
+          const double sub = std::min(best[p * n + k], best[k * n + q]);
+          if(!(sub > bq) || (require_improvement && !(sub > out.before))) continue;
           // A pair breaking the junction-curve rule scores below any legal one.
+          // The second tetrahedron only if the first leaves the split point a chance.
           const Tet ta{a, poly[p], poly[k], poly[q]}, tb{b, poly[q], poly[k], poly[p]};
-          const double t = two_curve_edges(ta) || two_curve_edges(tb) ? -std::numeric_limits<double>::max()
-                                                                       : std::min(quality(ta), quality(tb));
-          const double v = std::min(t, std::min(best[p * n + k], best[k * n + q]));
+          double v = -std::numeric_limits<double>::max();
+          if(!two_curve_edges(ta) && !two_curve_edges(tb)) {
+            v = std::min(sub, quality(ta));
+            if(!(v > bq) || (require_improvement && !(v > out.before))) continue;
+            v = std::min(v, quality(tb));
+          }
           if(v > bq) { bq = v; bk = int(k); }
         }
         best[p * n + q] = bq;
@@ -228,6 +238,9 @@ public:
   const std::vector<Cell_handle>& last_cells()
   {
     m_last.clear();
+    // Each vertex once: an edge removal's new tetrahedra share their vertices many times over.
+    std::sort(m_last_vertices.begin(), m_last_vertices.end());
+    m_last_vertices.erase(std::unique(m_last_vertices.begin(), m_last_vertices.end()), m_last_vertices.end());
     for(Vertex_handle v : m_last_vertices)
       if(v != m_c.infinite) m_c.tds.incident_cells(v, std::back_inserter(m_last));
     m_last_vertices.clear();

@@ -91,15 +91,30 @@ inline double improvement_quality_from_parts_3(double d, double j, double s = 1,
   return edge_ratio ? std::min(q, improvement_shape_floor + improvement_edge_ratio_weight * s) : q;
 }
 
+/// Whether the Joe-Liu term of the quality is certainly above a dihedral measure d >= the floor,
+/// so that it cannot lower the quality: 18 + (20/3) j > d, tested on cubes with a relative
+/// margin of 1e-6 (far above the rounding of either side, so a tetrahedron it passes gets the
+/// same quality bits from the full computation) and without the cube root, which was 6% of the
+/// improvement on the IN100 crop.
+inline bool improvement_joe_liu_above_3(const Tet_lengths_3& t, double d)
+{
+  const double v3 = 3.0 * std::max(0.0, t.volume);
+  const double r = (d - improvement_shape_floor) * t.l2sum / improvement_joe_liu_weight;
+  return 1728.0 * v3 * v3 > r * r * r * (1 + 1e-6);
+}
+
 /// The Joe-Liu parameter (the bits of Mesh_statistics_3) and, with `edge_ratio`, the shortest over
 /// the longest edge (else 1: the quality's hot loops skip the root where it does not count).
+/// Given the dihedral measure `d` of the tetrahedron or of a set holding it, j is infinite where
+/// `improvement_joe_liu_above_3` (it cannot count there either).
 template <class P>
 void improvement_shape_parts_3(const P& p0, const P& p1, const P& p2, const P& p3, double& j, double& s,
-                               bool edge_ratio = true)
+                               bool edge_ratio = true, double d = -1)
 {
   const Q_3 v[4] = {{p0.x(), p0.y(), p0.z()}, {p1.x(), p1.y(), p1.z()}, {p2.x(), p2.y(), p2.z()}, {p3.x(), p3.y(), p3.z()}};
   const Tet_lengths_3 t(v);
-  j = t.joe_liu();
+  j = d >= improvement_shape_floor && improvement_joe_liu_above_3(t, d) ? std::numeric_limits<double>::infinity()
+                                                                        : t.joe_liu();
   s = 1;
   if(!edge_ratio) return;
   const auto e = std::minmax_element(t.l2, t.l2 + 6);
@@ -116,7 +131,7 @@ double improvement_quality_3(const P& p0, const P& p1, const P& p2, const P& p3,
   // The shape only where it can count.
   if(d < improvement_shape_floor) return d;
   double j, s;
-  improvement_shape_parts_3(p0, p1, p2, p3, j, s, edge_ratio);
+  improvement_shape_parts_3(p0, p1, p2, p3, j, s, edge_ratio, d);
   return improvement_quality_from_parts_3(d, j, s, edge_ratio);
 }
 

@@ -118,6 +118,13 @@ inline Improvement_vector_3 closest_on_segment_3(const Improvement_vector_3& p, 
 /// lie on a curved interface leaves it most between them: with the centre alone, faces made by
 /// contractions and moves were 0.7-0.9 voxel off the unimproved interfaces inside them under an
 /// interface distance of 0.4 (bench/README, "Interface distance inside the faces").
+/// With a finite `enough` (squared) every caller asks only whether that largest distance exceeds
+/// it: the result is then above `enough` exactly when the largest distance is (the distance of
+/// the first point found beyond it; some value at most `enough` otherwise), which lets a point
+/// stop at the first reference triangle within `enough` and a face whose three corners lie within
+/// `enough` (less a relative margin) of one reference triangle skip its grid (the distance to one
+/// triangle is convex, so it is largest at a corner). This function was 28% of `ldcmesh mesh
+/// --improve` on the bundled example before those shortcuts.
 inline double triangle_reference_squared_distance_3(const Improvement_reference_3& R, const Improvement_vector_3& p,
                                                     const Improvement_vector_3& q, const Improvement_vector_3& r,
                                                     const std::uint32_t* ids, int n, std::uint32_t a, std::uint32_t b,
@@ -137,25 +144,45 @@ inline double triangle_reference_squared_distance_3(const Improvement_reference_
     }
   }
   if(nt == 0) return std::numeric_limits<double>::infinity();
-  // The squared distance from x to them, or some value <= floor once one is that near.
+  auto to_triangle2 = [&](const Improvement_vector_3& x, int i) {
+    const auto& U = R.triangles[tris[i]];
+    const auto e = iv_sub(closest_on_triangle_3(x, R.points[U[0]], R.points[U[1]], R.points[U[2]]), x);
+    return iv_dot(e, e);
+  };
+  const bool decision = enough < std::numeric_limits<double>::infinity();
+  // The squared distance from x to them, or some value <= floor once one is that near. Neighbouring
+  // grid points are mostly nearest the same triangle: the search starts at the last one found
+  // near enough (the minimum, when no triangle is, does not depend on the order).
+  int last = 0;
   auto distance2 = [&](const Improvement_vector_3& x, double floor) {
     double d2 = std::numeric_limits<double>::infinity();
-    for(int i = 0; i < nt && d2 > floor; ++i) {
-      const auto& U = R.triangles[tris[i]];
-      const auto e = iv_sub(closest_on_triangle_3(x, R.points[U[0]], R.points[U[1]], R.points[U[2]]), x);
-      d2 = std::min(d2, iv_dot(e, e));
+    for(int k = 0; k < nt && d2 > floor; ++k) {
+      const int i = last + k < nt ? last + k : last + k - nt;
+      const double t = to_triangle2(x, i);
+      if(t < d2) {
+        d2 = t;
+        if(d2 <= floor) last = i;
+      }
     }
     return d2;
   };
   const double longest = std::sqrt(std::max(iv_dot(iv_sub(p, q), iv_sub(p, q)),
                                             std::max(iv_dot(iv_sub(q, r), iv_sub(q, r)), iv_dot(iv_sub(r, p), iv_sub(r, p)))));
   const int m = step > 0 ? std::min(24, std::max(2, int(std::ceil(longest / step)))) : 2;
-  double d2 = distance2(iv_mul(iv_add(iv_add(p, q), r), 1.0 / 3), -1);
+  double d2 = distance2(iv_mul(iv_add(iv_add(p, q), r), 1.0 / 3), decision ? enough : -1);
+  // The corners with a margin: the smoother holds vertices at exactly the interface distance, and
+  // grid points between two such corners came out 5e-15 beyond it in double arithmetic (the
+  // grid's verdict, which the shortcut must not change).
+  const double inside = enough * (1 - 1e-6);
+  if(decision && d2 <= enough && to_triangle2(p, last) <= inside && to_triangle2(q, last) <= inside &&
+     to_triangle2(r, last) <= inside)
+    return d2;
   for(int i = 0; i <= m && !(d2 > enough); ++i)
     for(int j = 0; i + j <= m && !(d2 > enough); ++j) {
       const int k = m - i - j;
       if(i == m || j == m || k == m) continue;
-      d2 = std::max(d2, distance2(iv_mul(iv_add(iv_add(iv_mul(p, i), iv_mul(q, j)), iv_mul(r, k)), 1.0 / m), d2));
+      d2 = std::max(d2, distance2(iv_mul(iv_add(iv_add(iv_mul(p, i), iv_mul(q, j)), iv_mul(r, k)), 1.0 / m),
+                                  decision ? std::max(d2, enough) : d2));
     }
   return d2;
 }
@@ -391,7 +418,7 @@ private:
     for(Cell_handle c : m_finite) {
       double jc, sc;
       improvement_shape_parts_3(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point(), jc, sc,
-                                m_c.measure.edge_ratio);
+                                m_c.measure.edge_ratio, d);
       j = std::min(j, jc);
       s = std::min(s, sc);
     }
