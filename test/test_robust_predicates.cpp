@@ -191,8 +191,17 @@ TEST(Improvement, ComplexRoundTripKeepsTetsAndInterfaces)
   }
 }
 
-// The regular tetrahedron the quality tests perturb.
-const Point_3 regular_tetrahedron[4] = {Point_3(1, 1, 1), Point_3(1, -1, -1), Point_3(-1, 1, -1), Point_3(-1, -1, 1)};
+// The regular tetrahedron perturbed by up to `jitter` per coordinate, z scaled by `stretch`.
+template <class Rng>
+std::array<Point_3, 4> perturbed_regular_tetrahedron(Rng& rng, double jitter, double stretch = 1)
+{
+  static const Point_3 regular[4] = {Point_3(1, 1, 1), Point_3(1, -1, -1), Point_3(-1, 1, -1), Point_3(-1, -1, 1)};
+  std::uniform_real_distribution<double> u(-1, 1);
+  std::array<Point_3, 4> p;
+  for(int i = 0; i < 4; ++i)
+    p[i] = Point_3(regular[i].x() + jitter * u(rng), regular[i].y() + jitter * u(rng), stretch * (regular[i].z() + jitter * u(rng)));
+  return p;
+}
 
 // The smoother rejects most trial positions from cosines alone; that must never reject a
 // tetrahedron whose quality is above the floor, and must reject those clearly below it whose
@@ -242,7 +251,6 @@ TEST(Improvement, StarQualityIsTheWorstOfItsTetrahedra)
   using namespace LDC::internal;
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(-1, 1);
-  const auto& regular = regular_tetrahedron;
   std::size_t by_shape = 0, by_angle = 0, by_edges = 0;
   for(int n = 0; n < 4000; ++n) {
     const bool edge_ratio = n % 4 >= 2;
@@ -252,9 +260,7 @@ TEST(Improvement, StarQualityIsTheWorstOfItsTetrahedra)
     double worst = std::numeric_limits<double>::infinity(), cmin_all = 1, cmax_all = -1, jl = worst, sl = 1;
     const int k = 2 + n % 12;
     for(int t = 0; t < k; ++t) {
-      Point_3 p[4];
-      for(int i = 0; i < 4; ++i)
-        p[i] = Point_3(regular[i].x() + jitter * u(rng), regular[i].y() + jitter * u(rng), regular[i].z() + jitter * u(rng));
+      std::array<Point_3, 4> p = perturbed_regular_tetrahedron(rng, jitter);
       if(t == 0 && n % 2) p[0] = Point_3(p[0].x() * 1.8, p[0].y() * 1.8, p[0].z() * 1.8);
       if(t == 1 && n % 3 == 0) p[3] = Point_3(u(rng), u(rng), u(rng));
       // Good angles (24 to 101 degrees) and edge ratio 3.1, where the edge ratio's term is below
@@ -325,15 +331,10 @@ TEST(Improvement, JoeLiuShortcutGivesTheFullQuality)
 {
   using namespace LDC::internal;
   std::mt19937 rng(23);
-  std::uniform_real_distribution<double> u(-1, 1);
-  const auto& regular = regular_tetrahedron;
   std::size_t skipped = 0, computed = 0, close = 0;
   for(int n = 0; n < 200000; ++n) {
     const double jitter = 0.02 + 0.5 * (n % 7) / 6.0, stretch = 1 + 2.5 * (n % 11) / 10.0;
-    Point_3 p[4];
-    for(int i = 0; i < 4; ++i)
-      p[i] = Point_3(regular[i].x() + jitter * u(rng), regular[i].y() + jitter * u(rng),
-                     stretch * (regular[i].z() + jitter * u(rng)));
+    std::array<Point_3, 4> p = perturbed_regular_tetrahedron(rng, jitter, stretch);
     if(CGAL::orientation(p[0], p[1], p[2], p[3]) != CGAL::POSITIVE) std::swap(p[2], p[3]);
     double cmin, cmax;
     if(!improvement_dihedral_cosines_3(p[0], p[1], p[2], p[3], cmin, cmax)) continue;

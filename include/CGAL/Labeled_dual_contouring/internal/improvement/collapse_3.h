@@ -93,7 +93,7 @@ public:
         // Only a contraction better than the best so far can be taken: its cone is given up as
         // soon as a tetrahedron is no better, before the exact and interface tests.
         double q;
-        if(j != i && evaluate_star(c->vertex(i), c->vertex(j), before, true, q, std::max(before, best)) && q > best) {
+        if(j != i && evaluate_star(c->vertex(i), c->vertex(j), before, true, q, best) && q > best) {
           best = q;
           bv = i;
           bu = j;
