@@ -191,6 +191,66 @@ TEST(Improvement, ComplexRoundTripKeepsTetsAndInterfaces)
   }
 }
 
+// The complex's own star walk replaces the TDS's incident_cells, is_edge and is_cell in the
+// operations: same cells in the same order (the operations' results depend on it), every
+// walk's marks cleared, on a polycrystal (infinite cells on the box) and a ball in background,
+// whose stars include cells around the infinite vertex.
+TEST(Improvement, StarWalkIsTheTdsIncidentCells)
+{
+  using namespace LDC::internal;
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  typedef Improvement_complex_3::Vertex_handle Vertex_handle;
+  const Mesh a = LDC::labeled_dual_contouring_3(LDC::voronoi_polycrystal_3({10, 10, 10}, 6, 2));
+  const Mesh b = LDC::labeled_dual_contouring_3(ball_oracle());
+  for(const Mesh* m : {&a, &b}) {
+    Improvement_complex_3 C;
+    build_improvement_complex_3(*m, C);
+    std::size_t edges = 0, cells = 0;
+    for(std::size_t v = 0; v < C.vertices.size(); ++v) {
+      const Vertex_handle u = C.vertices[v];
+      std::vector<Cell_handle> ours(1, Cell_handle()), theirs;
+      C.star(u, ours); // appends, as a back_inserter would
+      C.tds.incident_cells(u, std::back_inserter(theirs));
+      ASSERT_EQ(ours.size(), theirs.size() + 1) << "vertex " << v;
+      EXPECT_TRUE(std::equal(theirs.begin(), theirs.end(), ours.begin() + 1)) << "vertex " << v;
+      // Every neighbour found through the star, by both searches: the same cell and indices.
+      for(std::size_t k = 1; k < ours.size(); k += 3) {
+        const Cell_handle x = ours[k];
+        for(int j = 0; j < 4; ++j) {
+          const Vertex_handle w = x->vertex(j);
+          if(w == u) continue;
+          Cell_handle c1, c2;
+          int i1 = -1, j1 = -1, i2 = -1, j2 = -1;
+          ASSERT_TRUE(C.is_edge(u, w, c1, i1, j1));
+          ASSERT_TRUE(C.tds.is_edge(u, w, c2, i2, j2));
+          EXPECT_TRUE(c1 == c2 && i1 == i2 && j1 == j2);
+          ++edges;
+        }
+        int i[4], k2[4];
+        Cell_handle c1, c2;
+        const int iu = x->index(u);
+        Vertex_handle o[3];
+        for(int j = 0, n = 0; j < 4; ++j)
+          if(j != iu) o[n++] = x->vertex(j);
+        ASSERT_TRUE(C.is_cell(u, o[0], o[1], o[2], c1, i[0], i[1], i[2], i[3]));
+        ASSERT_TRUE(C.tds.is_cell(u, o[0], o[1], o[2], c2, k2[0], k2[1], k2[2], k2[3]));
+        EXPECT_TRUE(c1 == x && c2 == x);
+        EXPECT_TRUE(std::equal(i, i + 4, k2));
+        ++cells;
+      }
+      // Not an edge: the vertex itself, and a vertex of another region of the mesh.
+      EXPECT_FALSE(C.is_edge(u, u));
+      const Vertex_handle far = C.vertices[(v + C.vertices.size() / 2) % C.vertices.size()];
+      EXPECT_EQ(C.is_edge(u, far), C.tds.is_edge(u, far));
+    }
+    EXPECT_GT(edges, 1000u);
+    EXPECT_GT(cells, 100u);
+    // No mark left behind: CGAL's own walk, which needs clear marks, still agrees.
+    for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) ASSERT_TRUE(it->tds_data().is_clear());
+    EXPECT_TRUE(C.tds.is_valid(false));
+  }
+}
+
 // The regular tetrahedron perturbed by up to `jitter` per coordinate, z scaled by `stretch`.
 template <class Rng>
 std::array<Point_3, 4> perturbed_regular_tetrahedron(Rng& rng, double jitter, double stretch = 1)

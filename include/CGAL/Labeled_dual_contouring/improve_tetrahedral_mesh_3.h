@@ -214,7 +214,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
         moved = true;
         ++stats.vertex_moves;
         star.clear();
-        C.tds.incident_cells(C.vertices[v], std::back_inserter(star));
+        C.star(C.vertices[v], star);
         for(Cell_handle n : star) mark_cell(n, round);
       }
     return moved;
@@ -259,7 +259,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
         if(V[b.v[0]] == Vertex_handle() || V[b.v[1]] == Vertex_handle() || V[b.v[2]] == Vertex_handle() ||
            V[b.v[3]] == Vertex_handle())
           continue; // contracted
-        if(!C.tds.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
+        if(!C.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
         if(!scheduled(c, C.quality(c))) continue;
         if(flipped(c, b)) {
           ++changes;
@@ -288,7 +288,7 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
           const std::uint32_t nv = std::uint32_t(C.vertices.size() - 1);
           changed.push_back(round + 1);
           star.clear();
-          C.tds.incident_cells(C.vertices[nv], std::back_inserter(star));
+          C.star(C.vertices[nv], star);
           for(Cell_handle n : star) mark_cell(n, round);
         }
       }

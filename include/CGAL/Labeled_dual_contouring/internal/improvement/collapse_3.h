@@ -126,7 +126,7 @@ public:
   {
     auto& tds = m_c.tds;
     m_star.clear();
-    tds.incident_cells(v, std::back_inserter(m_star));
+    m_c.star(v, m_star);
     const std::size_t n = m_star.size();
     const std::uint32_t vid = v->info(), uid = u->info();
     Vertex_stratum_3& sv = m_s[vid];
@@ -212,7 +212,7 @@ private:
     else if(s.kind == Move_kind_3::curve && s.group == 6 && s.curve_neighbors[0] != s.curve_neighbors[1]) labels = 3;
     else return false;
     m_star.clear();
-    m_c.tds.incident_cells(v, std::back_inserter(m_star));
+    m_c.star(v, m_star);
     if(int(m_star.size()) > m_max_star) return false;
     m_labels.clear();
     before = std::numeric_limits<double>::infinity();
@@ -310,7 +310,7 @@ private:
         return false;
     }
     m_star_u.clear();
-    m_c.tds.incident_cells(u, std::back_inserter(m_star_u));
+    m_c.star(u, m_star_u);
     if(!m_link.holds(v, u, m_star, m_star_u, m_labels)) return false;
     if(!m_budget) return true;
     const Material_volume_budget_3::Volumes before = m_budget->star_volumes(m_star);
@@ -372,7 +372,7 @@ private:
       const Vertex_handle xh = m_c.vertices[x];
       if(xh == Vertex_handle()) continue;
       m_around.clear();
-      m_c.tds.incident_cells(xh, std::back_inserter(m_around));
+      m_c.star(xh, m_around);
       for(Cell_handle s : m_around)
         if(!s->has_vertex(v) && breaks(s, v, u)) return true;
     }

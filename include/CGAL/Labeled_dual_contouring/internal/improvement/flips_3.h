@@ -101,7 +101,7 @@ public:
     if(require_improvement && !(out.after > out.before)) return false;
     for(const Tet& t : out.tets)
       if(!positive(t) || two_curve_edges(t)) return false;
-    return !m_c.tds.is_edge(c->vertex(i), w);
+    return !m_c.is_edge(c->vertex(i), w);
   }
 
   /// Removal of edge (i, j) of c (3-2 flip for three cells), if legal.
@@ -189,8 +189,8 @@ public:
       out.tets.push_back({a, poly[pq.first], poly[k], poly[pq.second]});
       out.tets.push_back({b, poly[pq.second], poly[k], poly[pq.first]});
       // New ring chords must not be edges already.
-      if(k - pq.first >= 2 && m_c.tds.is_edge(poly[pq.first], poly[k])) return false;
-      if(pq.second - k >= 2 && m_c.tds.is_edge(poly[k], poly[pq.second])) return false;
+      if(k - pq.first >= 2 && m_c.is_edge(poly[pq.first], poly[k])) return false;
+      if(pq.second - k >= 2 && m_c.is_edge(poly[k], poly[pq.second])) return false;
       todo.push_back({pq.first, k});
       todo.push_back({k, pq.second});
     }
@@ -242,7 +242,7 @@ public:
     std::sort(m_last_vertices.begin(), m_last_vertices.end());
     m_last_vertices.erase(std::unique(m_last_vertices.begin(), m_last_vertices.end()), m_last_vertices.end());
     for(Vertex_handle v : m_last_vertices)
-      if(v != m_c.infinite) m_c.tds.incident_cells(v, std::back_inserter(m_last));
+      if(v != m_c.infinite) m_c.star(v, m_last);
     m_last_vertices.clear();
     return m_last;
   }
@@ -256,7 +256,7 @@ private:
       m_c.tds.flip_flippable(c, k.i);
       Cell_handle e;
       int ei, ej;
-      if(m_c.tds.is_edge(u, w, e, ei, ej)) {
+      if(m_c.is_edge(u, w, e, ei, ej)) {
         auto cc = m_c.tds.incident_cells(e, ei, ej), done = cc;
         do { cc->info() = label; ++cc; } while(cc != done);
       }

@@ -62,7 +62,7 @@ public:
     st.kind = Move_kind_3::free;
     const Vertex_handle v = insert(c, bi, bj, bp, st);
     std::vector<Cell_handle> star;
-    m_c.tds.incident_cells(v, std::back_inserter(star));
+    m_c.star(v, star);
     for(Cell_handle s : star) s->info() = label;
     return true;
   }
@@ -130,7 +130,7 @@ public:
     }
     const Vertex_handle v = insert(c, i, j, p, st);
     std::vector<Cell_handle> star;
-    m_c.tds.incident_cells(v, std::back_inserter(star));
+    m_c.star(v, star);
     for(Cell_handle s : star)
       for(const Side& sd : sides)
         if(s->has_vertex(sd.x) && s->has_vertex(sd.y)) { s->info() = sd.label; break; }

@@ -93,7 +93,7 @@ public:
       const Vertex_handle v = c->vertex(on_a[0]);
       if(m_s[v->info()].kind != Move_kind_3::surface) return false;
       m_cells.clear();
-      m_c.tds.incident_cells(v, std::back_inserter(m_cells));
+      m_c.star(v, m_cells);
       if(!all_of_label(m_cells, c, b)) return false;
       change.tent = true;
       change.apex = v->info();

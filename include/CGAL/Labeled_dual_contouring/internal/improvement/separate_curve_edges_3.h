@@ -78,7 +78,7 @@ inline Curve_edge_separation_3 separate_curve_edges_3(Improvement_complex_3& C, 
       for(int k = 0; k < 4; ++k) gone |= (V[k] = C.vertices[ids[k]]) == Vertex_handle();
       Cell_handle c;
       int i0, i1, i2, i3;
-      if(gone || !C.tds.is_cell(V[0], V[1], V[2], V[3], c, i0, i1, i2, i3)) continue;
+      if(gone || !C.is_cell(V[0], V[1], V[2], V[3], c, i0, i1, i2, i3)) continue;
       // The curve vertex with both its curve neighbours in c (the first, if two).
       int iv = -1;
       for(int i = 0; i < 4 && iv < 0; ++i) {

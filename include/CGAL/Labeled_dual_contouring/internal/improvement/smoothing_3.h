@@ -230,7 +230,7 @@ public:
     if(s.kind == Move_kind_3::point && !(m_distance > 0 && v < m_r.points.size())) return false;
     const Vertex_handle vh = m_c.vertices[v];
     m_star.clear();
-    m_c.tds.incident_cells(vh, std::back_inserter(m_star));
+    m_c.star(vh, m_star);
     m_finite.clear();
     for(Cell_handle c : m_star)
       if(!m_c.is_infinite(c)) m_finite.push_back(c);
@@ -331,7 +331,7 @@ public:
     if(m_c.pinched[v]) return false;
     const Vertex_handle vh = m_c.vertices[v];
     m_star.clear();
-    m_c.tds.incident_cells(vh, std::back_inserter(m_star));
+    m_c.star(vh, m_star);
     const Point_3 old = vh->point();
     vh->set_point(p);
     for(Cell_handle c : m_star)
@@ -350,7 +350,7 @@ public:
   {
     const Vertex_handle vh = m_c.vertices[v];
     std::vector<Cell_handle> star, finite;
-    m_c.tds.incident_cells(vh, std::back_inserter(star));
+    m_c.star(vh, star);
     for(Cell_handle c : star)
       if(!m_c.is_infinite(c)) finite.push_back(c);
     return interface_deviation(vh, finite);

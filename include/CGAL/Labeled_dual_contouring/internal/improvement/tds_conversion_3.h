@@ -60,7 +60,75 @@ struct Improvement_complex_3
   /// The quality measure every operation on the complex maximises.
   Improvement_measure_3 measure;
 
+  // Scratch of `star` and of the searches over it (no allocation per walk).
+  mutable std::vector<Cell_handle> star_stack, star_cells;
+
   bool is_infinite(Cell_handle c) const { return c->has_vertex(infinite); }
+
+  /// Appends the cells around v to `out`, in the order of the TDS's `incident_cells` (the same
+  /// depth-first walk over the same marks), without its allocations: a deque and a vector per
+  /// call, where stars are walked millions of times (12% of the improvement of the IN100 crop).
+  void star(Vertex_handle v, std::vector<Cell_handle>& out) const
+  {
+    const std::size_t first = out.size();
+    const Cell_handle d = v->cell();
+    star_stack.clear();
+    star_stack.push_back(d);
+    d->tds_data().mark_in_conflict();
+    out.push_back(d);
+    do {
+      const Cell_handle c = star_stack.back();
+      star_stack.pop_back();
+      for(int i = 0; i < 4; ++i) {
+        if(c->vertex(i) == v) continue;
+        const Cell_handle n = c->neighbor(i);
+        if(!n->tds_data().is_clear()) continue;
+        star_stack.push_back(n);
+        n->tds_data().mark_in_conflict();
+        out.push_back(n);
+      }
+    } while(!star_stack.empty());
+    for(std::size_t k = first; k < out.size(); ++k) out[k]->tds_data().clear();
+  }
+  /// The TDS's `is_edge` and `is_cell` over `star` (the same first cell found).
+  bool is_edge(Vertex_handle u, Vertex_handle v, Cell_handle& c, int& i, int& j) const
+  {
+    if(u == v) return false;
+    star_cells.clear();
+    star(u, star_cells);
+    for(Cell_handle x : star_cells)
+      if(x->has_vertex(v, j)) {
+        c = x;
+        i = c->index(u);
+        return true;
+      }
+    return false;
+  }
+  bool is_edge(Vertex_handle u, Vertex_handle v) const
+  {
+    Cell_handle c;
+    int i, j;
+    return is_edge(u, v, c, i, j);
+  }
+  bool is_cell(Vertex_handle u, Vertex_handle v, Vertex_handle w, Vertex_handle t, Cell_handle& c, int& i, int& j, int& k,
+               int& l) const
+  {
+    if(u == v || u == w || u == t || v == w || v == t || w == t) return false;
+    star_cells.clear();
+    star(u, star_cells);
+    for(Cell_handle x : star_cells) {
+      int j1, k1, l1;
+      if(x->has_vertex(v, j1) && x->has_vertex(w, k1) && x->has_vertex(t, l1)) {
+        c = x;
+        i = c->index(u);
+        j = j1;
+        k = k1;
+        l = l1;
+        return true;
+      }
+    }
+    return false;
+  }
   double quality(Cell_handle c) const
   {
     return measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
@@ -298,7 +366,7 @@ inline void build_improvement_complex_3(const Tetrahedral_mesh_3& mesh, Improvem
   for(std::size_t v = 0; v < nv; ++v) {
     if(degree[v] == 0) { C.pinched[v] = 1; continue; }
     star.clear();
-    tds.incident_cells(C.vertices[v], std::back_inserter(star));
+    C.star(C.vertices[v], star);
     std::uint32_t finite = 0;
     for(Cell_handle c : star) finite += !c->has_vertex(C.infinite);
     if(finite != degree[v]) C.pinched[v] = 1;

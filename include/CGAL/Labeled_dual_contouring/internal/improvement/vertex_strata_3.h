@@ -97,7 +97,7 @@ inline std::vector<Vertex_stratum_3> compute_vertex_strata_3(const Improvement_c
     if(C.pinched[v]) { s.group = 7; continue; }
     const auto vh = C.vertices[v];
     star.clear();
-    C.tds.incident_cells(vh, std::back_inserter(star));
+    C.star(vh, star);
     std::vector<std::uint32_t> labels;
     bool outside = false;
     for(Cell_handle c : star) {
