@@ -5,9 +5,13 @@
 // domain, (c) this package, (d) this package then CGAL's tetrahedral remeshing with fixed
 // interfaces. One table: tets, time, dihedral angles, the validator's verdict.
 // Usage: compare_with_mesh_3 [IMAGE | --voronoi N GRAINS] [--size S] [--remesh-length L]
-//                            [--no-optimisers] [--manifold] [--skip-remesh] [--rows abcd] [--verbose]
+//                            [--no-optimisers] [--manifold] [--same-patch] [--skip-remesh] [--rows abcd]
+//                            [--verbose]
 //   S: Mesh_3 edge, facet and cell size in voxels (default 2); L: remeshing target edge length
-//   in voxels (default 2); --manifold: Mesh_3's manifold() option for (a) and (b); --voronoi: an
+//   in voxels (default 2); --manifold: Mesh_3's manifold() option for (a) and (b); --same-patch:
+//   the facet criterion facet_topology(FACET_VERTICES_ON_SAME_SURFACE_PATCH) for (a) and (b)
+//   (a facet whose surface vertices lie on two label pairs is refined; it can refine without end,
+//   see cgal_interoperation.md); --voronoi: an
 //   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file; --rows: the meshes to make
 //   (e.g. "ab" for the two Mesh_3 runs on a large image; not made by default: "e", Mesh_3 with the
 //   domain of our adaptive mesh instead of the factory's improved uniform one, "f", with the domain
@@ -118,7 +122,7 @@ void print(const std::vector<Row>& rows)
 
 template <class Image>
 int compare(const Image& image, double size, double remesh_length, bool optimisers, bool manifold,
-            const std::string& which, bool verbose)
+            bool same_patch, const std::string& which, bool verbose)
 {
   auto wanted = [&](char r) { return which.find(r) != std::string::npos; };
   const bool remesh = wanted('d');
@@ -128,7 +132,9 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
   namespace p = CGAL::parameters;
   const Mesh_criteria criteria(p::edge_size = size * h, p::facet_angle = 25, p::facet_size = size * h,
                                p::facet_distance = 0.25 * size * h, p::cell_radius_edge_ratio = 3,
-                               p::cell_size = size * h);
+                               p::cell_size = size * h,
+                               p::facet_topology = same_patch ? CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH
+                                                              : CGAL::FACET_VERTICES_ON_SURFACE);
   // One make_mesh_3 instantiation for every option set (the options are values of one type).
   auto mesh_3 = [&](const Mesh_domain& domain) {
     return CGAL::make_mesh_3<C3t3>(domain, criteria, manifold ? p::manifold() : p::non_manifold(),
@@ -209,7 +215,7 @@ int main(int argc, char** argv)
 {
   std::string in = LDC_EXAMPLE_DATA_DIR "/n27_crop20.nrrd";
   double size = 2, remesh_length = 2;
-  bool optimisers = true, manifold = false, verbose = false;
+  bool optimisers = true, manifold = false, same_patch = false, verbose = false;
   std::string which = "abcd";
   std::size_t voronoi_n = 0, voronoi_grains = 0;
   for(int i = 1; i < argc; ++i) {
@@ -218,12 +224,13 @@ int main(int argc, char** argv)
     else if(a == "--remesh-length" && i + 1 < argc) remesh_length = std::stod(argv[++i]);
     else if(a == "--no-optimisers") optimisers = false;
     else if(a == "--manifold") manifold = true;
+    else if(a == "--same-patch") same_patch = true;
     else if(a == "--skip-remesh") which.erase(std::remove(which.begin(), which.end(), 'd'), which.end());
     else if(a == "--rows" && i + 1 < argc) which = argv[++i];
     else if(a == "--verbose") verbose = true;
     else if(a == "--voronoi" && i + 2 < argc) { voronoi_n = std::stoul(argv[++i]); voronoi_grains = std::stoul(argv[++i]); }
     else if(!a.empty() && a[0] == '-') {
-      std::cerr << "usage: compare_with_mesh_3 [IMAGE] [--size S] [--remesh-length L] [--no-optimisers] [--manifold] [--skip-remesh] [--rows abcd] [--verbose] [--voronoi N GRAINS]\n";
+      std::cerr << "usage: compare_with_mesh_3 [IMAGE] [--size S] [--remesh-length L] [--no-optimisers] [--manifold] [--same-patch] [--skip-remesh] [--rows abcd] [--verbose] [--voronoi N GRAINS]\n";
       return 2;
     } else in = a;
   }
@@ -232,10 +239,11 @@ int main(int argc, char** argv)
       voronoi_n ? LDC::IO::Any_label_image_3(LDC::voronoi_polycrystal_3({voronoi_n, voronoi_n, voronoi_n}, voronoi_grains, 1))
                 : LDC::IO::read_label_image(in);
     if(voronoi_n) in = "Voronoi polycrystal " + std::to_string(voronoi_n) + "^3, " + std::to_string(voronoi_grains) + " grains, seed 1";
-    std::printf("%s; Mesh_3: edge/facet/cell size %g voxels, facet distance %g, optimisers %s%s; remeshing: %s\n\n",
+    std::printf("%s; Mesh_3: edge/facet/cell size %g voxels, facet distance %g, optimisers %s%s%s; remeshing: %s\n\n",
                 in.c_str(), size, 0.25 * size, optimisers ? "perturb + exude" : "off", manifold ? ", manifold()" : "",
+                same_patch ? ", facet vertices on the same surface patch" : "",
                 which.find('d') != std::string::npos ? ("target " + std::to_string(remesh_length) + " voxels, remesh_boundaries(false)").c_str() : "skipped");
-    return std::visit([&](const auto& img) { return compare(img, size, remesh_length, optimisers, manifold, which, verbose); }, image);
+    return std::visit([&](const auto& img) { return compare(img, size, remesh_length, optimisers, manifold, same_patch, which, verbose); }, image);
   } catch(const std::exception& e) {
     std::cerr << "compare_with_mesh_3: " << e.what() << "\n";
     return 1;

@@ -6,10 +6,13 @@
 // features), and CGAL::make_mesh_3 meshes that domain with Mesh_criteria_3, optionally followed
 // by CGAL's perturber and exuder. The C3t3 is written with CGAL's medit writer and judged by this
 // package's validator (its default, mesher-neutral checks) against the image.
-// Usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--optimise]
+// Usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--same-patch] [--optimise]
 //   S: edge, facet and cell size in voxels (default 2; at 3, on the default input, Mesh_3 leaves
-//   non-manifold vertices on the box faces, which the validator reports); --optimise: perturb_mesh_3 then
-//   exude_mesh_3 after make_mesh_3 (10 s each at most).
+//   non-manifold vertices on the box faces, which the validator reports); --same-patch: the facet
+//   criterion facet_topology(FACET_VERTICES_ON_SAME_SURFACE_PATCH), which refines facets bridging
+//   two label pairs (it removed the non-manifold vertices and edges on five of six small
+//   polycrystals, but can refine without end: see cgal_interoperation.md); --optimise:
+//   perturb_mesh_3 then exude_mesh_3 after make_mesh_3 (10 s each at most).
 //   Prints "verdict: VALID" or "verdict: INVALID"; exit status 1 when INVALID or on an error.
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
@@ -51,7 +54,7 @@ void print_quality(const char* when, const C3t3& c3t3)
 }
 
 template <class Image>
-int run(const Image& image, const std::string& out, double size, bool optimise)
+int run(const Image& image, const std::string& out, double size, bool same_patch, bool optimise)
 {
   // The domain: our mesh of the image, point location for the subdomain index, and the junction
   // curves, which make_mesh_3 protects (features are on by default for a domain that has them).
@@ -63,7 +66,9 @@ int run(const Image& image, const std::string& out, double size, bool optimise)
   namespace p = CGAL::parameters;
   const Mesh_criteria criteria(p::edge_size = size * h, p::facet_angle = 25, p::facet_size = size * h,
                                p::facet_distance = 0.25 * size * h, p::cell_radius_edge_ratio = 3,
-                               p::cell_size = size * h);
+                               p::cell_size = size * h,
+                               p::facet_topology = same_patch ? CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH
+                                                              : CGAL::FACET_VERTICES_ON_SURFACE);
   C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::no_perturb(), p::no_exude());
   print_quality("make_mesh_3", c3t3);
   if(optimise) {
@@ -103,22 +108,23 @@ int main(int argc, char** argv)
 {
   std::string in = LDC_EXAMPLE_DATA_DIR "/n27_crop20.nrrd", out = "mesh_with_mesh_3_plugin.mesh";
   double size = 2;
-  bool optimise = false;
+  bool optimise = false, same_patch = false;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "-o" && i + 1 < argc) out = argv[++i];
     else if(a == "--size" && i + 1 < argc) size = std::stod(argv[++i]);
     else if(a == "--optimise") optimise = true;
+    else if(a == "--same-patch") same_patch = true;
     else if(!a.empty() && a[0] == '-') {
-      std::cerr << "usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--optimise]\n";
+      std::cerr << "usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--same-patch] [--optimise]\n";
       return 2;
     } else in = a;
   }
   try {
     const LDC::IO::Any_label_image_3 image = LDC::IO::read_label_image(in);
-    std::printf("%s; Mesh_3 edge/facet/cell size %g voxels, facet distance %g%s\n", in.c_str(), size, 0.25 * size,
-                optimise ? ", then perturb + exude" : "");
-    return std::visit([&](const auto& img) { return run(img, out, size, optimise); }, image);
+    std::printf("%s; Mesh_3 edge/facet/cell size %g voxels, facet distance %g%s%s\n", in.c_str(), size, 0.25 * size,
+                same_patch ? ", facet vertices on the same surface patch" : "", optimise ? ", then perturb + exude" : "");
+    return std::visit([&](const auto& img) { return run(img, out, size, same_patch, optimise); }, image);
   } catch(const std::exception& e) {
     std::cerr << "mesh_with_mesh_3_plugin: " << e.what() << "\n";
     return 1;
