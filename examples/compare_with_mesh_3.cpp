@@ -5,13 +5,14 @@
 // domain, (c) this package, (d) this package then CGAL's tetrahedral remeshing with fixed
 // interfaces. One table: tets, time, dihedral angles, the validator's verdict.
 // Usage: compare_with_mesh_3 [IMAGE | --voronoi N GRAINS] [--size S] [--remesh-length L]
-//                            [--no-optimisers] [--manifold] [--same-patch] [--skip-remesh] [--rows abcd]
+//                            [--no-optimisers] [--manifold] [--same-patch] [--max-vertices N] [--skip-remesh] [--rows abcd]
 //                            [--verbose]
 //   S: Mesh_3 edge, facet and cell size in voxels (default 2); L: remeshing target edge length
 //   in voxels (default 2); --manifold: Mesh_3's manifold() option for (a) and (b); --same-patch:
 //   the facet criterion facet_topology(FACET_VERTICES_ON_SAME_SURFACE_PATCH) for (a) and (b)
 //   (a facet whose surface vertices lie on two label pairs is refined; it can refine without end,
-//   see cgal_interoperation.md); --voronoi: an
+//   see cgal_interoperation.md, so Mesh_3 is then stopped at 2 vertices per voxel unless
+//   --max-vertices N says otherwise; 0: no limit); --voronoi: an
 //   N^3 polycrystal (voronoi_polycrystal_3, seed 1) instead of a file; --rows: the meshes to make
 //   (e.g. "ab" for the two Mesh_3 runs on a large image; not made by default: "e", Mesh_3 with the
 //   domain of our adaptive mesh instead of the factory's improved uniform one, "f", with the domain
@@ -122,7 +123,7 @@ void print(const std::vector<Row>& rows)
 
 template <class Image>
 int compare(const Image& image, double size, double remesh_length, bool optimisers, bool manifold,
-            bool same_patch, const std::string& which, bool verbose)
+            bool same_patch, std::size_t max_vertices, const std::string& which, bool verbose)
 {
   auto wanted = [&](char r) { return which.find(r) != std::string::npos; };
   const bool remesh = wanted('d');
@@ -136,10 +137,18 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
                                p::facet_topology = same_patch ? CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH
                                                               : CGAL::FACET_VERTICES_ON_SURFACE);
   // One make_mesh_3 instantiation for every option set (the options are values of one type).
-  auto mesh_3 = [&](const Mesh_domain& domain) {
-    return CGAL::make_mesh_3<C3t3>(domain, criteria, manifold ? p::manifold() : p::non_manifold(),
-                                   optimisers ? p::perturb() : p::no_perturb(),
-                                   optimisers ? p::exude() : p::no_exude());
+  // A row's name says when Mesh_3 stopped at the vertex limit (CGAL 5.5's undocumented
+  // mesh_3_options; the mesh is then what the refinement had reached).
+  auto mesh_3 = [&](const Mesh_domain& domain, std::string& name) {
+    CGAL::Mesh_error_code error = CGAL::CGAL_MESH_3_NO_ERROR;
+    C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, manifold ? p::manifold() : p::non_manifold(),
+                                        optimisers ? p::perturb() : p::no_perturb(),
+                                        optimisers ? p::exude() : p::no_exude(),
+                                        p::mesh_3_options(p::maximal_number_of_vertices = max_vertices,
+                                                          p::pointer_to_error_code = &error));
+    if(error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED)
+      name += " (stopped at " + std::to_string(max_vertices) + " vertices)";
+    return c3t3;
   };
   std::vector<Row> rows;
 
@@ -148,18 +157,19 @@ int compare(const Image& image, double size, double remesh_length, bool optimise
     CGAL::Random rng(1);
     const double t0 = now();
     const Mesh_domain domain(CGAL::Labeled_mesh_domain_3<K>::create_labeled_image_mesh_domain(image_3, p::p_rng = &rng));
-    const C3t3 c3t3 = mesh_3(domain);
+    std::string name = "(a) Mesh_3 on the image";
+    const C3t3 c3t3 = mesh_3(domain, name);
     const double t1 = now();
-    rows.push_back(make_row("(a) Mesh_3 on the image", image, LDC::from_c3t3(c3t3), t1 - t0,
+    rows.push_back(make_row(name, image, LDC::from_c3t3(c3t3), t1 - t0,
                                    LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   }
   // Mesh_3 with our domain, built by `make` (the time includes our meshing, any improvement of it
   // and the domain's set-up).
   typedef LDC::Labeled_dual_contouring_mesh_domain_3<K> Our_domain;
-  auto our_domain_row = [&](const char* name, auto make) {
+  auto our_domain_row = [&](std::string name, auto make) {
     const double t0 = now();
     const Our_domain domain = make();
-    const C3t3 c3t3 = mesh_3(domain);
+    const C3t3 c3t3 = mesh_3(domain, name);
     const double t1 = now();
     rows.push_back(make_row(name, image, LDC::from_c3t3(c3t3), t1 - t0, LDC::validate_tetrahedral_mesh_3(c3t3, image)));
   };
@@ -215,7 +225,8 @@ int main(int argc, char** argv)
 {
   std::string in = LDC_EXAMPLE_DATA_DIR "/n27_crop20.nrrd";
   double size = 2, remesh_length = 2;
-  bool optimisers = true, manifold = false, same_patch = false, verbose = false;
+  bool optimisers = true, manifold = false, same_patch = false, verbose = false, max_vertices_given = false;
+  std::size_t max_vertices = 0;
   std::string which = "abcd";
   std::size_t voronoi_n = 0, voronoi_grains = 0;
   for(int i = 1; i < argc; ++i) {
@@ -225,12 +236,13 @@ int main(int argc, char** argv)
     else if(a == "--no-optimisers") optimisers = false;
     else if(a == "--manifold") manifold = true;
     else if(a == "--same-patch") same_patch = true;
+    else if(a == "--max-vertices" && i + 1 < argc) { max_vertices = std::stoul(argv[++i]); max_vertices_given = true; }
     else if(a == "--skip-remesh") which.erase(std::remove(which.begin(), which.end(), 'd'), which.end());
     else if(a == "--rows" && i + 1 < argc) which = argv[++i];
     else if(a == "--verbose") verbose = true;
     else if(a == "--voronoi" && i + 2 < argc) { voronoi_n = std::stoul(argv[++i]); voronoi_grains = std::stoul(argv[++i]); }
     else if(!a.empty() && a[0] == '-') {
-      std::cerr << "usage: compare_with_mesh_3 [IMAGE] [--size S] [--remesh-length L] [--no-optimisers] [--manifold] [--same-patch] [--skip-remesh] [--rows abcd] [--verbose] [--voronoi N GRAINS]\n";
+      std::cerr << "usage: compare_with_mesh_3 [IMAGE] [--size S] [--remesh-length L] [--no-optimisers] [--manifold] [--same-patch] [--max-vertices N] [--skip-remesh] [--rows abcd] [--verbose] [--voronoi N GRAINS]\n";
       return 2;
     } else in = a;
   }
@@ -239,11 +251,14 @@ int main(int argc, char** argv)
       voronoi_n ? LDC::IO::Any_label_image_3(LDC::voronoi_polycrystal_3({voronoi_n, voronoi_n, voronoi_n}, voronoi_grains, 1))
                 : LDC::IO::read_label_image(in);
     if(voronoi_n) in = "Voronoi polycrystal " + std::to_string(voronoi_n) + "^3, " + std::to_string(voronoi_grains) + " grains, seed 1";
-    std::printf("%s; Mesh_3: edge/facet/cell size %g voxels, facet distance %g, optimisers %s%s%s; remeshing: %s\n\n",
+    if(same_patch && !max_vertices_given)
+      max_vertices = std::visit([](const auto& img) { return 2 * img.data().size(); }, image);
+    const std::string limit = max_vertices ? ", at most " + std::to_string(max_vertices) + " vertices" : "";
+    std::printf("%s; Mesh_3: edge/facet/cell size %g voxels, facet distance %g, optimisers %s%s%s%s; remeshing: %s\n\n",
                 in.c_str(), size, 0.25 * size, optimisers ? "perturb + exude" : "off", manifold ? ", manifold()" : "",
-                same_patch ? ", facet vertices on the same surface patch" : "",
+                same_patch ? ", facet vertices on the same surface patch" : "", limit.c_str(),
                 which.find('d') != std::string::npos ? ("target " + std::to_string(remesh_length) + " voxels, remesh_boundaries(false)").c_str() : "skipped");
-    return std::visit([&](const auto& img) { return compare(img, size, remesh_length, optimisers, manifold, same_patch, which, verbose); }, image);
+    return std::visit([&](const auto& img) { return compare(img, size, remesh_length, optimisers, manifold, same_patch, max_vertices, which, verbose); }, image);
   } catch(const std::exception& e) {
     std::cerr << "compare_with_mesh_3: " << e.what() << "\n";
     return 1;

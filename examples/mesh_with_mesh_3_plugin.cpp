@@ -6,12 +6,14 @@
 // features), and CGAL::make_mesh_3 meshes that domain with Mesh_criteria_3, optionally followed
 // by CGAL's perturber and exuder. The C3t3 is written with CGAL's medit writer and judged by this
 // package's validator (its default, mesher-neutral checks) against the image.
-// Usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--same-patch] [--optimise]
+// Usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--same-patch] [--max-vertices N]
+//                                [--optimise]
 //   S: edge, facet and cell size in voxels (default 2; at 3, on the default input, Mesh_3 leaves
 //   non-manifold vertices on the box faces, which the validator reports); --same-patch: the facet
 //   criterion facet_topology(FACET_VERTICES_ON_SAME_SURFACE_PATCH), which refines facets bridging
 //   two label pairs (it removed the non-manifold vertices and edges on five of six small
-//   polycrystals, but can refine without end: see cgal_interoperation.md); --optimise:
+//   polycrystals, but can refine without end: see cgal_interoperation.md; Mesh_3 is then stopped
+//   at 2 vertices per voxel unless --max-vertices N says otherwise, 0 for no limit); --optimise:
 //   perturb_mesh_3 then exude_mesh_3 after make_mesh_3 (10 s each at most).
 //   Prints "verdict: VALID" or "verdict: INVALID"; exit status 1 when INVALID or on an error.
 
@@ -54,7 +56,7 @@ void print_quality(const char* when, const C3t3& c3t3)
 }
 
 template <class Image>
-int run(const Image& image, const std::string& out, double size, bool same_patch, bool optimise)
+int run(const Image& image, const std::string& out, double size, bool same_patch, std::size_t max_vertices, bool optimise)
 {
   // The domain: our mesh of the image, point location for the subdomain index, and the junction
   // curves, which make_mesh_3 protects (features are on by default for a domain that has them).
@@ -69,7 +71,13 @@ int run(const Image& image, const std::string& out, double size, bool same_patch
                                p::cell_size = size * h,
                                p::facet_topology = same_patch ? CGAL::FACET_VERTICES_ON_SAME_SURFACE_PATCH
                                                               : CGAL::FACET_VERTICES_ON_SURFACE);
-  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::no_perturb(), p::no_exude());
+  // CGAL 5.5's undocumented mesh_3_options bound the refinement (0: no bound).
+  CGAL::Mesh_error_code error = CGAL::CGAL_MESH_3_NO_ERROR;
+  C3t3 c3t3 = CGAL::make_mesh_3<C3t3>(domain, criteria, p::no_perturb(), p::no_exude(),
+                                      p::mesh_3_options(p::maximal_number_of_vertices = max_vertices,
+                                                        p::pointer_to_error_code = &error));
+  if(error == CGAL::CGAL_MESH_3_MAXIMAL_NUMBER_OF_VERTICES_REACHED)
+    std::printf("make_mesh_3 stopped at %zu vertices, unfinished\n", max_vertices);
   print_quality("make_mesh_3", c3t3);
   if(optimise) {
     CGAL::perturb_mesh_3(c3t3, domain, p::time_limit = 10);
@@ -108,15 +116,17 @@ int main(int argc, char** argv)
 {
   std::string in = LDC_EXAMPLE_DATA_DIR "/n27_crop20.nrrd", out = "mesh_with_mesh_3_plugin.mesh";
   double size = 2;
-  bool optimise = false, same_patch = false;
+  bool optimise = false, same_patch = false, max_vertices_given = false;
+  std::size_t max_vertices = 0;
   for(int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if(a == "-o" && i + 1 < argc) out = argv[++i];
     else if(a == "--size" && i + 1 < argc) size = std::stod(argv[++i]);
     else if(a == "--optimise") optimise = true;
     else if(a == "--same-patch") same_patch = true;
+    else if(a == "--max-vertices" && i + 1 < argc) { max_vertices = std::stoul(argv[++i]); max_vertices_given = true; }
     else if(!a.empty() && a[0] == '-') {
-      std::cerr << "usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--same-patch] [--optimise]\n";
+      std::cerr << "usage: mesh_with_mesh_3_plugin [IMAGE] [-o OUT.mesh] [--size S] [--same-patch] [--max-vertices N] [--optimise]\n";
       return 2;
     } else in = a;
   }
@@ -124,7 +134,9 @@ int main(int argc, char** argv)
     const LDC::IO::Any_label_image_3 image = LDC::IO::read_label_image(in);
     std::printf("%s; Mesh_3 edge/facet/cell size %g voxels, facet distance %g%s%s\n", in.c_str(), size, 0.25 * size,
                 same_patch ? ", facet vertices on the same surface patch" : "", optimise ? ", then perturb + exude" : "");
-    return std::visit([&](const auto& img) { return run(img, out, size, same_patch, optimise); }, image);
+    if(same_patch && !max_vertices_given)
+      max_vertices = std::visit([](const auto& img) { return 2 * img.data().size(); }, image);
+    return std::visit([&](const auto& img) { return run(img, out, size, same_patch, max_vertices, optimise); }, image);
   } catch(const std::exception& e) {
     std::cerr << "mesh_with_mesh_3_plugin: " << e.what() << "\n";
     return 1;
