@@ -251,6 +251,75 @@ TEST(Improvement, StarWalkIsTheTdsIncidentCells)
   }
 }
 
+// The quality cached in each cell must be the measure of its tetrahedron as it is now: after
+// vertex moves (and moves back), flips that replace cells' vertices, and a switch of the
+// measure. Compared bit for bit with the measure computed from the points.
+TEST(Improvement, CachedQualityIsTheMeasureOfTheTetrahedronAsItIsNow)
+{
+  using namespace LDC::internal;
+  typedef Improvement_complex_3::Cell_handle Cell_handle;
+  const Mesh m = LDC::labeled_dual_contouring_3(LDC::voronoi_polycrystal_3({12, 12, 12}, 8, 3));
+  Improvement_complex_3 C;
+  build_improvement_complex_3(m, C);
+  std::size_t cached = 0;
+  auto check = [&](const char* when) {
+    std::size_t finite = 0, wrong = 0;
+    for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
+      if(C.is_infinite(it)) continue;
+      ++finite;
+      const bool had = it->quality_key != 0;
+      const double q = C.quality(it);
+      const double direct =
+          C.measure(it->vertex(0)->point(), it->vertex(1)->point(), it->vertex(2)->point(), it->vertex(3)->point());
+      wrong += std::memcmp(&q, &direct, sizeof q) != 0;
+      cached += had;
+    }
+    EXPECT_EQ(wrong, 0u) << when;
+    return finite;
+  };
+  EXPECT_GT(check("first"), 1000u);
+  cached = 0;
+  check("again");
+  EXPECT_GT(cached, 1000u); // the second pass reads the cache
+  // Every 5th vertex moved a little, then the measure again; then moved back.
+  std::vector<Point_3> old(C.vertices.size());
+  for(std::size_t v = 0; v < C.vertices.size(); v += 5) {
+    old[v] = C.vertices[v]->point();
+    C.vertices[v]->set_point(Point_3(old[v].x() + 0.013, old[v].y() - 0.007, old[v].z() + 0.011));
+  }
+  check("moved");
+  for(std::size_t v = 0; v < C.vertices.size(); v += 5) C.vertices[v]->set_point(old[v]);
+  check("moved back");
+  C.measure.edge_ratio = true;
+  check("edge ratio in the measure");
+  C.measure.edge_ratio = false;
+  check("edge ratio out again");
+  // Flips around the worst cells (the TDS reuses cells and replaces their vertices).
+  std::vector<std::array<Improvement_complex_3::Vertex_handle, 4>> worst;
+  std::vector<std::pair<double, std::size_t>> order;
+  std::vector<Cell_handle> cells;
+  for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it)
+    if(!C.is_infinite(it)) {
+      order.push_back({C.quality(it), cells.size()});
+      cells.push_back(it);
+    }
+  std::sort(order.begin(), order.end());
+  for(std::size_t k = 0; k < 300 && k < order.size(); ++k) {
+    const Cell_handle c = cells[order[k].second];
+    worst.push_back({c->vertex(0), c->vertex(1), c->vertex(2), c->vertex(3)});
+  }
+  Cell_flipper_3 flipper(C);
+  std::size_t flips = 0;
+  for(const auto& w : worst) {
+    Cell_handle c;
+    int i0, i1, i2, i3;
+    if(C.is_cell(w[0], w[1], w[2], w[3], c, i0, i1, i2, i3) && flipper.improve(c)) ++flips;
+  }
+  EXPECT_GT(flips, 10u);
+  check("flipped");
+  EXPECT_TRUE(C.tds.is_valid(false));
+}
+
 // The regular tetrahedron perturbed by up to `jitter` per coordinate, z scaled by `stretch`.
 template <class Rng>
 std::array<Point_3, 4> perturbed_regular_tetrahedron(Rng& rng, double jitter, double stretch = 1)

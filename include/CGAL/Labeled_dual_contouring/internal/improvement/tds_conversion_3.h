@@ -35,9 +35,70 @@ namespace Labeled_dual_contouring {
 namespace internal {
 
 typedef CGAL::Exact_predicates_inexact_constructions_kernel Improvement_kernel;
-typedef CGAL::Triangulation_data_structure_3<
-    CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Improvement_kernel>,
-    CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, Improvement_kernel>>
+
+// A vertex that counts the changes of its position, so that a cell can tell whether its cached
+// quality was computed since the last move of its vertices: counts only rise, so the sum over a
+// cell's four vertices is unchanged exactly when none of them moved (modulo 2^32: a stale value
+// would need 2^32 moves of one cell's vertices between two reads, where an improvement makes at
+// most thousands per vertex). No state is shared between complexes or threads.
+template <class Gt, class Vb = CGAL::Triangulation_vertex_base_with_info_3<std::uint32_t, Gt>>
+class Improvement_vertex_base_3 : public Vb
+{
+public:
+  typedef typename Vb::Point Point;
+  template <class Tds2>
+  struct Rebind_TDS
+  {
+    typedef typename Vb::template Rebind_TDS<Tds2>::Other Vb2;
+    typedef Improvement_vertex_base_3<Gt, Vb2> Other;
+  };
+  using Vb::Vb;
+  // Hides the base's: every move the improvement makes goes through it.
+  void set_point(const Point& p)
+  {
+    Vb::set_point(p);
+    ++moves;
+  }
+  std::uint32_t moves = 0;
+};
+
+// A cell with the improvement's quality of its tetrahedron cached (`Improvement_complex_3::quality`):
+// valid while none of its vertices moved since and its vertices are the same (a new cell, or one
+// whose vertex a flip replaced, has none).
+template <class Gt, class Cb = CGAL::Triangulation_cell_base_with_info_3<std::uint32_t, Gt>>
+class Improvement_cell_base_3 : public Cb
+{
+public:
+  typedef typename Cb::Vertex_handle Vertex_handle;
+  template <class Tds2>
+  struct Rebind_TDS
+  {
+    typedef typename Cb::template Rebind_TDS<Tds2>::Other Cb2;
+    typedef Improvement_cell_base_3<Gt, Cb2> Other;
+  };
+  using Cb::Cb;
+  void set_vertex(int i, Vertex_handle v)
+  {
+    Cb::set_vertex(i, v);
+    quality_key = 0;
+  }
+  void set_vertices()
+  {
+    Cb::set_vertices();
+    quality_key = 0;
+  }
+  void set_vertices(Vertex_handle v0, Vertex_handle v1, Vertex_handle v2, Vertex_handle v3)
+  {
+    Cb::set_vertices(v0, v1, v2, v3);
+    quality_key = 0;
+  }
+  mutable double cached_quality = 0;
+  mutable std::uint32_t quality_key = 0; // 1 + its vertices' summed move counts when cached; 0: none
+  mutable bool cached_edge_ratio = false; // the measure it was cached for
+};
+
+typedef CGAL::Triangulation_data_structure_3<Improvement_vertex_base_3<Improvement_kernel>,
+                                             Improvement_cell_base_3<Improvement_kernel>>
     Improvement_tds_3;
 
 // Outward (from the cell) vertex order of the face opposite vertex i of a positive tetrahedron.
@@ -129,9 +190,21 @@ struct Improvement_complex_3
     }
     return false;
   }
+  /// The measure of c's tetrahedron, cached in the cell: the same bits as computing it, since
+  /// the measure is a function of the four points and of `measure.edge_ratio` alone (about a
+  /// third of the improvement's time went to the measure, much of it on cells unchanged since).
+  /// Thread-safe for distinct cells (the parallel scans).
   double quality(Cell_handle c) const
   {
-    return measure(c->vertex(0)->point(), c->vertex(1)->point(), c->vertex(2)->point(), c->vertex(3)->point());
+    const auto v0 = c->vertex(0), v1 = c->vertex(1), v2 = c->vertex(2), v3 = c->vertex(3);
+    std::uint32_t key = 1 + v0->moves + v1->moves + v2->moves + v3->moves;
+    if(key == 0) key = 1; // 0 means none
+    if(c->quality_key == key && c->cached_edge_ratio == measure.edge_ratio) return c->cached_quality;
+    const double q = measure(v0->point(), v1->point(), v2->point(), v3->point());
+    c->cached_quality = q;
+    c->quality_key = key;
+    c->cached_edge_ratio = measure.edge_ratio;
+    return q;
   }
 };
 
