@@ -267,7 +267,7 @@ TEST(Improvement, CachedQualityIsTheMeasureOfTheTetrahedronAsItIsNow)
     for(auto it = C.tds.cells_begin(); it != C.tds.cells_end(); ++it) {
       if(C.is_infinite(it)) continue;
       ++finite;
-      const bool had = it->quality_key != 0;
+      const bool had = it->cached_for != 0;
       const double q = C.quality(it);
       const double direct =
           C.measure(it->vertex(0)->point(), it->vertex(1)->point(), it->vertex(2)->point(), it->vertex(3)->point());

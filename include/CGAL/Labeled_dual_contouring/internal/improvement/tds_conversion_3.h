@@ -80,21 +80,21 @@ public:
   void set_vertex(int i, Vertex_handle v)
   {
     Cb::set_vertex(i, v);
-    quality_key = 0;
+    cached_for = 0;
   }
   void set_vertices()
   {
     Cb::set_vertices();
-    quality_key = 0;
+    cached_for = 0;
   }
   void set_vertices(Vertex_handle v0, Vertex_handle v1, Vertex_handle v2, Vertex_handle v3)
   {
     Cb::set_vertices(v0, v1, v2, v3);
-    quality_key = 0;
+    cached_for = 0;
   }
   mutable double cached_quality = 0;
-  mutable std::uint32_t quality_key = 0; // 1 + its vertices' summed move counts when cached; 0: none
-  mutable bool cached_edge_ratio = false; // the measure it was cached for
+  mutable std::uint32_t quality_key = 0; // its vertices' summed move counts when cached
+  mutable std::uint8_t cached_for = 0;   // 0: nothing cached; else 1 + the measure's edge_ratio
 };
 
 typedef CGAL::Triangulation_data_structure_3<Improvement_vertex_base_3<Improvement_kernel>,
@@ -197,13 +197,13 @@ struct Improvement_complex_3
   double quality(Cell_handle c) const
   {
     const auto v0 = c->vertex(0), v1 = c->vertex(1), v2 = c->vertex(2), v3 = c->vertex(3);
-    std::uint32_t key = 1 + v0->moves + v1->moves + v2->moves + v3->moves;
-    if(key == 0) key = 1; // 0 means none
-    if(c->quality_key == key && c->cached_edge_ratio == measure.edge_ratio) return c->cached_quality;
+    const std::uint32_t key = v0->moves + v1->moves + v2->moves + v3->moves;
+    const std::uint8_t for_measure = measure.edge_ratio ? 2 : 1;
+    if(c->cached_for == for_measure && c->quality_key == key) return c->cached_quality;
     const double q = measure(v0->point(), v1->point(), v2->point(), v3->point());
     c->cached_quality = q;
     c->quality_key = key;
-    c->cached_edge_ratio = measure.edge_ratio;
+    c->cached_for = for_measure;
     return q;
   }
 };
