@@ -209,8 +209,8 @@ void run(const std::string& name, const Oracle& oracle, bool adaptive)
     const double a = it == v1.end() ? 0 : it->second;
     worst = std::max(worst, std::abs(a - e.second) / e.second);
   }
-  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals, %zu edge splits, %zu collapses (%zu on interfaces, %zu on the box), %zu tents removed, %zu interface flips, tetrahedra with two edges on one curve %zu -> %zu, valence-4 vertices %zu (%zu removed); time %.2fx meshing\n",
-              st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.edge_collapses, st.interface_collapses, st.box_collapses, st.tent_removals, st.interface_flips, st.two_curve_edge_tetrahedra, st.two_curve_edge_tetrahedra_left, st.valence_4_vertices, st.valence_4_removals, imp_s / mesh_s);
+  std::printf("  improvement: %zu rounds, %zu moves, %zu 2-3, %zu 3-2, %zu edge removals, %zu edge splits, %zu collapses (%zu on interfaces, %zu on the box), %zu tents removed, %zu interface flips, tetrahedra with two edges on one curve %zu -> %zu, valence-4 vertices %zu (%zu removed); %zu waves of %zu cells (%zu worked on again); time %.2fx meshing\n",
+              st.rounds, st.vertex_moves, st.flips_2_3, st.flips_3_2, st.edge_removals, st.edge_splits, st.edge_collapses, st.interface_collapses, st.box_collapses, st.tent_removals, st.interface_flips, st.two_curve_edge_tetrahedra, st.two_curve_edge_tetrahedra_left, st.valence_4_vertices, st.valence_4_removals, st.waves, st.wave_cells, st.wave_cells_redone, imp_s / mesh_s);
   std::printf("  groups (vertices/movable):");
   for(int g = 1; g <= 7; ++g) std::printf(" %d: %zu/%zu", g, st.group_vertices[g], st.group_movable[g]);
   std::printf("\n  worst material volume change %.4f%%, interface displacement %.4f voxel, box faces planar: %s\n",

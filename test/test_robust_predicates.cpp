@@ -5,6 +5,9 @@
 // vertex strata, what the improvement must keep, and operations fed configurations on which the
 // double-precision orientation gives the wrong sign.
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/task_arena.h>
+#endif
 #include "robust_predicates_3.h"
 
 #include <CGAL/Labeled_dual_contouring/IO/read_label_image.h>
@@ -1647,6 +1650,45 @@ TEST(Improvement, ImprovedInterfacesStayWithinHalfAVoxelInsideTheirFaces)
       EXPECT_EQ(neutral_failures(im, image), 0u) << f;
     }, LDC::IO::read_label_image(std::string(LDC_SOURCE_DIR) + f));
   }
+}
+
+// The rounds' waves (waves_3.h): the cells of a wave are worked on in parallel, so the mesh must
+// not depend on the threads: the same bits with `parallel` off, with TBB's default threads and in
+// arenas of one and of two threads; and it is a valid improved mesh.
+TEST(Improvement, WavesGiveTheSameMeshOnAnyNumberOfThreads)
+{
+  const auto image = LDC::IO::read_label_image(std::string(LDC_SOURCE_DIR) + "/test/data/cleaver_mickey/mickey.nrrd");
+  std::visit([&](const auto& im) {
+    const Mesh m = LDC::labeled_dual_contouring_3(im);
+    auto improve = [&](bool parallel, LDC::Improvement_statistics_3& st) {
+      return LDC::improve_tetrahedral_mesh_3(m, params::parallel(parallel).improvement_interface_distance(0.4).improvement_statistics(&st));
+    };
+    LDC::Improvement_statistics_3 s0, s1;
+    const Mesh a = improve(false, s0), b = improve(true, s1);
+    std::vector<Mesh> others = {b};
+#ifdef CGAL_LINKED_WITH_TBB
+    for(int threads : {1, 2}) {
+      tbb::task_arena arena(threads);
+      LDC::Improvement_statistics_3 s;
+      arena.execute([&] { others.push_back(improve(true, s)); });
+      EXPECT_EQ(s.waves, s0.waves) << threads;
+    }
+#endif
+    for(const Mesh& o : others) {
+      EXPECT_TRUE(o.points == a.points);
+      EXPECT_TRUE(o.tetrahedra == a.tetrahedra);
+      EXPECT_TRUE(o.tetrahedron_materials == a.tetrahedron_materials);
+      EXPECT_TRUE(o.interface_triangles == a.interface_triangles);
+      EXPECT_TRUE(o.triangle_materials == a.triangle_materials);
+    }
+    EXPECT_EQ(s1.waves, s0.waves);
+    EXPECT_EQ(s1.wave_cells, s0.wave_cells);
+    EXPECT_GT(s0.wave_cells, 1000u);          // mickey: 4,287 cells in 761 waves
+    EXPECT_GT(s0.wave_cells, 2 * s0.waves);   // waves of more than one cell
+    EXPECT_GT(s0.worst_quality_after, s0.worst_quality_before + 5);
+    EXPECT_EQ(count_not_positive_epeck(a), 0u);
+    EXPECT_EQ(neutral_failures(a, im), 0u);
+  }, image);
 }
 
 // The paper's rule of one junction-curve edge per tetrahedron (curve_edges_3.h): a curve vertex

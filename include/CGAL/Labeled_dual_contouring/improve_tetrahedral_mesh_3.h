@@ -14,6 +14,7 @@
 #include <CGAL/Labeled_dual_contouring/internal/improvement/relabel_cells_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/separate_curve_edges_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/improvement/vertex_strata_3.h>
+#include <CGAL/Labeled_dual_contouring/internal/improvement/waves_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/stage_progress_3.h>
 #include <CGAL/Labeled_dual_contouring/internal/validator_parallel_3.h>
 #include <CGAL/Labeled_dual_contouring/parameters.h>
@@ -25,6 +26,12 @@
 #include <cstddef>
 #include <cstdint>
 #include <vector>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/blocked_range.h>
+#include <tbb/enumerable_thread_specific.h>
+#include <tbb/parallel_for.h>
+#endif
 
 namespace CGAL {
 namespace Labeled_dual_contouring {
@@ -43,6 +50,9 @@ struct Improvement_statistics_3
   std::size_t box_collapses = 0;       ///< of them, on a box face (in its plane)
   std::size_t tent_removals = 0;   ///< valence-3 interface vertices taken off their interface
   std::size_t interface_flips = 0; ///< interface edges flipped (2-2 on the interface)
+  /// The rounds' waves (internal/improvement/waves_3.h), the cells worked on in them, and of those
+  /// the ones worked on again at their turn (the volume budget no longer allowed their plan).
+  std::size_t waves = 0, wave_cells = 0, wave_cells_redone = 0;
   /// Tetrahedra with two edges on one junction curve after the rounds, and after the pass that
   /// removes them where no quality is lost (the paper's rule of one such edge per tetrahedron).
   std::size_t two_curve_edge_tetrahedra = 0, two_curve_edge_tetrahedra_left = 0;
@@ -108,8 +118,11 @@ double mesher_interface_distance_3(const Spacing& h)
 /// points as in the input), `improvement_target_volumes` with `volume_tolerance` (the volumes the
 /// listed materials should have: no move takes one farther than that fraction of it from it, and
 /// farther than it was; labeled_dual_contouring_3() passes the voxel volumes), `improvement_statistics`.
-/// The result does not depend on `parallel`: the schedule is sequential, hence deterministic, and
-/// only the scans of every cell's quality run in parallel (when `parallel`, the default).
+/// The result depends neither on `parallel` nor on the number of threads: a round treats its cells
+/// in waves of cells whose regions (the stars of their vertices) are disjoint, taken in the
+/// worst-first order; a wave's flips, contractions and smoothing are worked out in parallel
+/// (when `parallel`, the default) and carried out in that order (internal/improvement/waves_3.h),
+/// and the scans of every cell's quality run in parallel chunks.
 /// `progress` hears of the stage "improvement" once it has run for a second.
 inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& mesh,
                                                     const parameters::Named_parameters& np = parameters::default_values())
@@ -219,6 +232,178 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       }
     return moved;
   };
+  // The cell of a scheduled entry: 0 a vertex was contracted, 1 no such cell or not scheduled
+  // any more, 2 the cell (in c) to work on.
+  auto resolve = [&](const Bad& b, Cell_handle& c) {
+    int i0, i1, i2, i3;
+    const Vertex_handle* V = &C.vertices[0];
+    if(V[b.v[0]] == Vertex_handle() || V[b.v[1]] == Vertex_handle() || V[b.v[2]] == Vertex_handle() ||
+       V[b.v[3]] == Vertex_handle())
+      return 0;
+    if(!C.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) return 1;
+    return scheduled(c, C.quality(c)) ? 2 : 1;
+  };
+  // After the flips, contractions and smoothing: a cell still folded over an interface goes
+  // across it if a flip or a move then helps; one whose four vertices may not move freely has an
+  // edge split through its material instead. The number of changes made.
+  auto across_or_split = [&](Cell_handle c, const Bad& b) -> std::size_t {
+    std::size_t changes = 0;
+    Cell_relabeler_3::Change across;
+    if(C.quality(c) < threshold && relabeler.relabel(c, across)) {
+      if(flipped(c, b)) return 1;
+      if(smoothed(b)) ++changes;
+      else relabeler.undo(across);
+    }
+    bool pinned = true;
+    for(std::uint32_t v : b.v) pinned &= strata[v].kind != Move_kind_3::free;
+    if(pinned && C.quality(c) < threshold && splitter.improve(c)) {
+      ++changes;
+      const std::uint32_t nv = std::uint32_t(C.vertices.size() - 1);
+      changed.push_back(round + 1);
+      star.clear();
+      C.star(C.vertices[nv], star);
+      for(Cell_handle n : star) mark_cell(n, round);
+    }
+    return changes;
+  };
+  // The operations on a scheduled cell from `step` on (0 the best flip, 1 a contraction, 2 the
+  // smoothing of its vertices, then across_or_split); the number of changes made.
+  auto treat = [&](Cell_handle c, const Bad& b, int step) -> std::size_t {
+    if(step <= 0 && flipped(c, b)) return 1;
+    if(step <= 1 && collapsed(c)) return 1;
+    std::size_t changes = 0;
+    if(step <= 2) changes += smoothed(b);
+    return changes + across_or_split(c, b);
+  };
+
+  // Waves (waves_3.h): each wave takes, in the schedule's order, the cells whose regions overlap
+  // no earlier cell's still to be treated; their flips, contractions and smoothing are worked out
+  // from the wave's start (in parallel with `parallel` and TBB), then carried out in the
+  // schedule's order, each cell as `treat` would at its turn.
+  struct Plan
+  {
+    const Bad* b = nullptr;
+    Cell_handle c;
+    int state = 0; // 0 nothing to do, 1 flip, 2 contraction, 3 smoothed (maybe not moved)
+    Cell_flipper_3::Candidate flip;
+    int bv = -1, bu = -1;
+    std::vector<std::pair<std::uint32_t, Improvement_kernel::Point_3>> moved; // vertex, position before
+    Material_budget::Speculation budget;
+  };
+  std::vector<Plan> plans;
+  std::vector<std::size_t> pending, deferred; // entries of `bad` still to be treated, in order
+  Improvement_waves_3 waves(C);
+  std::uint64_t wave_charges = 0;
+  struct Wave_operators
+  {
+    Edge_collapser_3 collapser;
+    Vertex_smoother_3 smoother;
+  };
+  auto make_operators = [&] {
+    return Wave_operators{Edge_collapser_3(C, strata, &volume_budget, &reference, np.improvement_interface_distance_),
+                          Vertex_smoother_3(C, strata, reference, &volume_budget, np.improvement_interface_distance_)};
+  };
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::enumerable_thread_specific<Wave_operators> wave_operators(make_operators);
+#endif
+  Wave_operators sequential_operators = make_operators();
+  // At most this many cells per wave, from at most `wave_window` entries looked at.
+  const std::size_t max_wave = 1024, wave_window = 96;
+  // The next wave from `pending`; the entries left for later stay in `pending`, in order.
+  auto form_wave = [&] {
+    plans.clear();
+    deferred.clear();
+    waves.start();
+    wave_charges = volume_budget.charge_count();
+    std::size_t k = 0;
+    for(; k < pending.size() && plans.size() < max_wave && k < wave_window; ++k) {
+      const Bad& b = bad[pending[k]];
+      Plan p;
+      p.b = &b;
+      const int r = resolve(b, p.c);
+      bool taken;
+      if(r == 0) taken = true; // a contracted vertex never comes back
+      else if(r == 1) taken = waves.claim_vertices(b.v); // stays gone or good while no earlier cell touches it
+      else taken = waves.claim_region(p.c);
+      // Left for a later wave, its region stays claimed, so that no later cell overlapping it
+      // is treated before it.
+      if(!taken) {
+        deferred.push_back(pending[k]);
+        continue;
+      }
+      p.state = r == 2 ? 3 : 0;
+      plans.push_back(std::move(p));
+    }
+    deferred.insert(deferred.end(), pending.begin() + std::ptrdiff_t(k), pending.end());
+    pending.swap(deferred);
+    ++stats.waves;
+  };
+  // What `treat(c, b, 0)` does up to its smoothing, for every cell of the wave.
+  auto plan_one = [&](Plan& p, Wave_operators& ops) {
+    if(p.state == 0) return;
+    p.budget.clear();
+    Material_budget::speculation() = &p.budget;
+    if(flipper.best_operation(p.c, true, [](double, double) { return true; }, p.flip))
+      p.state = 1;
+    else if(ops.collapser.best_contraction(p.c, p.bv, p.bu))
+      p.state = 2;
+    else
+      for(std::uint32_t v : p.b->v) {
+        const Improvement_kernel::Point_3 before = C.vertices[v]->point();
+        if(ops.smoother.smooth(v)) p.moved.emplace_back(v, before);
+      }
+    Material_budget::speculation() = nullptr;
+  };
+  auto plan_wave = [&] {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(np.parallel_ && plans.size() > 1) {
+      tbb::parallel_for(tbb::blocked_range<std::size_t>(0, plans.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
+        Wave_operators& ops = wave_operators.local();
+        for(std::size_t k = range.begin(); k != range.end(); ++k) plan_one(plans[k], ops);
+      });
+      return;
+    }
+#endif
+    for(Plan& p : plans) plan_one(p, sequential_operators);
+  };
+  // Carries out p at its turn; the number of changes made.
+  auto carry_out = [&](Plan& p) -> std::size_t {
+    if(p.state == 0) return 0;
+    const Bad& b = *p.b;
+    stats.wave_cells += 1;
+    if(p.state == 1) {
+      flipper.apply(p.c, p.flip);
+      for(std::uint32_t v : b.v) changed[v] = round + 1;
+      for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
+      return 1;
+    }
+    // Where an earlier cell of the wave charged a material the plan's budget answers read, the
+    // plan is checked again: a contraction is evaluated again, a move's charges must still be
+    // allowed; if not, the cell is worked on again from that step.
+    const bool recheck = volume_budget.charged_since(p.budget.consulted, wave_charges);
+    if(p.state == 2) {
+      double q;
+      if(recheck && !collapser.evaluate(p.c->vertex(p.bv), p.c->vertex(p.bu), q)) {
+        ++stats.wave_cells_redone;
+        return treat(p.c, b, 1);
+      }
+      collapser.contract(p.c->vertex(p.bv), p.c->vertex(p.bu));
+      for(Cell_handle n : collapser.last_cells()) mark_cell(n, round);
+      return 1;
+    }
+    if(!volume_budget.commit(p.budget)) {
+      ++stats.wave_cells_redone;
+      for(auto it = p.moved.rbegin(); it != p.moved.rend(); ++it) C.vertices[it->first]->set_point(it->second);
+      return treat(p.c, b, 2);
+    }
+    for(const auto& m : p.moved) {
+      ++stats.vertex_moves;
+      star.clear();
+      C.star(C.vertices[m.first], star);
+      for(Cell_handle n : star) mark_cell(n, round);
+    }
+    return (p.moved.empty() ? 0 : 1) + across_or_split(p.c, b);
+  };
   // Rounds [first, last): the first looks at every cell, the others at those around a change.
   auto run_rounds = [&](int first, int last) {
     for(round = first; round < last; ++round) {
@@ -251,45 +436,17 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
       std::size_t changes = 0;
       const double r0 = round_start(round), r1 = round_start(round + 1);
       std::size_t treated = 0;
-      for(const Bad& b : bad) {
+      auto report = [&] {
         if((++treated & 1023) == 0) progress.reach(r0 + (r1 - r0) * double(treated) / double(bad.size()));
-        Cell_handle c;
-        int i0, i1, i2, i3;
-        const Vertex_handle* V = &C.vertices[0];
-        if(V[b.v[0]] == Vertex_handle() || V[b.v[1]] == Vertex_handle() || V[b.v[2]] == Vertex_handle() ||
-           V[b.v[3]] == Vertex_handle())
-          continue; // contracted
-        if(!C.is_cell(V[b.v[0]], V[b.v[1]], V[b.v[2]], V[b.v[3]], c, i0, i1, i2, i3)) continue;
-        if(!scheduled(c, C.quality(c))) continue;
-        if(flipped(c, b)) {
-          ++changes;
-          continue;
-        }
-        if(collapsed(c)) {
-          ++changes;
-          continue;
-        }
-        changes += smoothed(b);
-        // Folded over an interface: across it, if a flip or a move then helps.
-        Cell_relabeler_3::Change across;
-        if(C.quality(c) < threshold && relabeler.relabel(c, across)) {
-          if(flipped(c, b)) {
-            ++changes;
-            continue;
-          }
-          if(smoothed(b)) ++changes;
-          else relabeler.undo(across);
-        }
-        // Four vertices that may not move freely: split an edge through the material instead.
-        bool pinned = true;
-        for(std::uint32_t v : b.v) pinned &= strata[v].kind != Move_kind_3::free;
-        if(pinned && C.quality(c) < threshold && splitter.improve(c)) {
-          ++changes;
-          const std::uint32_t nv = std::uint32_t(C.vertices.size() - 1);
-          changed.push_back(round + 1);
-          star.clear();
-          C.star(C.vertices[nv], star);
-          for(Cell_handle n : star) mark_cell(n, round);
+      };
+      pending.resize(bad.size());
+      for(std::size_t k = 0; k < bad.size(); ++k) pending[k] = k;
+      while(!pending.empty()) {
+        form_wave();
+        plan_wave();
+        for(Plan& p : plans) {
+          report();
+          changes += carry_out(p);
         }
       }
       if(changes == 0) break;

@@ -82,8 +82,17 @@ public:
   /// `C.vertices` is null from then on; `last_cells()` are the new cells).
   bool improve(Cell_handle c)
   {
+    int bv, bu;
+    if(!best_contraction(c, bv, bu)) return false;
+    contract(c->vertex(bv), c->vertex(bu));
+    return true;
+  }
+
+  /// What `improve(c)` would do, without doing it: contract c's vertex `bv` onto its vertex `bu`.
+  bool best_contraction(Cell_handle c, int& bv, int& bu)
+  {
+    bv = bu = -1;
     if(m_c.is_infinite(c)) return false;
-    int bv = -1, bu = -1;
     double best = -std::numeric_limits<double>::infinity();
     for(int i = 0; i < 4; ++i) {
       // v's star and its worst quality once, for the three other ends.
@@ -100,9 +109,7 @@ public:
         }
       }
     }
-    if(bv < 0) return false;
-    contract(c->vertex(bv), c->vertex(bu));
-    return true;
+    return bv >= 0;
   }
 
   /// Whether the contraction of v onto u is legal (and, with `require_improvement`, raises the

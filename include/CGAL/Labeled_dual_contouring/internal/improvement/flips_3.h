@@ -189,8 +189,8 @@ public:
       out.tets.push_back({a, poly[pq.first], poly[k], poly[pq.second]});
       out.tets.push_back({b, poly[pq.second], poly[k], poly[pq.first]});
       // New ring chords must not be edges already.
-      if(k - pq.first >= 2 && m_c.is_edge(poly[pq.first], poly[k])) return false;
-      if(pq.second - k >= 2 && m_c.is_edge(poly[k], poly[pq.second])) return false;
+      if(k - pq.first >= 2 && m_c.is_edge_unmarked(poly[pq.first], poly[k])) return false;
+      if(pq.second - k >= 2 && m_c.is_edge_unmarked(poly[k], poly[pq.second])) return false;
       todo.push_back({pq.first, k});
       todo.push_back({k, pq.second});
     }

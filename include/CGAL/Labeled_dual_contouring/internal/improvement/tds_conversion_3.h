@@ -121,8 +121,18 @@ struct Improvement_complex_3
   /// The quality measure every operation on the complex maximises.
   Improvement_measure_3 measure;
 
-  // Scratch of `star` and of the searches over it (no allocation per walk).
-  mutable std::vector<Cell_handle> star_stack, star_cells;
+  // Scratch of `star` and of the searches over it (no allocation per walk), one per thread: the
+  // improvement's waves (improve_tetrahedral_mesh_3.h) walk disjoint stars in parallel.
+  static std::vector<Cell_handle>& star_stack()
+  {
+    static thread_local std::vector<Cell_handle> s;
+    return s;
+  }
+  static std::vector<Cell_handle>& star_cells()
+  {
+    static thread_local std::vector<Cell_handle> s;
+    return s;
+  }
 
   bool is_infinite(Cell_handle c) const { return c->has_vertex(infinite); }
 
@@ -133,31 +143,33 @@ struct Improvement_complex_3
   {
     const std::size_t first = out.size();
     const Cell_handle d = v->cell();
-    star_stack.clear();
-    star_stack.push_back(d);
+    std::vector<Cell_handle>& stack = star_stack();
+    stack.clear();
+    stack.push_back(d);
     d->tds_data().mark_in_conflict();
     out.push_back(d);
     do {
-      const Cell_handle c = star_stack.back();
-      star_stack.pop_back();
+      const Cell_handle c = stack.back();
+      stack.pop_back();
       for(int i = 0; i < 4; ++i) {
         if(c->vertex(i) == v) continue;
         const Cell_handle n = c->neighbor(i);
         if(!n->tds_data().is_clear()) continue;
-        star_stack.push_back(n);
+        stack.push_back(n);
         n->tds_data().mark_in_conflict();
         out.push_back(n);
       }
-    } while(!star_stack.empty());
+    } while(!stack.empty());
     for(std::size_t k = first; k < out.size(); ++k) out[k]->tds_data().clear();
   }
   /// The TDS's `is_edge` and `is_cell` over `star` (the same first cell found).
   bool is_edge(Vertex_handle u, Vertex_handle v, Cell_handle& c, int& i, int& j) const
   {
     if(u == v) return false;
-    star_cells.clear();
-    star(u, star_cells);
-    for(Cell_handle x : star_cells)
+    std::vector<Cell_handle>& cells = star_cells();
+    cells.clear();
+    star(u, cells);
+    for(Cell_handle x : cells)
       if(x->has_vertex(v, j)) {
         c = x;
         i = c->index(u);
@@ -171,13 +183,41 @@ struct Improvement_complex_3
     int i, j;
     return is_edge(u, v, c, i, j);
   }
+  /// Whether (u, v) is an edge, by a walk of u's star that neither reads nor sets the cells'
+  /// marks (it remembers the cells it saw): safe while other threads walk stars that may share
+  /// cells with u's, as an edge removal's ring chords do (their ends lie outside the wave's
+  /// region of the removed edge, see improve_tetrahedral_mesh_3.h).
+  bool is_edge_unmarked(Vertex_handle u, Vertex_handle v) const
+  {
+    if(u == v) return false;
+    std::vector<Cell_handle>& seen = star_cells();
+    std::vector<Cell_handle>& stack = star_stack();
+    seen.clear();
+    stack.clear();
+    stack.push_back(u->cell());
+    seen.push_back(u->cell());
+    while(!stack.empty()) {
+      const Cell_handle c = stack.back();
+      stack.pop_back();
+      if(c->has_vertex(v)) return true;
+      for(int i = 0; i < 4; ++i) {
+        if(c->vertex(i) == u) continue;
+        const Cell_handle n = c->neighbor(i);
+        if(std::find(seen.begin(), seen.end(), n) != seen.end()) continue;
+        seen.push_back(n);
+        stack.push_back(n);
+      }
+    }
+    return false;
+  }
   bool is_cell(Vertex_handle u, Vertex_handle v, Vertex_handle w, Vertex_handle t, Cell_handle& c, int& i, int& j, int& k,
                int& l) const
   {
     if(u == v || u == w || u == t || v == w || v == t || w == t) return false;
-    star_cells.clear();
-    star(u, star_cells);
-    for(Cell_handle x : star_cells) {
+    std::vector<Cell_handle>& cells = star_cells();
+    cells.clear();
+    star(u, cells);
+    for(Cell_handle x : cells) {
       int j1, k1, l1;
       if(x->has_vertex(v, j1) && x->has_vertex(w, k1) && x->has_vertex(t, l1)) {
         c = x;
