@@ -205,30 +205,38 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
   };
   std::vector<Cell_handle> star;
   int round = 0;
-  // The best flip of c; its cells and b's vertices are marked changed.
-  auto flipped = [&](Cell_handle c, const Bad& b) {
-    if(!flipper.improve(c)) return false;
+  // What an operation changed, marked (the flips' and contractions' new cells, b's vertices,
+  // the star of a moved vertex, whose other vertices see a new neighbour's position).
+  auto flip_done = [&](const Bad& b) {
     for(std::uint32_t v : b.v) changed[v] = round + 1;
     for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
+  };
+  auto contraction_done = [&] {
+    for(Cell_handle n : collapser.last_cells()) mark_cell(n, round);
+  };
+  auto move_done = [&](std::uint32_t v) {
+    ++stats.vertex_moves;
+    star.clear();
+    C.star(C.vertices[v], star);
+    for(Cell_handle n : star) mark_cell(n, round);
+  };
+  // The best flip of c; contraction of a vertex of c onto a neighbour; smoothing of b's vertices.
+  auto flipped = [&](Cell_handle c, const Bad& b) {
+    if(!flipper.improve(c)) return false;
+    flip_done(b);
     return true;
   };
-  // Contraction of a free vertex of c onto a neighbour: the new cells' vertices are marked changed.
   auto collapsed = [&](Cell_handle c) {
     if(!collapser.improve(c)) return false;
-    for(Cell_handle n : collapser.last_cells()) mark_cell(n, round);
+    contraction_done();
     return true;
   };
-  // Smoothing of b's four vertices; the stars of those that moved are marked changed (their other
-  // vertices see new neighbours' positions).
   auto smoothed = [&](const Bad& b) {
     bool moved = false;
     for(std::uint32_t v : b.v)
       if(smoother.smooth(v)) {
         moved = true;
-        ++stats.vertex_moves;
-        star.clear();
-        C.star(C.vertices[v], star);
-        for(Cell_handle n : star) mark_cell(n, round);
+        move_done(v);
       }
     return moved;
   };
@@ -266,14 +274,11 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
     }
     return changes;
   };
-  // The operations on a scheduled cell from `step` on (0 the best flip, 1 a contraction, 2 the
-  // smoothing of its vertices, then across_or_split); the number of changes made.
-  auto treat = [&](Cell_handle c, const Bad& b, int step) -> std::size_t {
-    if(step <= 0 && flipped(c, b)) return 1;
-    if(step <= 1 && collapsed(c)) return 1;
-    std::size_t changes = 0;
-    if(step <= 2) changes += smoothed(b);
-    return changes + across_or_split(c, b);
+  // A cell whose plan the budget no longer allows, worked on at its turn from the contraction
+  // (`contraction` true) or from the smoothing of its vertices on; the number of changes made.
+  auto treat_again = [&](Cell_handle c, const Bad& b, bool contraction) -> std::size_t {
+    if(contraction && collapsed(c)) return 1;
+    return std::size_t(smoothed(b)) + across_or_split(c, b);
   };
 
   // Waves (waves_3.h): each wave takes, in the schedule's order, the cells whose regions overlap
@@ -299,14 +304,13 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
     Edge_collapser_3 collapser;
     Vertex_smoother_3 smoother;
   };
-  auto make_operators = [&] {
+#ifdef CGAL_LINKED_WITH_TBB
+  // Each thread's copies of the two operators with scratch of their own (the flipper has none).
+  tbb::enumerable_thread_specific<Wave_operators> wave_operators([&] {
     return Wave_operators{Edge_collapser_3(C, strata, &volume_budget, &reference, np.improvement_interface_distance_),
                           Vertex_smoother_3(C, strata, reference, &volume_budget, np.improvement_interface_distance_)};
-  };
-#ifdef CGAL_LINKED_WITH_TBB
-  tbb::enumerable_thread_specific<Wave_operators> wave_operators(make_operators);
+  });
 #endif
-  Wave_operators sequential_operators = make_operators();
   // At most this many cells per wave, from at most `wave_window` entries looked at.
   const std::size_t max_wave = 1024, wave_window = 96;
   // The next wave from `pending`; the entries left for later stay in `pending`, in order.
@@ -338,33 +342,32 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
     pending.swap(deferred);
     ++stats.waves;
   };
-  // What `treat(c, b, 0)` does up to its smoothing, for every cell of the wave.
-  auto plan_one = [&](Plan& p, Wave_operators& ops) {
+  // What the flip, contraction and smoothing steps would do, for every cell of the wave.
+  auto plan_one = [&](Plan& p, Edge_collapser_3& contractions, Vertex_smoother_3& smoothing) {
     if(p.state == 0) return;
     p.budget.clear();
-    Material_budget::speculation() = &p.budget;
+    const Material_budget::Speculating speculating(p.budget);
     if(flipper.best_operation(p.c, true, [](double, double) { return true; }, p.flip))
       p.state = 1;
-    else if(ops.collapser.best_contraction(p.c, p.bv, p.bu))
+    else if(contractions.best_contraction(p.c, p.bv, p.bu))
       p.state = 2;
     else
       for(std::uint32_t v : p.b->v) {
         const Improvement_kernel::Point_3 before = C.vertices[v]->point();
-        if(ops.smoother.smooth(v)) p.moved.emplace_back(v, before);
+        if(smoothing.smooth(v)) p.moved.emplace_back(v, before);
       }
-    Material_budget::speculation() = nullptr;
   };
   auto plan_wave = [&] {
 #ifdef CGAL_LINKED_WITH_TBB
     if(np.parallel_ && plans.size() > 1) {
       tbb::parallel_for(tbb::blocked_range<std::size_t>(0, plans.size(), 1), [&](const tbb::blocked_range<std::size_t>& range) {
         Wave_operators& ops = wave_operators.local();
-        for(std::size_t k = range.begin(); k != range.end(); ++k) plan_one(plans[k], ops);
+        for(std::size_t k = range.begin(); k != range.end(); ++k) plan_one(plans[k], ops.collapser, ops.smoother);
       });
       return;
     }
 #endif
-    for(Plan& p : plans) plan_one(p, sequential_operators);
+    for(Plan& p : plans) plan_one(p, collapser, smoother);
   };
   // Carries out p at its turn; the number of changes made.
   auto carry_out = [&](Plan& p) -> std::size_t {
@@ -373,35 +376,29 @@ inline Tetrahedral_mesh_3 improve_tetrahedral_mesh_3(const Tetrahedral_mesh_3& m
     stats.wave_cells += 1;
     if(p.state == 1) {
       flipper.apply(p.c, p.flip);
-      for(std::uint32_t v : b.v) changed[v] = round + 1;
-      for(Cell_handle n : flipper.last_cells()) mark_cell(n, round);
+      flip_done(b);
       return 1;
     }
-    // Where an earlier cell of the wave charged a material the plan's budget answers read, the
-    // plan is checked again: a contraction is evaluated again, a move's charges must still be
-    // allowed; if not, the cell is worked on again from that step.
-    const bool recheck = volume_budget.charged_since(p.budget.consulted, wave_charges);
+    // A contraction whose budget answers an earlier cell of the wave may have changed is
+    // evaluated again, and the held charges of moves must still be allowed; if not, the cell is
+    // worked on again from that step.
     if(p.state == 2) {
       double q;
-      if(recheck && !collapser.evaluate(p.c->vertex(p.bv), p.c->vertex(p.bu), q)) {
+      if(volume_budget.charged_since(p.budget.consulted, wave_charges) &&
+         !collapser.evaluate(p.c->vertex(p.bv), p.c->vertex(p.bu), q)) {
         ++stats.wave_cells_redone;
-        return treat(p.c, b, 1);
+        return treat_again(p.c, b, true);
       }
       collapser.contract(p.c->vertex(p.bv), p.c->vertex(p.bu));
-      for(Cell_handle n : collapser.last_cells()) mark_cell(n, round);
+      contraction_done();
       return 1;
     }
     if(!volume_budget.commit(p.budget)) {
       ++stats.wave_cells_redone;
       for(auto it = p.moved.rbegin(); it != p.moved.rend(); ++it) C.vertices[it->first]->set_point(it->second);
-      return treat(p.c, b, 2);
+      return treat_again(p.c, b, false);
     }
-    for(const auto& m : p.moved) {
-      ++stats.vertex_moves;
-      star.clear();
-      C.star(C.vertices[m.first], star);
-      for(Cell_handle n : star) mark_cell(n, round);
-    }
+    for(const auto& m : p.moved) move_done(m.first);
     return (p.moved.empty() ? 0 : 1) + across_or_split(p.c, b);
   };
   // Rounds [first, last): the first looks at every cell, the others at those around a change.

@@ -35,7 +35,7 @@ public:
   {
     std::vector<std::pair<std::uint32_t, double>> change; // the material's change after the held charges
     std::vector<std::pair<Measures, Measures>> charges;   // held: before, after, in order
-    std::vector<std::uint32_t> consulted;
+    std::vector<std::uint32_t> consulted;                 // materials `allows` looked at, once each
     void clear()
     {
       change.clear();
@@ -49,6 +49,15 @@ public:
     static thread_local Speculation* s = nullptr;
     return s;
   }
+  /// Makes `s` the calling thread's speculation for its lifetime.
+  struct Speculating
+  {
+    explicit Speculating(Speculation& s) : outer(speculation()) { speculation() = &s; }
+    ~Speculating() { speculation() = outer; }
+    Speculating(const Speculating&) = delete;
+    Speculating& operator=(const Speculating&) = delete;
+    Speculation* outer;
+  };
 
   /// Charges made so far; whether one of `materials` was charged after the count was `count`.
   std::uint64_t charge_count() const { return m_charges; }
@@ -64,15 +73,15 @@ public:
   /// now (true), else none (false).
   bool commit(const Speculation& s)
   {
-    Speculation check;
-    Speculation* const outer = speculation();
-    speculation() = &check;
     bool ok = true;
-    for(const auto& c : s.charges) {
-      if(!(ok = allows(c.first, c.second))) break;
-      charge(c.first, c.second);
+    {
+      Speculation check;
+      const Speculating speculating(check);
+      for(const auto& c : s.charges) {
+        if(!(ok = allows(c.first, c.second))) break;
+        charge(c.first, c.second);
+      }
     }
-    speculation() = outer;
     if(ok)
       for(const auto& c : s.charges) charge(c.first, c.second);
     return ok;
@@ -98,7 +107,8 @@ public:
       const Material& m = m_material.at(before[i].first);
       double m_change = m.change;
       if(s) {
-        s->consulted.push_back(before[i].first);
+        if(std::find(s->consulted.begin(), s->consulted.end(), before[i].first) == s->consulted.end())
+          s->consulted.push_back(before[i].first);
         for(const auto& e : s->change)
           if(e.first == before[i].first) m_change = e.second;
       }
@@ -122,7 +132,6 @@ public:
         charge_one(material, change);
         continue;
       }
-      s->consulted.push_back(material);
       auto it = std::find_if(s->change.begin(), s->change.end(), [&](const std::pair<std::uint32_t, double>& e) { return e.first == material; });
       if(it == s->change.end()) s->change.emplace_back(material, m_material.at(material).change + change);
       else it->second += change;

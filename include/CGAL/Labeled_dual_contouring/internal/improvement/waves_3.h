@@ -73,8 +73,6 @@ public:
     return free;
   }
 
-  std::size_t waves() const { return m_wave; }
-
 private:
   const Improvement_complex_3& m_c;
   std::vector<std::uint32_t> m_claim; // the wave that claimed each vertex
